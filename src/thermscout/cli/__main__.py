@@ -1,0 +1,5 @@
+import sys
+
+from thermscout.cli import main
+
+sys.exit(main())

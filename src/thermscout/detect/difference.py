@@ -1,0 +1,39 @@
+"""Moving warm objects by image subtraction: paper 001 §3.2.1, eq. (6), for a still camera.
+
+I_d = |I^n(t−1) − I^n(t)| (eq. 6) holds both the object at its new place and its "ghost" at the
+old one.  The paper removes the ghost when binarising at θ = 20.  For an object warmer than what
+it covers the sign tells the two apart: where the object arrived the pixel got warmer, where it
+left it got cooler.  So the binarisation keeps I^n(t) − I^n(t−1) > θ, which is |I_d| > θ on the
+new side only.  "Ties" (a vertical closing) then join split legs and heads.
+"""
+
+from __future__ import annotations
+
+import cv2
+import numpy as np
+
+# Paper 001 §3.2.1: θ = 20 grey levels on the normalised 8-bit scale.
+DIFF_THRESHOLD = 20.0
+
+
+def moving_mask(
+    prev: np.ndarray,
+    cur: np.ndarray,
+    *,
+    theta: float = DIFF_THRESHOLD,
+    ties: np.ndarray | None = None,
+    valid: np.ndarray | None = None,
+) -> np.ndarray:
+    """I_θ of paper 001 (uint8 0/255): pixels that got warmer by more than ``theta``.
+
+    ``prev`` and ``cur`` are motion images (``working.motion_image``) already aligned; ``valid``
+    (uint8, nonzero where both frames saw the scene) masks the border a camera shift uncovered.
+    """
+    diff = cv2.subtract(cur, prev)  # eq. (6), signed: the ghost side is negative
+    _, mask = cv2.threshold(diff, theta, 255, cv2.THRESH_BINARY)
+    mask = mask.astype(np.uint8)
+    if valid is not None:
+        mask = cv2.bitwise_and(mask, valid)
+    if ties is not None:
+        mask = cv2.morphologyEx(mask, cv2.MORPH_CLOSE, ties)
+    return mask

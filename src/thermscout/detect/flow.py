@@ -1,0 +1,93 @@
+"""Dense Lucas–Kanade flow without pyramids and the moments image: paper 001 §3.2.2.
+
+OpenCV dropped the old dense ``cvCalcOpticalFlowLK`` (it is sparse-only now, with pyramids), so
+the flow is computed here: per pixel, the 2×2 normal equations of Lucas & Kanade summed over a
+window, i.e. five box filters over products of image gradients.  A small ridge term (Tikhonov)
+gives the normal flow on straight edges and zero in uniform regions, where LK has no estimate.
+
+The paper turns the flow into angle α and magnitude ("moments") images M, then: soft threshold
+μ_s = 10 → M_s, opening → M_o, hard threshold μ_h = 25 → M_h, and keeps the blobs of M_o that
+contain a blob of M_h (M_r).  The paper does not state the unit of M; its histogram lies in
+[0, 64] with mean near 1.  We read M as ``MOMENTS_PER_PX`` × the displacement in pixels over the
+paper's frame interval (1/5 s), so μ_s is 1 px and μ_h 2.5 px per 0.2 s, whatever the frame rate.
+"""
+
+from __future__ import annotations
+
+import cv2
+import numpy as np
+
+# Paper 001 §3.2.2: moments soft and hard thresholds.
+MU_SOFT = 10.0
+MU_HARD = 25.0
+# Our reading of the moments unit (module docstring), and the paper's camera rate (§4: 5 fps).
+MOMENTS_PER_PX = 10.0
+PAPER_FPS = 5.0
+LK_WINDOW = 7
+# Ridge term, in (grey levels per pixel)²: well below the structure of any edge worth tracking.
+LK_RIDGE = 4.0
+OPEN_SIZE = 3
+
+
+def lucas_kanade(
+    prev: np.ndarray,
+    cur: np.ndarray,
+    *,
+    window: int = LK_WINDOW,
+    ridge: float = LK_RIDGE,
+) -> tuple[np.ndarray, np.ndarray]:
+    """Dense LK flow (u, v) in pixels from ``prev`` to ``cur`` (float32, same shape).
+
+    One Newton step of Lucas & Kanade from zero, no pyramid: reliable up to about a third of
+    ``window`` pixels; larger motions come out smaller but not zero.
+    """
+    avg = (prev + cur) * np.float32(0.5)
+    ix = cv2.Scharr(avg, cv2.CV_32F, 1, 0, scale=1.0 / 32.0)
+    iy = cv2.Scharr(avg, cv2.CV_32F, 0, 1, scale=1.0 / 32.0)
+    it = cur - prev
+    k = (window, window)
+    sxx = cv2.boxFilter(ix * ix, -1, k)
+    syy = cv2.boxFilter(iy * iy, -1, k)
+    sxy = cv2.boxFilter(ix * iy, -1, k)
+    sxt = cv2.boxFilter(ix * it, -1, k)
+    syt = cv2.boxFilter(iy * it, -1, k)
+    sxx += np.float32(ridge)
+    syy += np.float32(ridge)
+    det = sxx * syy - sxy * sxy
+    u = (sxy * syt - syy * sxt) / det
+    v = (sxy * sxt - sxx * syt) / det
+    return u, v
+
+
+def moments_image(u: np.ndarray, v: np.ndarray, *, px_scale: float, fps: float) -> tuple[np.ndarray, np.ndarray]:
+    """(M, α): moments and angle (radians) images of paper 001 §3.2.2.
+
+    ``px_scale`` converts flow pixels to full-resolution pixels (2 for flow at half size).
+    """
+    mag, ang = cv2.cartToPolar(u, v)
+    gain = MOMENTS_PER_PX * px_scale * fps / PAPER_FPS
+    return mag * np.float32(gain), ang
+
+
+def refined_moments(
+    moments: np.ndarray,
+    *,
+    mu_soft: float = MU_SOFT,
+    mu_hard: float = MU_HARD,
+    open_size: int = OPEN_SIZE,
+    valid: np.ndarray | None = None,
+) -> np.ndarray:
+    """M_r (uint8 0/255): opened soft-threshold blobs that hold a hard-threshold pixel."""
+    soft = np.where(moments > mu_soft, np.uint8(255), np.uint8(0))
+    if valid is not None:
+        soft = cv2.bitwise_and(soft, valid)
+    if open_size > 1:
+        soft = cv2.morphologyEx(soft, cv2.MORPH_OPEN, np.ones((open_size, open_size), np.uint8))
+    n, labels = cv2.connectedComponents(soft, connectivity=8, ltype=cv2.CV_32S)
+    if n <= 1:
+        return soft
+    hard = moments > mu_hard
+    has_hard = np.zeros(n, dtype=bool)
+    has_hard[np.unique(labels[hard])] = True
+    has_hard[0] = False
+    return np.where(has_hard[labels], np.uint8(255), np.uint8(0))

@@ -1,0 +1,1 @@
+"""Generated ROS message packages (see thermscout.ros.genmsg)."""

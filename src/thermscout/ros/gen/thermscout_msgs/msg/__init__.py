@@ -1,0 +1,3 @@
+from ._Alarm import *
+from ._Victim import *
+from ._VictimArray import *

@@ -1,0 +1,98 @@
+"""What the station learns from the stream itself: robot motion from odometry, frame order.
+
+Paper 001 §3.2 picks image differencing when the robot is still and optical flow when it
+moves; with ``/odom`` the station knows which, without it the detector estimates it from the
+images (``moving=None``). Pure logic, no rospy, so it is tested without a master.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+
+class OdomMotion:
+    """Still / moving from odometry twists.
+
+    Moving when the linear speed exceeds ``linear_mps`` or the yaw rate ``angular_rps``; it
+    stays "moving" for ``settle_s`` after motion stops (the platform and camera mast sway
+    when the robot brakes). Odometry older than ``stale_s`` means "unknown" (None), so the
+    image-based estimate takes over.
+    """
+
+    # A 0.03 rad/s turn shifts a 320 px, 50° image by ~0.4 px per frame at 30 fps: already
+    # enough to leave edge residue in a frame difference (paper 001 eq. (6), θ = 20).
+    def __init__(self, *, linear_mps: float = 0.05, angular_rps: float = 0.03,
+                 settle_s: float = 0.5, stale_s: float = 1.0) -> None:
+        self.linear_mps = linear_mps
+        self.angular_rps = angular_rps
+        self.settle_s = settle_s
+        self.stale_s = stale_s
+        self._last_msg_s: float | None = None
+        self._last_motion_s: float | None = None
+
+    def update(self, t_s: float, linear_mps: tuple[float, float, float],
+               angular_rps: tuple[float, float, float]) -> None:
+        """One odometry twist (m/s, rad/s) received at ``t_s`` (station clock)."""
+        self._last_msg_s = t_s
+        speed = math.sqrt(sum(v * v for v in linear_mps))
+        turn = math.sqrt(sum(w * w for w in angular_rps))
+        if speed > self.linear_mps or turn > self.angular_rps:
+            self._last_motion_s = t_s
+
+    def moving(self, now_s: float) -> bool | None:
+        """True / False from fresh odometry, None when there is none (or it is stale)."""
+        if self._last_msg_s is None or now_s - self._last_msg_s > self.stale_s:
+            return None
+        return self._last_motion_s is not None and now_s - self._last_motion_s <= self.settle_s
+
+
+@dataclass
+class StreamStats:
+    """Counters of the image stream the station receives."""
+
+    received: int = 0
+    processed: int = 0
+    dropped: int = 0  # gaps in the publisher's header.seq: lost on the way or by the queues
+    out_of_order: int = 0  # stamped no later than an image already processed; skipped
+    malformed: int = 0  # wrong step, size mismatch, unknown encoding; skipped
+    overflow: int = 0  # the station's own queue was full; oldest image dropped
+    source_restarts: int = 0  # the publisher started over (seq back to a low number)
+    master_restarts: int = 0
+
+    def to_dict(self) -> dict[str, int]:
+        return dict(self.__dict__)
+
+
+class FrameOrder:
+    """Classifies each image by its publisher ``seq`` and ``stamp``.
+
+    ``check(seq, stamp_s)`` returns "ok", "out-of-order" or "restart" and counts dropped
+    frames (seq gaps) in ``stats``. A seq that falls back below ``restart_below`` while the
+    stamp moves forward is a restarted publisher (rospy numbers from 0 again), not disorder.
+    """
+
+    def __init__(self, stats: StreamStats, *, restart_below: int = 30) -> None:
+        self.stats = stats
+        self.restart_below = restart_below
+        self._seq: int | None = None
+        self._stamp_s: float | None = None
+
+    def check(self, seq: int, stamp_s: float) -> str:
+        last_seq, last_stamp = self._seq, self._stamp_s
+        if last_seq is None or last_stamp is None:
+            self._seq, self._stamp_s = seq, stamp_s
+            return "ok"
+        if stamp_s <= last_stamp:
+            self.stats.out_of_order += 1
+            return "out-of-order"
+        verdict = "ok"
+        if seq < last_seq:
+            if seq < self.restart_below:
+                self.stats.source_restarts += 1
+                verdict = "restart"
+            # else: a second publisher on the topic, seq is not comparable; count nothing
+        elif seq > last_seq + 1:
+            self.stats.dropped += seq - last_seq - 1
+        self._seq, self._stamp_s = seq, stamp_s
+        return verdict

@@ -1,0 +1,411 @@
+"""Articulated people (and animals) drawn as anti-aliased primitives in kelvin.
+
+A body is a 2-D skeleton in metres (x right or forward, y up, origin on the ground below the
+pelvis) for one pose at one instant; ``render_body`` scales it by the pixels-per-metre its
+distance gives, rolls it, places it and paints each part's coverage with OpenCV's sub-pixel
+(``shift``) anti-aliased primitives on a canvas just larger than the body, so sub-pixel motion
+(breathing) changes edge coverage smoothly. Segment lengths are fractions of stature from
+Drillis & Contini (1966), as tabulated in Winter, *Biomechanics and Motor Control of Human
+Movement*, 4th ed., fig. 4.1.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import cv2
+import numpy as np
+
+POSES = ("standing", "walking", "sitting", "lying", "crawling", "buried")
+
+# Skin 32-35.5 C and clothing 26-33 C surface temperatures of people at room temperature
+# (issue 3; cf. Fernandez-Cuevas et al., Infrared Phys. Technol. 71:28, 2015).
+SKIN_K_RANGE = (305.15, 308.65)
+CLOTHING_K_RANGE = (299.15, 306.15)
+# A face is warmest at the inner eye canthi (+0.3-0.8 K over the face) and coolest at the nose
+# tip (1-3 K below the face, depending on ambient) (Vardasca et al., J. Therm. Biol. 2019).
+CANTHUS_K = 0.6
+NOSE_TIP_K = -1.2
+# Hands run 1-3 K cooler than the face in a cool room (peripheral vasoconstriction).
+HAND_K = -1.5
+# Apparent temperature falls towards a body's silhouette, where the surface is seen at grazing
+# angles and its directional emissivity drops (and skin curves away from the core).
+LIMB_DARKENING = 0.12
+
+SHIFT = 4  # OpenCV fixed-point bits: coordinates are drawn to 1/16 pixel
+_ONE = 1 << SHIFT
+
+# part name -> truth group; parts drawn in list order, later parts cover earlier ones
+PART_GROUPS = {
+    "hair": "head",
+    "face": "head",
+    "neck": "neck",
+    "chest": "chest",
+    "hand_left": "hand_left",
+    "hand_right": "hand_right",
+}
+TRUTH_PARTS = ("head", "face", "neck", "chest", "hand_left", "hand_right")
+ARTERIES = ("carotid", "temporal", "radial")
+
+
+@dataclass(frozen=True)
+class Shape:
+    """One drawing primitive of a part, in metres (body frame)."""
+
+    kind: str  # "capsule" (p0, p1, r0, r1) | "ellipse" (centre, semi-axes, angle) | "poly"
+    points: tuple[tuple[float, float], ...]
+    radii: tuple[float, float] = (0.0, 0.0)
+    angle_deg: float = 0.0
+
+
+@dataclass(frozen=True)
+class Part:
+    name: str
+    material: str  # "skin" | "cloth" | "hair" | "shoe"
+    shapes: tuple[Shape, ...]
+    offset_k: float = 0.0
+
+
+@dataclass(frozen=True)
+class Spot:
+    """A point temperature feature: an artery, the nostrils, an eye canthus, the nose tip."""
+
+    name: str
+    xy: tuple[float, float]  # metres, body frame
+    sigma_m: float
+    on: str  # part name the spot lies on (its effect is masked to that part)
+
+
+@dataclass
+class Skeleton:
+    parts: list[Part]
+    spots: list[Spot]
+    view: str  # "front" | "side"
+
+
+@dataclass(frozen=True)
+class BodyLayer:
+    """A rendered body on its canvas: top-left (x0, y0) in view pixels."""
+
+    x0: int
+    y0: int
+    temp_k: np.ndarray  # (h, w) float32, valid where alpha > 0
+    alpha: np.ndarray  # (h, w) float32 coverage in [0, 1]
+    part_index: np.ndarray  # (h, w) uint8: 1 + index into part_names, 0 outside
+    part_names: tuple[str, ...]
+    spot_weights: dict[str, tuple[int, int, np.ndarray]] = field(default_factory=dict)
+
+
+def _capsule(p0, p1, r0, r1) -> Shape:
+    return Shape("capsule", (tuple(p0), tuple(p1)), (r0, r1))
+
+
+def _chain(start, lengths, angles_deg) -> list[np.ndarray]:
+    """Joint positions from ``start``: each segment hangs at an angle from the downward vertical
+    (positive towards +x)."""
+    pts = [np.asarray(start, dtype=np.float64)]
+    for length, a in zip(lengths, angles_deg):
+        r = np.radians(a)
+        pts.append(pts[-1] + length * np.array([np.sin(r), -np.cos(r)]))
+    return pts
+
+
+def skeleton(
+    pose: str, height_m: float, *, phase: float = 0.0, breath: float = 0.0,
+    chest_excursion_m: float = 0.003, arm_raise_deg: float = 0.0,
+) -> Skeleton:
+    """The parts and spots of a ``pose`` at gait ``phase`` (cycles) and breath level in [0, 1].
+
+    Front view for standing and buried people; side view (facing +x) for walking, sitting,
+    lying and crawling. Breathing lifts the shoulders (front) or pushes the chest wall out
+    (side) by ``breath * chest_excursion_m``.
+    """
+    if pose not in POSES:
+        raise ValueError(f"unknown pose {pose!r}")
+    h = height_m
+    d = breath * chest_excursion_m
+    if pose in ("standing", "buried"):
+        return _front(h, d, phase, arm_raise_deg if pose == "buried" else 0.0, pose)
+    return _side(h, d, phase, pose)
+
+
+def _front(h: float, d: float, phase: float, arm_raise_deg: float, pose: str) -> Skeleton:
+    sway = 2.0 * np.sin(2 * np.pi * phase)  # slow postural sway of a standing person, degrees
+    sh_y = 0.818 * h + d
+    sh_x = 0.115 * h
+    hip_y, hip_x = 0.50 * h, 0.052 * h
+    neck_base = np.array([0.0, sh_y])
+    chin = np.array([0.0, 0.87 * h + d])
+    head_c = np.array([0.0, 0.935 * h + d])
+    head_ax = (0.046 * h, 0.066 * h)
+    arm_l = [0.186 * h, 0.146 * h]
+    right = _chain((-sh_x, sh_y - 0.015 * h), arm_l, [-8 - sway, -4 - sway])
+    left = _chain((sh_x, sh_y - 0.015 * h), arm_l, [8 + arm_raise_deg + sway, 4 + arm_raise_deg])
+    legs = [
+        _chain((s * hip_x, hip_y), [0.245 * h, 0.246 * h], [s * 3.0, s * 1.0]) for s in (-1, 1)
+    ]
+    parts: list[Part] = []
+    for s, (hip, knee, ankle) in zip((-1, 1), legs):
+        parts.append(Part(f"leg_{'left' if s > 0 else 'right'}", "cloth", (
+            _capsule(hip, knee, 0.046 * h, 0.034 * h), _capsule(knee, ankle, 0.034 * h, 0.024 * h),
+        )))
+        parts.append(Part(f"foot_{'left' if s > 0 else 'right'}", "shoe", (
+            Shape("ellipse", ((ankle[0] + s * 0.01 * h, ankle[1] - 0.012 * h),),
+                  (0.03 * h, 0.022 * h)),)))
+    waist = 0.55 * h + d * 0.3
+    parts.append(Part("abdomen", "cloth", (Shape("poly", (
+        (-0.105 * h, waist + 0.08 * h), (0.105 * h, waist + 0.08 * h),
+        (0.1 * h, hip_y - 0.04 * h), (-0.1 * h, hip_y - 0.04 * h))),), offset_k=0.4))
+    parts.append(Part("chest", "cloth", (Shape("poly", (
+        (-sh_x - 0.02 * h, sh_y - 0.005 * h), (-0.04 * h, sh_y + 0.012 * h),
+        (0.04 * h, sh_y + 0.012 * h), (sh_x + 0.02 * h, sh_y - 0.005 * h),
+        (0.105 * h, waist + 0.075 * h), (-0.105 * h, waist + 0.075 * h))),)))
+    for name, (sh, el, wr) in (("left", left), ("right", right)):
+        parts.append(Part(f"arm_{name}", "cloth", (
+            _capsule(sh, el, 0.03 * h, 0.024 * h), _capsule(el, wr, 0.024 * h, 0.019 * h),
+        ), offset_k=-0.3))
+        hand_dir = (wr - el) / max(np.linalg.norm(wr - el), 1e-9)
+        tip = wr + 0.1 * h * hand_dir
+        parts.append(Part(f"hand_{name}", "skin", (
+            _capsule(wr - 0.02 * h * hand_dir, tip, 0.018 * h, 0.022 * h),), offset_k=HAND_K))
+    parts.append(Part("neck", "skin", (_capsule(neck_base, chin, 0.034 * h, 0.032 * h),),
+                      offset_k=0.3))
+    parts.append(Part("hair", "hair", (
+        Shape("ellipse", ((head_c[0], head_c[1] + 0.004 * h),), (head_ax[0] + 0.004 * h,
+              head_ax[1] + 0.002 * h)),)))
+    parts.append(Part("face", "skin", (
+        Shape("ellipse", ((head_c[0], head_c[1] - 0.008 * h),), (head_ax[0] - 0.002 * h,
+              head_ax[1] - 0.012 * h)),)))
+    eye_y = head_c[1] + 0.002 * h
+    nose_y = head_c[1] - 0.022 * h
+    left_hand = parts[[p.name for p in parts].index("hand_left")].shapes[0].points[0]
+    right_hand = parts[[p.name for p in parts].index("hand_right")].shapes[0].points[0]
+    spots = [
+        Spot("canthus", (-0.008 * h, eye_y), 0.004 * h, "face"),
+        Spot("canthus", (0.008 * h, eye_y), 0.004 * h, "face"),
+        Spot("nose", (0.0, nose_y), 0.006 * h, "face"),
+        Spot("nostril", (0.0, nose_y - 0.01 * h), 0.006 * h, "face"),
+        Spot("temporal", (-0.036 * h, head_c[1] + 0.012 * h), 0.0055 * h, "face"),
+        Spot("temporal", (0.036 * h, head_c[1] + 0.012 * h), 0.0055 * h, "face"),
+        Spot("carotid", (-0.02 * h, chin[1] - 0.02 * h - d), 0.0065 * h, "neck"),
+        Spot("carotid", (0.02 * h, chin[1] - 0.02 * h - d), 0.0065 * h, "neck"),
+        Spot("radial", tuple(np.asarray(left_hand) + 0.0 * h), 0.0065 * h, "hand_left"),
+        Spot("radial", tuple(np.asarray(right_hand)), 0.0065 * h, "hand_right"),
+    ]
+    _ = pose
+    return Skeleton(parts, spots, "front")
+
+
+def _side(h: float, d: float, phase: float, pose: str) -> Skeleton:
+    w = 2 * np.pi * phase
+    if pose == "walking":
+        # sagittal joint angles of normal gait: hip +-25 deg, knee flexion up to ~60 deg in
+        # swing, arm swing +-20 deg (Winter 2009, ch. 1)
+        hip = (0.0, 0.50 * h)
+        sh = (0.01 * h, 0.80 * h + 0.01 * h * np.cos(2 * w))
+        thigh = [25 * np.sin(w), 25 * np.sin(w + np.pi)]
+        knee = [max(0.0, 55 * np.sin(w + 1.3)), max(0.0, 55 * np.sin(w + np.pi + 1.3))]
+        legs = [_chain(hip, [0.245 * h, 0.246 * h], [t, t - k]) for t, k in zip(thigh, knee)]
+        arms = [_chain(sh, [0.186 * h, 0.146 * h], [-a, -a + 18]) for a in
+                (20 * np.sin(w), 20 * np.sin(w + np.pi))]
+        lean = 4.0
+    elif pose == "sitting":
+        hip = (0.0, 0.27 * h)
+        sh = (-0.01 * h, 0.27 * h + 0.29 * h)
+        legs = [_chain(hip, [0.245 * h, 0.246 * h], [88, 0 + o]) for o in (0, 6)]
+        arms = [_chain(sh, [0.186 * h, 0.146 * h], [8 + o, 70 + o]) for o in (0, 8)]
+        lean = -2.0
+    elif pose == "crawling":
+        # hands and knees: torso roughly level at ~0.3 h, limbs alternate (diagonal gait)
+        hip = (0.0, 0.30 * h)
+        sh = (0.29 * h, 0.31 * h)
+        a = 12 * np.sin(w)
+        legs = [_chain(hip, [0.245 * h, 0.246 * h], [o + 2, -92]) for o in (a, -a)]
+        arms = [_chain(sh, [0.16 * h, 0.146 * h], [o + 4, o - 4]) for o in (-a, a)]
+        lean = 0.0
+    else:  # lying on the side, drawn standing and rolled by the caller
+        hip = (0.0, 0.50 * h)
+        sh = (0.0, 0.80 * h)
+        legs = [_chain(hip, [0.245 * h, 0.246 * h], [o, o - 2]) for o in (3, -3)]
+        arms = [_chain(sh, [0.186 * h, 0.146 * h], [o, o + 25]) for o in (10, 20)]
+        lean = 0.0
+    hip_v = np.asarray(hip)
+    sh_v = np.asarray(sh)
+    axis = sh_v - hip_v
+    axis_n = axis / np.linalg.norm(axis)
+    fwd = np.array([axis_n[1], -axis_n[0]])  # chest side (+x for an upright torso)
+    if pose == "crawling":
+        fwd = -fwd  # the chest faces the ground, the back faces up
+    neck_base = sh_v + 0.03 * h * axis_n
+    tilt = np.radians(lean)
+    head_dir = np.array([np.sin(tilt), np.cos(tilt)]) if pose != "crawling" else \
+        np.array([0.8, 0.6])
+    chin = neck_base + 0.06 * h * head_dir
+    head_c = neck_base + 0.12 * h * head_dir + 0.01 * h * np.array([1.0, 0.0])
+    parts: list[Part] = []
+    names = ("right", "left")  # far side first (facing +x, the near side is the left)
+    for name, (hp, kn, an) in zip(names, legs):
+        parts.append(Part(f"leg_{name}", "cloth", (
+            _capsule(hp, kn, 0.048 * h, 0.034 * h), _capsule(kn, an, 0.034 * h, 0.024 * h)),
+            offset_k=-0.5 if name == "right" else 0.0))
+        toe_dir = np.array([1.0, 0.0]) if pose != "crawling" else np.array([-1.0, -0.2])
+        parts.append(Part(f"foot_{name}", "shoe", (
+            _capsule(an, an + 0.11 * h * toe_dir, 0.02 * h, 0.018 * h),)))
+    # far arm behind the torso
+    far_arm = arms[0]
+    parts += _side_arm("right", far_arm, h, offset_k=-0.6)
+    back = -fwd
+    torso = (
+        tuple(sh_v + back * 0.06 * h + axis_n * 0.02 * h),
+        tuple(sh_v + fwd * (0.065 * h + d) + axis_n * 0.0),
+        tuple(hip_v + axis * 0.45 + fwd * (0.06 * h + 0.6 * d)),
+        tuple(hip_v + fwd * 0.055 * h - axis_n * 0.03 * h),
+        tuple(hip_v + back * 0.06 * h - axis_n * 0.03 * h),
+    )
+    parts.append(Part("abdomen", "cloth", (Shape("poly", torso[2:] + (
+        tuple(hip_v + axis * 0.45 + back * 0.06 * h),)),), offset_k=0.4))
+    parts.append(Part("chest", "cloth", (Shape("poly", (torso[0], torso[1], torso[2],
+        tuple(hip_v + axis * 0.45 + back * 0.06 * h))),)))
+    parts.append(Part("neck", "skin", (_capsule(neck_base, chin, 0.034 * h, 0.032 * h),),
+                      offset_k=0.3))
+    parts.append(Part("hair", "hair", (
+        Shape("ellipse", (tuple(head_c - np.array([0.008 * h, -0.004 * h])),),
+              (0.052 * h, 0.062 * h)),)))
+    face_c = head_c + np.array([0.012 * h, -0.008 * h])
+    parts.append(Part("face", "skin", (
+        Shape("ellipse", (tuple(face_c),), (0.042 * h, 0.05 * h)),
+        _capsule(face_c + np.array([0.03 * h, 0.0]), face_c + np.array([0.05 * h, -0.012 * h]),
+                 0.01 * h, 0.006 * h)), ))
+    parts += _side_arm("left", arms[1], h)
+    nose_tip = face_c + np.array([0.05 * h, -0.012 * h])
+    wrist = arms[1][2]
+    spots = [
+        Spot("canthus", tuple(face_c + np.array([0.03 * h, 0.012 * h])), 0.004 * h, "face"),
+        Spot("nose", tuple(nose_tip), 0.006 * h, "face"),
+        Spot("nostril", tuple(nose_tip + np.array([-0.008 * h, -0.008 * h])), 0.005 * h, "face"),
+        Spot("temporal", tuple(face_c + np.array([-0.004 * h, 0.018 * h])), 0.0055 * h, "face"),
+        Spot("carotid", tuple(0.5 * (neck_base + chin) + 0.015 * h * fwd), 0.0065 * h, "neck"),
+        Spot("radial", tuple(wrist), 0.0065 * h, "hand_left"),
+    ]
+    return Skeleton(parts, spots, "side")
+
+
+def _side_arm(name: str, arm: list[np.ndarray], h: float, offset_k: float = 0.0) -> list[Part]:
+    sh, el, wr = arm
+    hand_dir = (wr - el) / max(float(np.linalg.norm(wr - el)), 1e-9)
+    return [
+        Part(f"arm_{name}", "cloth", (_capsule(sh, el, 0.03 * h, 0.024 * h),
+                                     _capsule(el, wr, 0.024 * h, 0.019 * h)), offset_k - 0.3),
+        Part(f"hand_{name}", "skin", (_capsule(wr - 0.02 * h * hand_dir, wr + 0.09 * h * hand_dir,
+                                               0.017 * h, 0.015 * h),), HAND_K + offset_k),
+    ]
+
+
+def render_body(
+    sk: Skeleton,
+    *,
+    origin_xy: tuple[float, float],
+    px_per_m: float,
+    roll_deg: float,
+    mirror: bool,
+    temps_k: dict[str, float],
+    ambient_k: float,
+    spot_k: dict[str, float],
+) -> BodyLayer:
+    """Paint a skeleton in view pixels.
+
+    ``origin_xy`` is where the body frame origin lands (pixels, sub-pixel allowed); ``roll_deg``
+    rotates the body counter-clockwise on the image; ``mirror`` flips x (facing left).
+    ``temps_k`` maps materials to kelvin; ``spot_k`` maps spot names to their temperature change
+    (artery pulse, nostril breath, canthus, nose tip), applied as Gaussians masked to the part.
+    """
+    c, s = np.cos(np.radians(roll_deg)), np.sin(np.radians(roll_deg))
+    sx = -1.0 if mirror else 1.0
+
+    def to_px(pts: np.ndarray) -> np.ndarray:
+        x = pts[..., 0] * sx
+        y = pts[..., 1]
+        xr, yr = c * x - s * y, s * x + c * y
+        return np.stack([origin_xy[0] + px_per_m * xr, origin_xy[1] - px_per_m * yr], axis=-1)
+
+    # bounds of everything, with a margin for the anti-aliased rim and the blur
+    all_pts = []
+    for part in sk.parts:
+        for sh in part.shapes:
+            r = max(max(sh.radii), 0.0)
+            for p in sh.points:
+                all_pts.append((p[0] - r, p[1] - r))
+                all_pts.append((p[0] + r, p[1] + r))
+    px = to_px(np.asarray(all_pts))
+    margin = 3
+    x0 = int(np.floor(px[:, 0].min())) - margin
+    y0 = int(np.floor(px[:, 1].min())) - margin
+    w = int(np.ceil(px[:, 0].max())) + margin - x0 + 1
+    h = int(np.ceil(px[:, 1].max())) + margin - y0 + 1
+    temp = np.zeros((h, w), np.float32)
+    alpha = np.zeros((h, w), np.float32)
+    part_index = np.zeros((h, w), np.uint8)
+    names = tuple(p.name for p in sk.parts)
+    part_alpha: dict[str, np.ndarray] = {}
+    cov = np.zeros((h, w), np.uint8)
+    for i, part in enumerate(sk.parts):
+        cov[:] = 0
+        for sh in part.shapes:
+            _draw(cov, sh, to_px, x0, y0, px_per_m)
+        a = cov.astype(np.float32) * (1.0 / 255.0)
+        t_part = temps_k[part.material] + part.offset_k
+        temp += a * (t_part - temp)
+        alpha += a * (1.0 - alpha)
+        part_index[a > 0.5] = i + 1
+        part_alpha[part.name] = a
+    # limb darkening: blend towards ambient near the silhouette
+    sigma = max(0.6, 0.02 * px_per_m)
+    inner = cv2.GaussianBlur(alpha, (0, 0), sigma)
+    temp -= LIMB_DARKENING * (1.0 - np.clip(inner, 0, 1)) * (temp - ambient_k)
+    spot_weights: dict[str, tuple[int, int, np.ndarray]] = {}
+    for k, spot in enumerate(sk.spots):
+        centre = to_px(np.asarray(spot.xy))
+        sig = spot.sigma_m * px_per_m
+        rad = int(np.ceil(3 * sig)) + 1
+        cx, cy = centre[0] - x0, centre[1] - y0
+        ix0, iy0 = max(int(cx) - rad, 0), max(int(cy) - rad, 0)
+        ix1, iy1 = min(int(cx) + rad + 1, w), min(int(cy) + rad + 1, h)
+        if ix1 <= ix0 or iy1 <= iy0:
+            continue
+        yy, xx = np.mgrid[iy0:iy1, ix0:ix1].astype(np.float32)
+        g = np.exp(-0.5 * ((xx - cx) ** 2 + (yy - cy) ** 2) / (sig * sig))
+        g *= part_alpha.get(spot.on, alpha)[iy0:iy1, ix0:ix1]
+        dk = spot_k.get(spot.name, 0.0)
+        if dk:
+            temp[iy0:iy1, ix0:ix1] += (dk * g).astype(np.float32)
+        spot_weights[f"{spot.name}#{k}"] = (ix0, iy0, g.astype(np.float32))
+    return BodyLayer(x0, y0, temp, alpha, part_index, names, spot_weights)
+
+
+def _draw(canvas: np.ndarray, sh: Shape, to_px, x0: int, y0: int, px_per_m: float) -> None:
+    off = np.array([x0, y0], dtype=np.float64)
+    if sh.kind == "capsule":
+        p = to_px(np.asarray(sh.points)) - off
+        r0, r1 = (np.asarray(sh.radii) * px_per_m)
+        v = p[1] - p[0]
+        n = np.array([-v[1], v[0]]) / max(float(np.hypot(*v)), 1e-9)
+        quad = np.array([p[0] + n * r0, p[1] + n * r1, p[1] - n * r1, p[0] - n * r0])
+        cv2.fillConvexPoly(canvas, _fix(quad), 255, cv2.LINE_AA, SHIFT)
+        for q, r in ((p[0], r0), (p[1], r1)):
+            cv2.circle(canvas, tuple(_fix(q)), int(round(r * _ONE)), 255, -1, cv2.LINE_AA, SHIFT)
+    elif sh.kind == "ellipse":
+        p = to_px(np.asarray(sh.points[0])) - off
+        axes = (int(round(sh.radii[0] * px_per_m * _ONE)), int(round(sh.radii[1] * px_per_m * _ONE)))
+        # the body roll is applied to the ellipse through its angle; to_px already placed it,
+        # so estimate the image angle from the transformed x axis
+        ex = to_px(np.asarray([[sh.points[0][0], sh.points[0][1]],
+                               [sh.points[0][0] + 1.0, sh.points[0][1]]]))
+        ang = float(np.degrees(np.arctan2(ex[1, 1] - ex[0, 1], ex[1, 0] - ex[0, 0])))
+        cv2.ellipse(canvas, tuple(_fix(p)), axes, ang, 0, 360, 255, -1, cv2.LINE_AA, SHIFT)
+    else:
+        p = to_px(np.asarray(sh.points)) - off
+        cv2.fillPoly(canvas, [_fix(p)], 255, cv2.LINE_AA, SHIFT)
+
+
+def _fix(p: np.ndarray) -> np.ndarray:
+    return np.round(np.asarray(p) * _ONE).astype(np.int32)

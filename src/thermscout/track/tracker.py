@@ -1,0 +1,232 @@
+"""Multi-person tracker: boxes keep their id through short occlusions and camera motion.
+
+Camera motion is handled as a coordinate transform, as norfair does: tracks live in a
+scene-fixed ("absolute") frame, detections are moved into it by the accumulated camera shift,
+and predictions are moved back for display. Association is a one-to-one assignment
+(Hungarian, ``scipy.optimize.linear_sum_assignment``) on a cost mixing IoU and centre distance.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from typing import Protocol
+
+import numpy as np
+from scipy.optimize import linear_sum_assignment
+
+from thermscout.errors import ConfigError
+from thermscout.types import Detections
+
+
+class HitRule(Protocol):
+    """The alarm rule a track feeds once per frame (``thermscout.detect.alarm.KOfN``)."""
+
+    def update(self, hit: bool) -> bool: ...
+
+
+@dataclass
+class Track:
+    """One tracked warm body. ``victim_id`` is set once the alarm rule has confirmed it."""
+
+    key: int
+    box_abs: np.ndarray  # x, y, w, h in scene coordinates (camera motion removed)
+    first_seen_s: float
+    last_seen_s: float
+    rule: HitRule
+    victim_id: int | None = None
+    velocity_px_s: np.ndarray = field(default_factory=lambda: np.zeros(2))
+    hits: int = 1
+    score: float = 0.0
+    matched: bool = True  # matched a detection in the latest frame
+    det_index: int = -1  # row of that detection in the latest frame
+
+    @property
+    def confirmed(self) -> bool:
+        return self.victim_id is not None
+
+
+@dataclass(frozen=True)
+class TrackUpdate:
+    """What one frame did to the tracks."""
+
+    detections: Detections  # the input, ids set to victim ids (-1 while tentative)
+    active: list[Track]  # tracks alive after this frame (matched or coasting)
+    confirmed_now: list[Track]  # tracks whose alarm rule fired in this frame
+    ended: list[Track]  # tracks dropped in this frame
+
+
+def iou_matrix(a_xywh: np.ndarray, b_xywh: np.ndarray) -> np.ndarray:
+    """Intersection over union of every box of ``a`` with every box of ``b``."""
+    ax0, ay0 = a_xywh[:, 0:1], a_xywh[:, 1:2]
+    ax1, ay1 = ax0 + a_xywh[:, 2:3], ay0 + a_xywh[:, 3:4]
+    bx0, by0 = b_xywh[:, 0], b_xywh[:, 1]
+    bx1, by1 = bx0 + b_xywh[:, 2], by0 + b_xywh[:, 3]
+    iw = np.clip(np.minimum(ax1, bx1) - np.maximum(ax0, bx0), 0, None)
+    ih = np.clip(np.minimum(ay1, by1) - np.maximum(ay0, by0), 0, None)
+    inter = iw * ih
+    union = a_xywh[:, 2:3] * a_xywh[:, 3:4] + b_xywh[:, 2] * b_xywh[:, 3] - inter
+    return np.where(union > 0, inter / np.maximum(union, 1e-9), 0.0)
+
+
+def _centres(xywh: np.ndarray) -> np.ndarray:
+    return xywh[:, :2] + 0.5 * xywh[:, 2:4]
+
+
+class Tracker:
+    """Give detections persistent ids.
+
+    ``rule_factory`` makes the per-track alarm rule (k-of-n); a track is confirmed, and gets the
+    next victim id, the first time its rule fires. A track not matched for ``max_age_s`` seconds
+    is dropped; while unmatched it coasts on its (damped) velocity in scene coordinates, and the
+    gate for re-association widens with the time it has been unseen.
+    """
+
+    def __init__(
+        self,
+        rule_factory: Callable[[], HitRule],
+        *,
+        max_age_s: float = 5.0,
+        min_iou: float = 0.1,
+        gate_sizes: float = 1.0,
+        gate_growth_per_s: float = 0.5,
+        max_speed_px_s: float = 200.0,
+        velocity_smoothing: float = 0.3,
+    ) -> None:
+        if max_age_s <= 0:
+            raise ConfigError(f"max_age_s must be positive, got {max_age_s}")
+        if not 0 <= min_iou < 1:
+            raise ConfigError(f"min_iou must be in [0, 1), got {min_iou}")
+        if gate_sizes <= 0:
+            raise ConfigError(f"gate_sizes must be positive, got {gate_sizes}")
+        self.rule_factory = rule_factory
+        self.max_age_s = max_age_s
+        self.min_iou = min_iou
+        self.gate_sizes = gate_sizes
+        self.gate_growth_per_s = gate_growth_per_s
+        self.max_speed_px_s = max_speed_px_s
+        self.velocity_smoothing = velocity_smoothing
+        self.tracks: list[Track] = []
+        self.offset_px = np.zeros(2)  # accumulated camera shift: image = scene + offset
+        self._next_key = 1
+        self._next_victim = 1
+        self._last_t_s: float | None = None
+
+    # -- coordinate transform (camera motion) ------------------------------------------------
+    def to_image(self, box_abs: np.ndarray) -> np.ndarray:
+        out = np.array(box_abs, dtype=np.float64, copy=True)
+        out[..., :2] += self.offset_px
+        return out
+
+    def to_scene(self, boxes_img: np.ndarray) -> np.ndarray:
+        out = np.array(boxes_img, dtype=np.float64, copy=True)
+        out[..., :2] -= self.offset_px
+        return out
+
+    def _predicted_abs(self, track: Track, t_s: float) -> np.ndarray:
+        dt = max(0.0, t_s - track.last_seen_s)
+        # Damped coast: a hidden person is assumed to slow down rather than keep going forever.
+        tau = 1.0
+        travel = track.velocity_px_s * tau * (1.0 - np.exp(-dt / tau))
+        box = track.box_abs.copy()
+        box[:2] += travel
+        return box
+
+    # -- association -----------------------------------------------------------------------
+    def _cost(self, pred_abs: np.ndarray, det_abs: np.ndarray, unseen_s: np.ndarray) -> np.ndarray:
+        iou = iou_matrix(pred_abs, det_abs)
+        size = np.sqrt(pred_abs[:, 2] * pred_abs[:, 3])[:, None]
+        dist = np.linalg.norm(_centres(pred_abs)[:, None, :] - _centres(det_abs)[None, :, :], axis=2)
+        dist_norm = dist / np.maximum(size, 1.0)
+        gate = self.gate_sizes * (1.0 + self.gate_growth_per_s * unseen_s)[:, None]
+        cost = np.where(iou >= max(self.min_iou, 1e-9), 1.0 - iou, 1.0 + dist_norm)
+        return np.where((iou >= max(self.min_iou, 1e-9)) | (dist_norm <= gate), cost, np.inf)
+
+    def update(
+        self,
+        detections: Detections,
+        *,
+        t_s: float,
+        camera_shift: tuple[float, float] | None = None,
+    ) -> TrackUpdate:
+        """Associate this frame's ``detections`` (image coordinates) taken at ``t_s``.
+
+        ``camera_shift`` is how far the scene moved in the image since the previous frame
+        (a static point at p is now at p + shift), as ``Detector.camera_shift`` reports it.
+        """
+        if camera_shift is not None:
+            shift = np.asarray(camera_shift, dtype=np.float64).reshape(2)
+            if np.isfinite(shift).all():
+                self.offset_px += shift
+        self._last_t_s = t_s
+        n_det = len(detections)
+        det_abs = self.to_scene(detections.boxes_xywh) if n_det else np.zeros((0, 4))
+        matches: dict[int, int] = {}  # track position -> detection row
+        if self.tracks and n_det:
+            pred = np.stack([self._predicted_abs(tr, t_s) for tr in self.tracks])
+            unseen = np.array([t_s - tr.last_seen_s for tr in self.tracks])
+            cost = self._cost(pred, det_abs, unseen)
+            finite = np.isfinite(cost)
+            if finite.any():
+                big = 1e6
+                rows, cols = linear_sum_assignment(np.where(finite, cost, big))
+                matches = {int(r): int(c) for r, c in zip(rows, cols) if finite[r, c]}
+
+        confirmed_now: list[Track] = []
+        for pos, tr in enumerate(self.tracks):
+            row = matches.get(pos)
+            tr.matched = row is not None
+            tr.det_index = -1 if row is None else row
+            if row is not None:
+                dt = t_s - tr.last_seen_s
+                new_box = det_abs[row]
+                if dt > 0:
+                    v = (_centres(new_box[None])[0] - _centres(tr.box_abs[None])[0]) / dt
+                    speed = float(np.linalg.norm(v))
+                    if speed > self.max_speed_px_s:
+                        v *= self.max_speed_px_s / speed
+                    a = self.velocity_smoothing
+                    tr.velocity_px_s = (1 - a) * tr.velocity_px_s + a * v
+                tr.box_abs = new_box.copy()
+                tr.last_seen_s = t_s
+                tr.hits += 1
+                tr.score = float(detections.scores[row])
+            if tr.rule.update(row is not None) and not tr.confirmed:
+                tr.victim_id = self._next_victim
+                self._next_victim += 1
+                confirmed_now.append(tr)
+
+        ended = [tr for tr in self.tracks if t_s - tr.last_seen_s > self.max_age_s]
+        self.tracks = [tr for tr in self.tracks if t_s - tr.last_seen_s <= self.max_age_s]
+
+        used = set(matches.values())
+        for row in range(n_det):
+            if row in used:
+                continue
+            tr = Track(
+                key=self._next_key,
+                box_abs=det_abs[row].copy(),
+                first_seen_s=t_s,
+                last_seen_s=t_s,
+                rule=self.rule_factory(),
+                score=float(detections.scores[row]),
+                det_index=row,
+            )
+            self._next_key += 1
+            if tr.rule.update(True):
+                tr.victim_id = self._next_victim
+                self._next_victim += 1
+                confirmed_now.append(tr)
+            self.tracks.append(tr)
+
+        ids = np.full(n_det, -1, dtype=np.int64)
+        for tr in self.tracks:
+            if tr.matched and tr.det_index >= 0 and tr.victim_id is not None:
+                ids[tr.det_index] = tr.victim_id
+        out = Detections(detections.boxes_xywh, detections.scores, ids, detections.masks)
+        return TrackUpdate(out, list(self.tracks), confirmed_now, ended)
+
+    def box_in_image(self, track: Track) -> np.ndarray:
+        """The track's box in the current image (predicted while it is unseen)."""
+        t = self._last_t_s if self._last_t_s is not None else track.last_seen_s
+        return self.to_image(self._predicted_abs(track, t))
