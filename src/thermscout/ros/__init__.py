@@ -32,7 +32,11 @@ _NEEDED_MODULES = ("rospy", "genpy", "std_msgs", "sensor_msgs", "nav_msgs", "vis
 def missing_ros(*, need_master: bool = False) -> str | None:
     """Why ROS 1 cannot be used here, or None when it can."""
     for name in _NEEDED_MODULES:
-        if importlib.util.find_spec(name) is None:
+        try:
+            found = importlib.util.find_spec(name) is not None
+        except (ImportError, ValueError):
+            found = False
+        if not found:
             return (
                 f"ROS 1 Python module {name!r} is not installed (Debian: apt-get install ros-core "
                 "python3-rospy python3-sensor-msgs python3-nav-msgs python3-visualization-msgs)"

@@ -15,8 +15,9 @@ from typing import Any
 import numpy as np
 from sensor_msgs.msg import Image
 
-from thermscout.radiometry import centikelvin_to_kelvin, kelvin_to_centikelvin, to_kelvin
+from thermscout.radiometry import centikelvin_to_kelvin, to_kelvin
 from thermscout.ros.errors import ImageMessageError
+from thermscout.ros.units import kelvin_to_centikelvin_f32
 from thermscout.types import Frame, Units
 
 # encoding -> (element dtype, channels); 8UC1/16UC1 are the OpenCV-style aliases drivers use.
@@ -92,7 +93,7 @@ def array_to_image(array: np.ndarray, encoding: str, *, stamp: Any = None,
 def frame_to_image(frame: Frame, *, stamp: Any = None, frame_id: str = "thermal_camera") -> Image:
     """A thermal Frame as ``mono16`` centikelvin (radiometric) or ``mono8`` (AGC)."""
     if frame.radiometric:
-        ck = kelvin_to_centikelvin(to_kelvin(frame).data)
+        ck = kelvin_to_centikelvin_f32(to_kelvin(frame).data)
         return array_to_image(ck, "mono16", stamp=stamp, frame_id=frame_id)
     return array_to_image(frame.data, "mono8", stamp=stamp, frame_id=frame_id)
 

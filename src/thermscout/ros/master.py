@@ -68,9 +68,9 @@ class _TimeoutTransport(xmlrpc.client.Transport):
 
 def master_pid(uri: str, *, timeout_s: float = 1.0) -> int | None:
     """The process id of the master at ``uri``, or None when nothing answers there."""
-    proxy = xmlrpc.client.ServerProxy(uri, transport=_TimeoutTransport(timeout_s))
     try:
-        code, _msg, pid = proxy.getPid("/thermscout_probe")
+        with xmlrpc.client.ServerProxy(uri, transport=_TimeoutTransport(timeout_s)) as proxy:
+            code, _msg, pid = proxy.getPid("/thermscout_probe")
     except (OSError, http.client.HTTPException, xmlrpc.client.Error):
         return None
     return int(pid) if code == 1 else None

@@ -38,10 +38,10 @@ def init_node(name: str, *, uri: str | None = None, ros_home: str | Path | None 
 
 
 def _keep_our_logging() -> None:
-    """rospy's logging config may close the root handlers; keep thermscout's stderr line."""
-    root = logging.getLogger()
-    if not root.handlers:
-        logging.basicConfig(format="thermscout: %(levelname)s: %(message)s")
+    """Keep rospy's chatter (it logs each registration at INFO) out of thermscout's stderr."""
+    if not logging.getLogger("thermscout").isEnabledFor(logging.DEBUG):
+        for name in ("rospy", "rosout", "rosgraph"):
+            logging.getLogger(name).setLevel(logging.WARNING)
 
 
 def shutdown_node(reason: str = "done") -> None:

@@ -14,7 +14,7 @@ import json
 import sqlite3
 import threading
 import time
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from datetime import datetime, timezone
 from pathlib import Path
 from typing import Any
@@ -265,8 +265,12 @@ class EventStore:
         confidence: float | None = None,
         clip: str | None = None,
         snapshot: str | None = None,
+        media: Callable[[int], tuple[str | None, str | None]] | None = None,
     ) -> dict[str, Any]:
-        """Insert one alarm in its own committed transaction; return its row as a dict."""
+        """Insert one alarm in its own committed transaction; return its row as a dict.
+
+        ``media(alarm_id) -> (clip, snapshot)`` names the alarm's files from its id, inside the
+        same transaction."""
         x, y, w, h = (None,) * 4 if box is None else (float(v) for v in box)
         raised_at = utc_now()
         with self._tx() as db:
@@ -278,6 +282,9 @@ class EventStore:
                  peak_skin_c, bpm, breaths_per_min, verdict, confidence, clip, snapshot, raised_at),
             )
             alarm_id = int(cur.lastrowid)  # type: ignore[arg-type]
+            if media is not None:
+                clip, snapshot = media(alarm_id)
+                db.execute("UPDATE alarms SET clip = ?, snapshot = ? WHERE id = ?", (clip, snapshot, alarm_id))
             row = db.execute("SELECT * FROM alarms WHERE id = ?", (alarm_id,)).fetchone()
         return _alarm_dict(row)
 

@@ -94,6 +94,7 @@ class BodyLayer:
     part_index: np.ndarray  # (h, w) uint8: 1 + index into part_names, 0 outside
     part_names: tuple[str, ...]
     spot_weights: dict[str, tuple[int, int, np.ndarray]] = field(default_factory=dict)
+    full_area_px: float = 0.0  # whole silhouette, including parts outside the canvas
 
 
 def _capsule(p0, p1, r0, r1) -> Shape:
@@ -227,7 +228,7 @@ def _side(h: float, d: float, phase: float, pose: str) -> Skeleton:
         hip = (0.0, 0.50 * h)
         sh = (0.0, 0.80 * h)
         legs = [_chain(hip, [0.245 * h, 0.246 * h], [o, o - 2]) for o in (3, -3)]
-        arms = [_chain(sh, [0.186 * h, 0.146 * h], [o, o + 25]) for o in (10, 20)]
+        arms = [_chain(sh, [0.186 * h, 0.146 * h], [o, o + 4]) for o in (3, 8)]
         lean = 0.0
     hip_v = np.asarray(hip)
     sh_v = np.asarray(sh)
@@ -311,13 +312,15 @@ def render_body(
     temps_k: dict[str, float],
     ambient_k: float,
     spot_k: dict[str, float],
-) -> BodyLayer:
-    """Paint a skeleton in view pixels.
+    clip_xywh: tuple[int, int, int, int] | None = None,
+) -> BodyLayer | None:
+    """Paint a skeleton in view pixels; ``None`` when nothing of it falls inside ``clip_xywh``.
 
     ``origin_xy`` is where the body frame origin lands (pixels, sub-pixel allowed); ``roll_deg``
     rotates the body counter-clockwise on the image; ``mirror`` flips x (facing left).
     ``temps_k`` maps materials to kelvin; ``spot_k`` maps spot names to their temperature change
     (artery pulse, nostril breath, canthus, nose tip), applied as Gaussians masked to the part.
+    The canvas is cut to ``clip_xywh`` (the view); ``full_area_px`` still counts the whole body.
     """
     c, s = np.cos(np.radians(roll_deg)), np.sin(np.radians(roll_deg))
     sx = -1.0 if mirror else 1.0
@@ -326,86 +329,165 @@ def render_body(
         x = pts[..., 0] * sx
         y = pts[..., 1]
         xr, yr = c * x - s * y, s * x + c * y
-        return np.stack([origin_xy[0] + px_per_m * xr, origin_xy[1] - px_per_m * yr], axis=-1)
+        return np.stack([origin_xy[0] + px_per_m * xr, origin_xy[1] - px_per_m * yr], -1)
 
-    # bounds of everything, with a margin for the anti-aliased rim and the blur
-    all_pts = []
-    for part in sk.parts:
+    # transform every shape point once; per-part pixel bounds include radii and the AA rim
+    shapes: list[tuple[int, str, int, int, tuple[float, float]]] = []
+    pts: list[tuple[float, float]] = []
+    for i, part in enumerate(sk.parts):
         for sh in part.shapes:
-            r = max(max(sh.radii), 0.0)
-            for p in sh.points:
-                all_pts.append((p[0] - r, p[1] - r))
-                all_pts.append((p[0] + r, p[1] + r))
-    px = to_px(np.asarray(all_pts))
+            shapes.append((i, sh.kind, len(pts), len(sh.points),
+                           (sh.radii[0] * px_per_m, sh.radii[1] * px_per_m)))
+            pts.extend(sh.points)
+    pp = to_px(np.asarray(pts, dtype=np.float64))
+    ex = to_px(np.asarray([[0.0, 0.0], [1.0, 0.0]]))
+    ell_deg = float(np.degrees(np.arctan2(ex[1, 1] - ex[0, 1], ex[1, 0] - ex[0, 0])))
+    n_parts = len(sk.parts)
+    b = np.empty((n_parts, 4))
+    b[:, :2], b[:, 2:] = np.inf, -np.inf
+    for i, _, k, n, (r0, r1) in shapes:
+        q = pp[k:k + n]
+        r = max(r0, r1) + 2.0
+        b[i, 0] = min(b[i, 0], q[:, 0].min() - r)
+        b[i, 1] = min(b[i, 1], q[:, 1].min() - r)
+        b[i, 2] = max(b[i, 2], q[:, 0].max() + r)
+        b[i, 3] = max(b[i, 3], q[:, 1].max() + r)
     margin = 3
-    x0 = int(np.floor(px[:, 0].min())) - margin
-    y0 = int(np.floor(px[:, 1].min())) - margin
-    w = int(np.ceil(px[:, 0].max())) + margin - x0 + 1
-    h = int(np.ceil(px[:, 1].max())) + margin - y0 + 1
+    x0 = int(np.floor(b[:, 0].min())) - margin
+    y0 = int(np.floor(b[:, 1].min())) - margin
+    x1 = int(np.ceil(b[:, 2].max())) + margin + 1
+    y1 = int(np.ceil(b[:, 3].max())) + margin + 1
+    full_area = _full_area(shapes, pp, ell_deg, (x0, y0, x1, y1))
+    if clip_xywh is not None:
+        cx, cy, cw, ch = clip_xywh
+        x0, y0 = max(x0, cx - margin), max(y0, cy - margin)
+        x1, y1 = min(x1, cx + cw + margin), min(y1, cy + ch + margin)
+        if x1 <= x0 or y1 <= y0:
+            return None
+    w, h = x1 - x0, y1 - y0
     temp = np.zeros((h, w), np.float32)
     alpha = np.zeros((h, w), np.float32)
     part_index = np.zeros((h, w), np.uint8)
     names = tuple(p.name for p in sk.parts)
-    part_alpha: dict[str, np.ndarray] = {}
-    cov = np.zeros((h, w), np.uint8)
+    part_alpha: dict[str, tuple[tuple[slice, slice], np.ndarray]] = {}
+    by_part: dict[int, list] = {}
+    for item in shapes:
+        by_part.setdefault(item[0], []).append(item)
     for i, part in enumerate(sk.parts):
-        cov[:] = 0
-        for sh in part.shapes:
-            _draw(cov, sh, to_px, x0, y0, px_per_m)
-        a = cov.astype(np.float32) * (1.0 / 255.0)
-        t_part = temps_k[part.material] + part.offset_k
-        temp += a * (t_part - temp)
-        alpha += a * (1.0 - alpha)
-        part_index[a > 0.5] = i + 1
-        part_alpha[part.name] = a
+        px0, py0 = max(int(b[i, 0]) - x0, 0), max(int(b[i, 1]) - y0, 0)
+        px1, py1 = min(int(np.ceil(b[i, 2])) - x0 + 1, w), min(int(np.ceil(b[i, 3])) - y0 + 1, h)
+        if px1 <= px0 or py1 <= py0:
+            continue
+        cov = np.zeros((py1 - py0, px1 - px0), np.uint8)
+        off = np.array([x0 + px0, y0 + py0], dtype=np.float64)
+        for _, kind, k, n, radii in by_part.get(i, ()):
+            _draw(cov, kind, pp[k:k + n] - off, radii, ell_deg)
+        a = cov.astype(np.float32) * np.float32(1.0 / 255.0)
+        sl = np.s_[py0:py1, px0:px1]
+        t_part = np.float32(temps_k[part.material] + part.offset_k)
+        # "over" compositing of premultiplied temperature; un-premultiplied below
+        temp[sl] += a * (t_part - temp[sl])
+        alpha[sl] += a * (1.0 - alpha[sl])
+        part_index[sl][a > 0.5] = i + 1
+        part_alpha[part.name] = (sl, a)
+    temp /= np.maximum(alpha, np.float32(1e-6))
     # limb darkening: blend towards ambient near the silhouette
     sigma = max(0.6, 0.02 * px_per_m)
     inner = cv2.GaussianBlur(alpha, (0, 0), sigma)
-    temp -= LIMB_DARKENING * (1.0 - np.clip(inner, 0, 1)) * (temp - ambient_k)
+    temp -= np.float32(LIMB_DARKENING) * (1.0 - np.clip(inner, 0, 1)) * (temp - np.float32(ambient_k))
     spot_weights: dict[str, tuple[int, int, np.ndarray]] = {}
     for k, spot in enumerate(sk.spots):
+        if spot.on not in part_alpha:
+            continue
         centre = to_px(np.asarray(spot.xy))
         sig = spot.sigma_m * px_per_m
         rad = int(np.ceil(3 * sig)) + 1
-        cx, cy = centre[0] - x0, centre[1] - y0
-        ix0, iy0 = max(int(cx) - rad, 0), max(int(cy) - rad, 0)
-        ix1, iy1 = min(int(cx) + rad + 1, w), min(int(cy) + rad + 1, h)
+        ccx, ccy = centre[0] - x0, centre[1] - y0
+        ix0, iy0 = max(int(ccx) - rad, 0), max(int(ccy) - rad, 0)
+        ix1, iy1 = min(int(ccx) + rad + 1, w), min(int(ccy) + rad + 1, h)
         if ix1 <= ix0 or iy1 <= iy0:
             continue
         yy, xx = np.mgrid[iy0:iy1, ix0:ix1].astype(np.float32)
-        g = np.exp(-0.5 * ((xx - cx) ** 2 + (yy - cy) ** 2) / (sig * sig))
-        g *= part_alpha.get(spot.on, alpha)[iy0:iy1, ix0:ix1]
+        g = np.exp(-0.5 * ((xx - ccx) ** 2 + (yy - ccy) ** 2) / (sig * sig)).astype(np.float32)
+        (psl, pa) = part_alpha[spot.on]
+        on = np.zeros_like(g)  # the part's coverage inside the spot window
+        oy0, ox0 = max(iy0, psl[0].start), max(ix0, psl[1].start)
+        oy1, ox1 = min(iy1, psl[0].stop), min(ix1, psl[1].stop)
+        if oy1 > oy0 and ox1 > ox0:
+            on[oy0 - iy0:oy1 - iy0, ox0 - ix0:ox1 - ix0] = pa[oy0 - psl[0].start:oy1 - psl[0].start,
+                                                               ox0 - psl[1].start:ox1 - psl[1].start]
+        g *= on
         dk = spot_k.get(spot.name, 0.0)
         if dk:
-            temp[iy0:iy1, ix0:ix1] += (dk * g).astype(np.float32)
-        spot_weights[f"{spot.name}#{k}"] = (ix0, iy0, g.astype(np.float32))
-    return BodyLayer(x0, y0, temp, alpha, part_index, names, spot_weights)
+            temp[iy0:iy1, ix0:ix1] += np.float32(dk) * g
+        spot_weights[f"{spot.name}#{k}"] = (ix0, iy0, g)
+    return BodyLayer(x0, y0, temp, alpha, part_index, names, spot_weights, full_area)
 
 
-def _draw(canvas: np.ndarray, sh: Shape, to_px, x0: int, y0: int, px_per_m: float) -> None:
-    off = np.array([x0, y0], dtype=np.float64)
-    if sh.kind == "capsule":
-        p = to_px(np.asarray(sh.points)) - off
-        r0, r1 = (np.asarray(sh.radii) * px_per_m)
+def _full_area(shapes, pp: np.ndarray, ell_deg: float, box: tuple[int, int, int, int]) -> float:
+    """Pixel area of the whole silhouette, drawn at most 96 px across (cheap, +-2 %)."""
+    x0, y0, x1, y1 = box
+    scale = min(1.0, 96.0 / max(x1 - x0, y1 - y0, 1))
+    w, h = int(np.ceil((x1 - x0) * scale)) + 2, int(np.ceil((y1 - y0) * scale)) + 2
+    small = (pp - np.array([x0, y0])) * scale
+    canvas = np.zeros((h, w), np.uint8)
+    for _, kind, k, n, (r0, r1) in shapes:
+        _draw(canvas, kind, small[k:k + n], (r0 * scale, r1 * scale), ell_deg)
+    return float(np.count_nonzero(canvas > 127)) / (scale * scale)
+
+
+def _draw(canvas: np.ndarray, kind: str, p: np.ndarray, radii: tuple[float, float],
+          ell_deg: float) -> None:
+    """Draw one shape (points ``p`` and radii in canvas pixels) with coverage 255."""
+    if kind == "capsule":
+        r0, r1 = radii
         v = p[1] - p[0]
-        n = np.array([-v[1], v[0]]) / max(float(np.hypot(*v)), 1e-9)
+        n = np.array([-v[1], v[0]]) / max(float(np.hypot(v[0], v[1])), 1e-9)
         quad = np.array([p[0] + n * r0, p[1] + n * r1, p[1] - n * r1, p[0] - n * r0])
         cv2.fillConvexPoly(canvas, _fix(quad), 255, cv2.LINE_AA, SHIFT)
-        for q, r in ((p[0], r0), (p[1], r1)):
-            cv2.circle(canvas, tuple(_fix(q)), int(round(r * _ONE)), 255, -1, cv2.LINE_AA, SHIFT)
-    elif sh.kind == "ellipse":
-        p = to_px(np.asarray(sh.points[0])) - off
-        axes = (int(round(sh.radii[0] * px_per_m * _ONE)), int(round(sh.radii[1] * px_per_m * _ONE)))
-        # the body roll is applied to the ellipse through its angle; to_px already placed it,
-        # so estimate the image angle from the transformed x axis
-        ex = to_px(np.asarray([[sh.points[0][0], sh.points[0][1]],
-                               [sh.points[0][0] + 1.0, sh.points[0][1]]]))
-        ang = float(np.degrees(np.arctan2(ex[1, 1] - ex[0, 1], ex[1, 0] - ex[0, 0])))
-        cv2.ellipse(canvas, tuple(_fix(p)), axes, ang, 0, 360, 255, -1, cv2.LINE_AA, SHIFT)
+        q = _fix(p)
+        cv2.circle(canvas, (int(q[0, 0]), int(q[0, 1])), int(round(r0 * _ONE)), 255, -1,
+                   cv2.LINE_AA, SHIFT)
+        cv2.circle(canvas, (int(q[1, 0]), int(q[1, 1])), int(round(r1 * _ONE)), 255, -1,
+                   cv2.LINE_AA, SHIFT)
+    elif kind == "ellipse":
+        q = _fix(p[0])
+        axes = (int(round(radii[0] * _ONE)), int(round(radii[1] * _ONE)))
+        cv2.ellipse(canvas, (int(q[0]), int(q[1])), axes, ell_deg, 0, 360, 255, -1, cv2.LINE_AA,
+                    SHIFT)
     else:
-        p = to_px(np.asarray(sh.points)) - off
         cv2.fillPoly(canvas, [_fix(p)], 255, cv2.LINE_AA, SHIFT)
 
 
 def _fix(p: np.ndarray) -> np.ndarray:
     return np.round(np.asarray(p) * _ONE).astype(np.int32)
+
+
+def animal_skeleton(length_m: float, *, phase: float = 0.0) -> Skeleton:
+    """A quadruped (dog-like) side view facing +x, ``length_m`` nose to rump, at gait ``phase``."""
+    L = length_m
+    w = 2 * np.pi * phase
+    leg = 0.45 * L
+    back_y = leg + 0.12 * L
+    rump, chest = np.array([-0.32 * L, back_y]), np.array([0.25 * L, back_y])
+    parts = []
+    for name, hip, off in (("leg_far", rump, 0.0), ("leg_far2", chest, np.pi / 2),
+                           ("leg_near", rump, np.pi), ("leg_near2", chest, 1.5 * np.pi)):
+        a = 22 * np.sin(w + off)
+        pts = _chain(hip - np.array([0.0, 0.05 * L]), [0.24 * L, 0.24 * L], [a, a - 10])
+        parts.append(Part(name, "fur", (_capsule(pts[0], pts[1], 0.05 * L, 0.035 * L),
+                                        _capsule(pts[1], pts[2], 0.035 * L, 0.025 * L)),
+                          offset_k=-0.6 if "far" in name and "near" not in name else 0.0))
+    parts.append(Part("tail", "fur", (_capsule(rump, rump + np.array([-0.2 * L, 0.12 * L]),
+                                               0.03 * L, 0.015 * L),), offset_k=-1.0))
+    parts.append(Part("body", "fur", (_capsule(rump, chest, 0.13 * L, 0.15 * L),)))
+    head = chest + np.array([0.18 * L, 0.16 * L])
+    parts.append(Part("neck", "fur", (_capsule(chest, head, 0.09 * L, 0.07 * L),)))
+    parts.append(Part("head", "fur", (Shape("ellipse", (tuple(head),), (0.09 * L, 0.075 * L)),
+                                      _capsule(head, head + np.array([0.13 * L, -0.04 * L]),
+                                               0.05 * L, 0.035 * L)), offset_k=0.8))
+    spots = [
+        Spot("canthus", tuple(head + np.array([0.03 * L, 0.03 * L])), 0.015 * L, "head"),
+        Spot("nose", tuple(head + np.array([0.16 * L, -0.04 * L])), 0.02 * L, "head"),
+    ]
+    return Skeleton(parts, spots, "side")

@@ -2,12 +2,12 @@
 
 The rule is physical, not fitted to any scene:
 - ``alive``: a pulse or a breath was measured with confidence in ``confirm_readings``
-  consecutive estimates (one estimate covers the vitals window, ~20 s of skin signal).
-- ``no-vital-signs``: at least ``absent_after_s`` seconds of *good signal* (the body seen, its
-  skin ROI measured, the vitals window filled) without any confident pulse or breath. 20 s holds
-  at least two breaths even at a very slow 6 breaths/min and ~13 heartbeats at 40 bpm, so a
-  living person would have shown either.
-- ``undetermined`` otherwise (too little observation yet, or the body was hidden or moving).
+  consecutive estimates (each estimate covers the vitals window, up to ~20 s of skin signal).
+- ``no-vital-signs``: at least ``absent_after_s`` seconds of *good signal* (the body seen and its
+  skin ROI sampled) without any confident pulse or breath, the latest estimate resting on a window
+  of at least ``min_window_s``. 20 s hold at least two breaths even at a very slow 6 breaths/min
+  and ~13 heartbeats at 40 bpm, so a living person would have shown either.
+- ``undetermined`` otherwise (too little observation yet, or the body was hidden or not sampled).
 A victim once ``alive`` drops back only after the same ``absent_after_s`` of good signal
 without vital signs (the person may really have stopped breathing: that is news to report).
 """
@@ -81,7 +81,7 @@ class LivenessJudge:
         self.rate_history = rate_history
         self.verdict = Verdict(UNDETERMINED, 0.0, 0.0, {"reason": "not observed yet"})
         self.observed_s = 0.0  # time the body was in view
-        self.good_signal_s = 0.0  # ... with a full vitals window on its skin
+        self.good_signal_s = 0.0  # ... with its skin ROI sampled
         self.absent_s = 0.0  # good-signal time since the last confident vital sign
         self._streak = 0
         self._bpms: list[float] = []
@@ -91,7 +91,7 @@ class LivenessJudge:
 
     def observe(self, t_s: float, *, seen: bool) -> None:
         """Account the time since the previous call; it counts as good signal only when the
-        body was seen and the latest reading had a filled window on a skin ROI."""
+        body was seen and the latest reading sampled a skin ROI."""
         if self._last_t_s is not None and seen:
             dt = min(max(0.0, t_s - self._last_t_s), 2.0 / self.fps)
             self.observed_s += dt
@@ -101,6 +101,9 @@ class LivenessJudge:
         self._last_t_s = t_s
 
     def _good(self, r: Reading) -> bool:
+        return r.roi_xywh is not None and r.n_samples > 0
+
+    def _window_ok(self, r: Reading) -> bool:
         return r.roi_xywh is not None and r.n_samples >= self.min_window_s * self.fps
 
     def judge(self, r: Reading, t_s: float) -> Verdict:
@@ -141,7 +144,7 @@ class LivenessJudge:
                 reason = "pulse and breathing"
             evidence["reason"] = f"{reason} measured with confidence in {self._streak} estimates"
             confidence = best
-        elif self.absent_s >= self.absent_after_s:
+        elif self.absent_s >= self.absent_after_s and self._window_ok(r):
             state = NO_VITAL_SIGNS
             evidence["reason"] = (
                 f"{self.absent_s:.0f} s of good signal without pulse or breathing"

@@ -11,8 +11,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from thermscout.vitals.breathing import BREATH_BAND_PER_MIN
-from thermscout.vitals.rate import HR_BAND_BPM, estimate_rate
+from thermscout.vitals.breathing import BREATH_BAND_PER_MIN, BREATH_MIN_DURATION_S
+from thermscout.vitals.rate import HR_BAND_BPM, MIN_DURATION_S, estimate_rate
 from thermscout.vitals.spectrum import SNR_GATE_BINS
 
 PERCENTILE = 99.5  # noise passes the gate in < 0.5 % of windows
@@ -52,11 +52,12 @@ def gate_table(
     table = []
     for bins in SNR_GATE_BINS:
         worst = -np.inf
-        for band in (HR_BAND_BPM, BREATH_BAND_PER_MIN):
+        for band, min_s in ((HR_BAND_BPM, MIN_DURATION_S),
+                            (BREATH_BAND_PER_MIN, BREATH_MIN_DURATION_S)):
             width_hz = (band[1] - band[0]) / 60.0
             dur = bins / width_hz
-            if dur * band[0] / 60.0 < 2.0 or dur > max_duration_s:
-                continue  # fewer than two cycles of the slowest rate, or too long
+            if dur < min_s or dur > max_duration_s:
+                continue  # shorter than the estimator accepts, or needlessly long
             s = noise_snrs(band, dur, fps, trials=trials)
             worst = max(worst, float(np.percentile(s, PERCENTILE)) + MARGIN_DB)
         table.append((bins, worst))

@@ -83,13 +83,15 @@ def welch_peak(x: np.ndarray, fps: float, band_hz: tuple[float, float]) -> Peak:
 # in-band peak SNR of white, 1/f and 1/f^2 noise windows plus 0.5 dB, so noise alone passes
 # < 0.5 % of the time. The more bins, the lower the highest noise peak stands above the rest.
 # Produced by `python -m thermscout.vitals.calibrate` (re-run it after changing the estimator).
-SNR_GATE_BINS = (4.0, 6.0, 8.0, 12.0, 16.0, 24.0, 32.0, 48.0, 64.0, 96.0, 128.0)
-SNR_GATE_DB = (99.0, 99.0, 99.0, 99.0, 99.0, 99.0, 99.0, 99.0, 99.0, 99.0, 99.0)
+SNR_GATE_BINS = (6.0, 8.0, 12.0, 16.0, 24.0, 32.0, 48.0, 64.0, 96.0, 128.0)
+SNR_GATE_DB = (16.02, 12.04, 8.80, 7.46, 5.52, 3.28, -0.01, -1.92, -3.84, -4.45)
 
 
 def snr_gate_db(bins: float) -> float:
     """Calibrated SNR threshold for a band of ``bins`` independent frequency bins."""
-    return float(np.interp(np.log(max(bins, 1e-9)), np.log(SNR_GATE_BINS), SNR_GATE_DB))
+    if bins < SNR_GATE_BINS[0]:
+        return np.inf  # too coarse a spectrum to tell a peak from noise
+    return float(np.interp(np.log(bins), np.log(SNR_GATE_BINS), SNR_GATE_DB))
 
 
 def confidence_from_snr(snr: float, threshold_db: float, *, slope_db: float = 2.0) -> float:

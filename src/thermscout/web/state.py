@@ -10,6 +10,7 @@ from __future__ import annotations
 import asyncio
 import logging
 import math
+import secrets
 import threading
 import time
 from collections import deque
@@ -17,6 +18,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
+from thermscout.errors import ConfigError
 from thermscout.types import Frame
 
 log = logging.getLogger("thermscout.web")
@@ -102,14 +104,19 @@ class ConsoleState:
         trend_points: int = 600,
         trend_dt_s: float = 0.5,
         victims_every_s: float = 0.25,
+        vitals_every_s: float = 0.5,
+        vitals_interest_s: float = 5.0,
         credits: int = 2,
         palette: str = "iron",
     ) -> None:
         self._lock = threading.RLock()
+        self.boot = secrets.token_hex(4)  # tells a reconnecting page that the server restarted
         self._recent: deque[Published] = deque(maxlen=recent)
         self._trend_points = trend_points
         self._trend_dt_s = trend_dt_s
         self._victims_every_s = victims_every_s
+        self._vitals_every_s = vitals_every_s
+        self._vitals_interest_s = vitals_interest_s
         self.credits = credits
         self.palette = palette
         self.latest: Published | None = None
@@ -129,6 +136,8 @@ class ConsoleState:
         self._clients: set[Client] = set()
         self._loop: asyncio.AbstractEventLoop | None = None
         self._wake_pending = False
+        self._vitals_wanted: dict[int, float] = {}  # victim id -> monotonic time last asked for
+        self._vitals: dict[int, tuple[float, float, dict[str, Any]]] = {}  # id -> (monotonic, t_s, debug)
 
     # -- publishing side (any thread) -------------------------------------------------------
 
@@ -150,6 +159,8 @@ class ConsoleState:
             # pipeline state while process() is changing it.
             if pipeline is not None and (events or now - self._t_victims_json >= self._victims_every_s):
                 self._refresh_victims_json(now)
+            if pipeline is not None and self._vitals_wanted:
+                self._refresh_vitals(pub)
             if self.status != "running":
                 self.status, self.detail = "running", ""
                 events.append(self.status_event())
@@ -171,7 +182,7 @@ class ConsoleState:
 
     def set_status(self, status: str, detail: str = "") -> None:
         if status not in STATUSES:
-            raise ValueError(f"status must be one of {STATUSES}, got {status!r}")
+            raise ConfigError(f"status must be one of {STATUSES}, got {status!r}")
         with self._lock:
             self.status, self.detail = status, str(detail)
             if self.pipeline is not None and status == "ended":
@@ -204,6 +215,7 @@ class ConsoleState:
         self.session += 1
         self._victims.clear()
         self._alarms.clear()
+        self._vitals.clear()
         self._victims_json = None
         self.victims_version += 1
         self._recent.clear()
@@ -230,6 +242,27 @@ class ConsoleState:
         if bpm is not None and (not track.trend or t_s - track.trend[-1][0] >= self._trend_dt_s):
             track.trend.append((t_s, float(bpm)))
         self.victims_version += 1
+
+    def _refresh_vitals(self, pub: Published) -> None:
+        """Ask the pipeline for the debug arrays of victims a page is looking at (figures 7-9).
+
+        Runs in the pipeline thread, so the vital-sign monitor is never read while it changes.
+        """
+        now = time.monotonic()
+        for vid, t_asked in list(self._vitals_wanted.items()):
+            if now - t_asked > self._vitals_interest_s:
+                del self._vitals_wanted[vid]
+                continue
+            got = self._vitals.get(vid)
+            if got is not None and now - got[0] < self._vitals_every_s:
+                continue
+            try:
+                debug = self.pipeline.vitals_debug(vid)
+            except Exception as err:  # a pipeline bug must not stop the stream
+                log.warning("vitals_debug(%d) failed: %s", vid, err)
+                debug = None
+            if debug:
+                self._vitals[vid] = (now, float(pub.frame.t_s), debug)
 
     def _refresh_victims_json(self, now: float) -> None:
         try:
@@ -270,6 +303,28 @@ class ConsoleState:
                 out.append(item)
             return out
 
+    def want_vitals(self, victim_id: int) -> None:
+        """Note that a page shows figures 7-9 of ``victim_id`` (kept fresh for a few seconds)."""
+        with self._lock:
+            self._vitals_wanted[int(victim_id)] = time.monotonic()
+            if self.status == "ended" and self.pipeline is not None and int(victim_id) not in self._vitals:
+                # Nothing runs the pipeline any more, so reading it from here is safe.
+                latest = self.latest
+                try:
+                    debug = self.pipeline.vitals_debug(int(victim_id))
+                except Exception as err:  # a closed or failing pipeline: no figures, no crash
+                    log.warning("vitals_debug(%d) failed: %s", victim_id, err)
+                    debug = None
+                if debug:
+                    t_s = float(latest.frame.t_s) if latest is not None else 0.0
+                    self._vitals[int(victim_id)] = (time.monotonic(), t_s, debug)
+
+    def vitals(self, victim_id: int) -> tuple[float, dict[str, Any]] | None:
+        """(t_s, debug dict) of the last figures 7-9 data of ``victim_id``, or None."""
+        with self._lock:
+            got = self._vitals.get(int(victim_id))
+            return None if got is None else (got[1], got[2])
+
     def victim_track(self, victim_id: int) -> VictimTrack | None:
         with self._lock:
             return self._victims.get(victim_id)
@@ -293,6 +348,7 @@ class ConsoleState:
             latest = self.latest
             return {
                 "type": "hello",
+                "boot": self.boot,
                 "session": self.session,
                 "status": self.status,
                 "detail": self.detail,

@@ -1,0 +1,100 @@
+"""``thermscout detect SOURCE --mot PRED.txt``: people in every frame (paper 001)."""
+
+from __future__ import annotations
+
+import argparse
+import json
+from pathlib import Path
+from typing import Any
+
+from thermscout.cli.common import open_from_args, progress
+from thermscout.errors import ConfigError, SourceError
+
+OPERATING_SCORE = 0.5
+
+
+def register(sub: argparse._SubParsersAction, parent: argparse.ArgumentParser) -> None:
+    p = sub.add_parser("detect", parents=[parent], help="detect people; write MOT boxes, JSON, a rendered video")
+    p.add_argument("--mot", metavar="PRED.txt", help="MOT rows frame,id,x,y,w,h,score,-1,-1,-1 (frame 1-based)")
+    p.add_argument("--json", metavar="PATH", help="per-frame detections with file names, mode and camera shift")
+    p.add_argument("--render", metavar="OUT.mp4", help="false-colour video with the detections drawn")
+    p.add_argument("--mode", choices=("auto", "still", "moving", "single"), default="auto",
+                   help="camera still / moving / chosen from the frames (auto) / unrelated images (single)")
+    p.add_argument("--min-score", type=float, default=0.1,
+                   help="write candidates from this score (default 0.1, so a ROC can be swept; 0.5 is the operating point)")
+    p.add_argument("--paper-fusion", action="store_true", help="the paper's AND/OR fusion (drops people who keep still)")
+    p.add_argument("--background-frac", type=float, default=None,
+                   help="local background window for the heat threshold, as a fraction of the shorter side")
+    p.add_argument("--palette", default="iron", help="palette of --render")
+    p.set_defaults(func=run)
+
+
+def run(args: argparse.Namespace) -> int:
+    import cv2
+
+    from thermscout.detect import DetectError, Detector
+    from thermscout.radiometry.palette import render_frame
+
+    if not (args.mot or args.json or args.render):
+        raise ConfigError("nothing to write: give --mot, --json and/or --render")
+    writer = None
+    rows: list[str] = []
+    frames: list[dict[str, Any]] = []
+    with open_from_args(args) as src:
+        if src.count == 1 and args.mode in ("still", "moving"):
+            raise DetectError(f"{args.source}: a single frame shows no motion; use --mode single or auto")
+        det = Detector(mode=args.mode, fps=src.fps, min_score=args.min_score,
+                       paper_fusion=args.paper_fusion, background_frac=args.background_frac)
+        n = 0
+        for frame in progress(src, total=src.count, desc="detect"):
+            n += 1
+            dets = det.update(frame)
+            for (x, y, w, h), s in zip(dets.boxes_xywh, dets.scores):
+                rows.append(f"{n},-1,{x:.0f},{y:.0f},{w:.0f},{h:.0f},{s:.4f},-1,-1,-1")
+            if args.json:
+                frames.append({
+                    "frame": n, "file": frame.meta.get("file"), "t_s": round(frame.t_s, 6),
+                    "mode": det.mode_now,
+                    "camera_shift": None if det.camera_shift is None else [round(v, 3) for v in det.camera_shift],
+                    "detections": [
+                        {"box_xywh": [float(v) for v in b], "score": round(float(s), 4), "motion_frac": round(float(m), 4)}
+                        for b, s, m in zip(dets.boxes_xywh, dets.scores, det.motion_frac)
+                    ],
+                })
+            if args.render:
+                img = render_frame(frame, args.palette)
+                for (x, y, w, h), s in zip(dets.boxes_xywh, dets.scores):
+                    if s < OPERATING_SCORE:
+                        continue
+                    p0, p1 = (int(x), int(y)), (int(x + w) - 1, int(y + h) - 1)
+                    cv2.rectangle(img, p0, p1, (0, 255, 0), 1)
+                    cv2.putText(img, f"{s:.2f}", (p0[0], max(8, p0[1] - 2)), cv2.FONT_HERSHEY_SIMPLEX, 0.3,
+                                (0, 255, 0), 1, cv2.LINE_AA)
+                if writer is None:
+                    writer = cv2.VideoWriter(args.render, cv2.VideoWriter_fourcc(*"mp4v"), src.fps,
+                                             (img.shape[1], img.shape[0]))
+                    if not writer.isOpened():
+                        raise SourceError(f"{args.render}: cannot open a video writer")
+                writer.write(img)
+        if n == 0:
+            raise SourceError(f"{args.source}: no frames")
+        if n == 1 and args.mode in ("still", "moving"):
+            raise DetectError(f"{args.source}: a single frame shows no motion; use --mode single or auto")
+    if writer is not None:
+        writer.release()
+    if args.mot:
+        _write(Path(args.mot), "\n".join(rows) + ("\n" if rows else ""))
+    if args.json:
+        doc = {"source": str(args.source), "mode": args.mode, "fps": src.fps, "min_score": args.min_score,
+               "frames": frames}
+        _write(Path(args.json), json.dumps(doc, indent=1))
+    print(f"{n} frames, {sum(1 for r in rows if float(r.split(',')[6]) >= OPERATING_SCORE)} detections "
+          f"at score >= {OPERATING_SCORE} ({len(rows)} candidates written)")
+    return 0
+
+
+def _write(path: Path, text: str) -> None:
+    try:
+        path.write_text(text)
+    except OSError as err:
+        raise SourceError(f"{path}: cannot write ({err.strerror or err})") from err

@@ -1,0 +1,236 @@
+"""The person detector of paper 001: static candidates, motion evidence, fusion, mode."""
+
+from __future__ import annotations
+
+from collections import deque
+from collections.abc import Callable
+
+import cv2
+import numpy as np
+
+from thermscout.detect.difference import DIFF_THRESHOLD, moving_mask
+from thermscout.detect.errors import DetectError
+from thermscout.detect.flow import MU_HARD, MU_SOFT, PAPER_FPS, lucas_kanade, moments_image, refined_moments
+from thermscout.detect.fusion import Blob, fuse
+from thermscout.detect.motion import ModeSwitch, ShiftEstimator, compensate, valid_mask
+from thermscout.detect.static import (
+    MIN_AREA_FRAC,
+    kelvin_threshold,
+    min_area_px,
+    paper_threshold,
+    static_blobs,
+    tie_kernel,
+)
+from thermscout.detect.working import check_frame, motion_image, static_image
+from thermscout.errors import ConfigError
+from thermscout.types import Detections, Frame, Units
+
+MODES = ("auto", "still", "moving", "single")
+Verifier = Callable[[Frame, Detections], Detections]
+
+
+class Detector:
+    """Finds people in a stream of thermal frames (paper 001 §3), one ``update`` per frame.
+
+    ``mode``: ``"still"`` (image subtraction), ``"moving"`` (compensated LK flow), ``"auto"``
+    (chosen per frame from the measured camera motion, with hysteresis, unless ``update`` is
+    told ``moving=``), ``"single"`` (every frame an unrelated still image: static analysis only).
+    ``min_score``: detections below it are dropped (0 keeps every candidate, for ROC sweeps).
+    ``paper_fusion``: the paper's AND/OR rules exactly (drops people who do not move when the
+    camera moves).  ``background_frac``: local instead of frame-wide background for the static
+    threshold (window = this fraction of the shorter side).  ``verifier(frame, detections)`` is
+    applied last (e.g. a Haar-cascade check).
+    """
+
+    def __init__(
+        self,
+        *,
+        mode: str = "auto",
+        fps: float = 30.0,
+        verifier: Verifier | None = None,
+        min_score: float = 0.5,
+        paper_fusion: bool = False,
+        background_frac: float | None = None,
+        min_area_frac: float = MIN_AREA_FRAC,
+        diff_threshold: float = DIFF_THRESHOLD,
+        mu_soft: float = MU_SOFT,
+        mu_hard: float = MU_HARD,
+        flow_scale: float = 0.5,
+    ) -> None:
+        if mode not in MODES:
+            raise ConfigError(f"mode must be one of {', '.join(MODES)}, got {mode!r}")
+        if not (np.isfinite(fps) and fps > 0):
+            raise ConfigError(f"fps must be positive, got {fps}")
+        if not 0.0 <= min_score <= 1.0:
+            raise ConfigError(f"min_score must be in [0, 1], got {min_score}")
+        if not 0.0 < flow_scale <= 1.0:
+            raise ConfigError(f"flow_scale must be in (0, 1], got {flow_scale}")
+        if background_frac is not None and not 0.0 < background_frac <= 1.0:
+            raise ConfigError(f"background_frac must be in (0, 1], got {background_frac}")
+        if verifier is not None and not callable(verifier):
+            raise ConfigError("verifier must be callable (frame, detections) -> Detections")
+        self.mode = mode
+        self.fps = float(fps)
+        self.verifier = verifier
+        self.min_score = float(min_score)
+        self.paper_fusion = paper_fusion
+        self.background_frac = background_frac
+        self.min_area_frac = min_area_frac
+        self.diff_threshold = diff_threshold
+        self.mu_soft, self.mu_hard = mu_soft, mu_hard
+        self.flow_scale = flow_scale
+        # Subtract the frame one paper frame interval (1/5 s) back, so θ = 20 sees the motion
+        # the paper's 5 fps camera saw, at any frame rate.
+        self.diff_lag = max(1, int(round(self.fps / PAPER_FPS)))
+        self._switch = ModeSwitch()
+        self._shift = ShiftEstimator()
+        self.reset()
+
+    def reset(self) -> None:
+        """Forget every previous frame."""
+        self._size: tuple[int, int] | None = None
+        self._units: Units | None = None
+        self._history: deque[tuple[np.ndarray, float, float]] = deque(maxlen=self.diff_lag)
+        self._prev_small: np.ndarray | None = None
+        self._prev_flow: np.ndarray | None = None
+        self._offset = (0.0, 0.0)
+        self._switch.reset()
+        self.camera_shift: tuple[float, float] | None = None
+        self.motion_frac = np.zeros(0)
+        self.mode_now = "still" if self.mode in ("auto", "single") else self.mode
+
+    def update(self, frame: Frame | np.ndarray, *, moving: bool | None = None) -> Detections:
+        """Detections in ``frame`` (uint8 arrays are AGC, float32 arrays kelvin)."""
+        frame = check_frame(_as_frame(frame))
+        self._check_stream(frame)
+        shape = frame.shape
+        img = static_image(frame)
+        if frame.units is Units.AGC:
+            mask, contrast, hot = paper_threshold(img, background_frac=self.background_frac)
+        else:
+            mask, contrast, hot = kelvin_threshold(img, background_frac=self.background_frac)
+        ties = tie_kernel(shape)
+        exclude = mask
+        st = static_blobs(mask.copy(), contrast, hot, min_area=min_area_px(shape, min_area_frac=self.min_area_frac), ties=ties)
+        if self.mode == "single":
+            self.camera_shift = None
+            return self._finish(frame, fuse(st, None, kind="static", min_score=self.min_score))
+
+        mimg = motion_image(frame, img)
+        self._measure_shift(mimg, exclude, moving)
+        mode = self._switch.update(
+            None if self.camera_shift is None else float(np.hypot(*self.camera_shift)),
+            moving if self.mode == "auto" else (self.mode == "moving"),
+        )
+        self.mode_now = mode
+        if mode == "moving":
+            motion = self._flow(mimg)
+            blobs = fuse(st, motion, kind="flow", paper=self.paper_fusion, min_score=self.min_score)
+        else:
+            motion = self._subtraction(mimg, ties)
+            if motion is None:
+                blobs = fuse(st, None, kind="static", min_score=self.min_score)
+            else:
+                dl = cv2.connectedComponentsWithStats(motion, connectivity=8, ltype=cv2.CV_32S)
+                blobs = fuse(st, motion, kind="subtraction", paper=self.paper_fusion,
+                             min_score=self.min_score, motion_labels=(dl[0], dl[1], dl[2]))
+        self._remember(mimg)
+        return self._finish(frame, blobs)
+
+    # -- stages -----------------------------------------------------------------------------
+
+    def _measure_shift(self, mimg: np.ndarray, exclude: np.ndarray, moving: bool | None) -> None:
+        if self.mode == "still":
+            self.camera_shift = None
+            return
+        small = self._shift.prepare(mimg, exclude)
+        if self._prev_small is None:
+            self.camera_shift = None
+        else:
+            dx, dy, _ = self._shift.shift(self._prev_small, small)
+            self.camera_shift = (dx, dy)
+            self._offset = (self._offset[0] + dx, self._offset[1] + dy)
+        self._prev_small = small
+
+    def _subtraction(self, mimg: np.ndarray, ties: np.ndarray | None) -> np.ndarray | None:
+        if len(self._history) == 0:
+            return None
+        prev, ox, oy = self._history[0]
+        dx, dy = self._offset[0] - ox, self._offset[1] - oy
+        valid = None
+        if abs(dx) + abs(dy) > 0.05:
+            prev = compensate(prev, dx, dy)
+            valid = valid_mask(mimg.shape, dx, dy)
+        return moving_mask(prev, mimg, theta=self.diff_threshold, ties=ties, valid=valid)
+
+    def _flow(self, mimg: np.ndarray) -> np.ndarray | None:
+        h, w = mimg.shape
+        small = self._flow_image(mimg)
+        prev, self._prev_flow = self._prev_flow, small
+        if prev is None or prev.shape != small.shape:
+            return None
+        dx, dy = self.camera_shift or (0.0, 0.0)
+        sx, sy = dx * small.shape[1] / w, dy * small.shape[0] / h
+        prev = compensate(prev, sx, sy)
+        u, v = lucas_kanade(prev, small)
+        moments, _angle = moments_image(u, v, px_scale=w / small.shape[1], fps=self.fps)
+        valid = valid_mask(small.shape, sx, sy)
+        refined = refined_moments(moments, mu_soft=self.mu_soft, mu_hard=self.mu_hard, valid=valid)
+        if small.shape != mimg.shape:
+            refined = cv2.resize(refined, (w, h), interpolation=cv2.INTER_NEAREST)
+        return refined
+
+    def _remember(self, mimg: np.ndarray) -> None:
+        self._history.append((mimg, *self._offset))
+        if self.mode == "auto" and self.mode_now == "still":
+            self._prev_flow = self._flow_image(mimg)  # ready for a switch to moving
+
+    def _flow_image(self, mimg: np.ndarray) -> np.ndarray:
+        h, w = mimg.shape
+        f = self.flow_scale
+        if f == 1.0:
+            return mimg
+        return cv2.resize(mimg, (max(8, int(w * f)), max(8, int(h * f))), interpolation=cv2.INTER_AREA)
+
+    def _check_stream(self, frame: Frame) -> None:
+        size = (frame.shape[1], frame.shape[0])
+        if self.mode == "single":
+            return
+        if self._size is not None and size != self._size:
+            raise DetectError(
+                f"frame {frame.index} is {size[0]}x{size[1]}, the stream started at "
+                f"{self._size[0]}x{self._size[1]}; call reset() between streams or use mode='single'"
+            )
+        if self._units is not None and frame.units is not self._units:
+            raise DetectError(f"frame {frame.index} is {frame.units.value}, the stream started in {self._units.value}")
+        self._size, self._units = size, frame.units
+
+    def _finish(self, frame: Frame, blobs: list[Blob]) -> Detections:
+        # Motion evidence per detection, before the verifier (0 in single mode).
+        self.motion_frac = np.array([b.motion_frac for b in blobs])
+        if blobs:
+            dets = Detections.from_lists(
+                [b.box_xywh for b in blobs], [b.score for b in blobs], masks=tuple(b.mask for b in blobs)
+            )
+        else:
+            dets = Detections(np.zeros((0, 4)), np.zeros(0), np.zeros(0, dtype=np.int64), ())
+        if self.verifier is not None:
+            dets = self.verifier(frame, dets)
+            if not isinstance(dets, Detections):
+                raise ConfigError(f"verifier returned {type(dets).__name__}, not Detections")
+        return dets
+
+
+def _as_frame(data: Frame | np.ndarray) -> Frame:
+    if isinstance(data, Frame):
+        return data
+    if isinstance(data, np.ndarray):
+        if data.dtype == np.uint8:
+            return Frame(data, 0.0, Units.AGC)
+        if data.dtype == np.float32:
+            return Frame(data, 0.0, Units.KELVIN)
+        raise DetectError(
+            f"a bare array must be uint8 (AGC) or float32 (kelvin), got {data.dtype}; "
+            "wrap counts in a Frame with their calib"
+        )
+    raise DetectError(f"expected a Frame or an array, got {type(data).__name__}")

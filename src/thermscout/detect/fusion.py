@@ -1,0 +1,148 @@
+"""Human blob segmentation: paper 001 §3.3, eq. (7)–(8), and the scores.
+
+The paper's rules (``paper=True``):
+* flow (camera moving): P_r = B_r ∩ M_r (eq. 7): a static blob survives when enough of its
+  pixels move;
+* subtraction (camera still): P_r = B_r ∪ I_θ (eq. 8); where a blob is in both, the
+  subtraction spot is kept.
+
+The default (``paper=False``) keeps every static blob, because a victim lying still does not
+move: motion raises a blob's score, it never removes it.  Subtraction spots that touch a static
+blob are merged into it (they add the moving limbs that fall under the heat threshold); spots
+with no heat behind them are kept below the 0.5 operating point, so they count only in a ROC
+sweep.  Flow blobs without heat are never detections: after camera-motion compensation what is
+left of them is mostly parallax and compensation error.
+
+Scores in [0, 1]: a static blob of B_min pixels just at the threshold scores 0.5; contrast and
+size raise it towards ``STATIC_MAX``; motion evidence m (fraction of moving pixels, saturating at
+``MOTION_FULL_FRAC``) raises it further as 1 − (1 − s)(1 − m).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from thermscout.detect.static import StaticResult
+
+MOTION_FULL_FRAC = 0.1
+# Heat alone scores at most this; motion lifts a blob above it.
+STATIC_MAX = 0.8
+# Paper eq. (7) "a sufficient amount of pixels in movement": this fraction of the blob.
+PAPER_MIN_MOTION_FRAC = 0.02
+# Blobs below B_min down to this fraction of it stay as low-score candidates (ROC sweep only).
+SUB_AREA_FRAC = 0.25
+
+
+@dataclass(frozen=True)
+class Blob:
+    box_xywh: tuple[int, int, int, int]
+    mask: np.ndarray
+    score: float
+    motion_frac: float = 0.0  # fraction of the blob's pixels with motion evidence
+
+
+def _crop(labels: np.ndarray, ids: np.ndarray | list[int], box: tuple[int, int, int, int]) -> tuple[tuple[int, int, int, int], np.ndarray]:
+    x, y, w, h = box
+    sub = labels[y:y + h, x:x + w]
+    m = np.isin(sub, ids) if len(ids) > 1 else sub == ids[0]
+    rows = np.flatnonzero(m.any(axis=1))
+    cols = np.flatnonzero(m.any(axis=0))
+    y0, y1, x0, x1 = rows[0], rows[-1] + 1, cols[0], cols[-1] + 1
+    return (x + int(x0), y + int(y0), int(x1 - x0), int(y1 - y0)), m[y0:y1, x0:x1]
+
+
+def _union_box(boxes: list[np.ndarray]) -> tuple[int, int, int, int]:
+    b = np.array(boxes)
+    x0, y0 = b[:, 0].min(), b[:, 1].min()
+    x1, y1 = (b[:, 0] + b[:, 2]).max(), (b[:, 1] + b[:, 3]).max()
+    return int(x0), int(y0), int(x1 - x0), int(y1 - y0)
+
+
+def static_score(excess: np.ndarray, area: np.ndarray, min_area: int) -> np.ndarray:
+    """0.5 at the threshold with B_min pixels, up to ``STATIC_MAX`` with contrast and size."""
+    q = np.clip(excess, 0.0, 1.0) * np.sqrt(np.clip(area / (4.0 * min_area), 0.0, 1.0))
+    return 0.5 + (STATIC_MAX - 0.5) * q
+
+
+def fuse(
+    st: StaticResult,
+    motion: np.ndarray | None,
+    *,
+    kind: str,
+    paper: bool = False,
+    min_score: float = 0.0,
+    motion_labels: tuple[int, np.ndarray, np.ndarray] | None = None,
+) -> list[Blob]:
+    """Blobs of one frame with scores.
+
+    ``motion`` (uint8 0/255) is I_θ (``kind="subtraction"``) or M_r (``kind="flow"``), or None
+    (static only).  ``motion_labels`` = ``cv2.connectedComponentsWithStats`` of I_θ (n, labels,
+    stats), needed for subtraction.
+    """
+    labels, stats = st.labels, st.stats
+    n = len(stats)
+    area = stats[:, 4].astype(np.float64)
+    if motion is not None:
+        moving_px = np.bincount(labels[motion > 0], minlength=n).astype(np.float64)
+        frac = moving_px / np.maximum(area, 1.0)
+    else:
+        frac = np.zeros(n)
+    frac[0] = 0.0
+    s_motion = np.clip(frac / MOTION_FULL_FRAC, 0.0, 1.0)
+    s_static = static_score(st.excess, area, st.min_area)
+    sub = (~st.keep) & (area >= SUB_AREA_FRAC * st.min_area)
+    sub[0] = False
+    s_static[sub] = 0.45 * area[sub] / st.min_area
+    score = 1.0 - (1.0 - s_static) * (1.0 - s_motion)
+    keep = st.keep | sub
+    if paper and kind == "flow":
+        keep &= frac >= PAPER_MIN_MOTION_FRAC
+    blobs: list[Blob] = []
+    if kind == "subtraction" and motion_labels is not None and motion_labels[0] > 1:
+        nd, dlab, dstats = motion_labels
+        # Which static blob does each subtraction spot overlap most?
+        both = (labels > 0) & (dlab > 0)
+        pairs = dlab[both].astype(np.int64) * n + labels[both]
+        counts = np.bincount(pairs, minlength=nd * n).reshape(nd, n)
+        counts[:, ~keep] = 0
+        owner = counts.argmax(axis=1)
+        owner[counts.max(axis=1) == 0] = 0
+        owner[0] = 0
+        for i in np.flatnonzero(keep):
+            spots = np.flatnonzero(owner == i)
+            if len(spots) == 0:
+                box, m = _crop(labels, [int(i)], tuple(stats[i, :4]))
+            else:
+                # Paper eq. (8): the subtraction spot replaces the blob; default: their union.
+                if paper:
+                    box, m = _crop(dlab, spots.tolist(), _union_box([dstats[j, :4] for j in spots]))
+                else:
+                    joint = _union_box([stats[i, :4]] + [dstats[j, :4] for j in spots])
+                    x, y, w, h = joint
+                    mm = (labels[y:y + h, x:x + w] == i) | np.isin(dlab[y:y + h, x:x + w], spots)
+                    box, m = _tight(joint, mm)
+            if score[i] >= min_score:
+                blobs.append(Blob(box, m, float(score[i]), float(frac[i])))
+        min_area = st.min_area
+        darea = dstats[:, 4].astype(np.float64)
+        for j in np.flatnonzero((owner == 0) & (darea >= min_area)):
+            if j == 0:
+                continue
+            s = 0.5 + 0.5 * min(1.0, darea[j] / (4.0 * min_area)) if paper else 0.25 + 0.2 * min(1.0, darea[j] / (4.0 * min_area))
+            if s >= min_score:
+                box, m = _crop(dlab, [int(j)], tuple(dstats[j, :4]))
+                blobs.append(Blob(box, m, float(s), 1.0))
+        return blobs
+    for i in np.flatnonzero(keep & (score >= min_score)):
+        box, m = _crop(labels, [int(i)], tuple(stats[i, :4]))
+        blobs.append(Blob(box, m, float(score[i]), float(frac[i])))
+    return blobs
+
+
+def _tight(box: tuple[int, int, int, int], m: np.ndarray) -> tuple[tuple[int, int, int, int], np.ndarray]:
+    rows = np.flatnonzero(m.any(axis=1))
+    cols = np.flatnonzero(m.any(axis=0))
+    y0, y1, x0, x1 = rows[0], rows[-1] + 1, cols[0], cols[-1] + 1
+    return (box[0] + int(x0), box[1] + int(y0), int(x1 - x0), int(y1 - y0)), m[y0:y1, x0:x1]

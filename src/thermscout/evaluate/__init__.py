@@ -1,0 +1,1 @@
+"""Accuracy measures: person detection (``detection``) and heart rate (``heartrate``)."""

@@ -1,0 +1,313 @@
+"""``VitalsMonitor``: pulse and breathing of one tracked person, updated frame by frame."""
+
+from __future__ import annotations
+
+from collections import deque
+from dataclasses import dataclass
+
+import cv2
+import numpy as np
+
+from thermscout.errors import ConfigError
+from thermscout.roi.parts import BodyParts, PartLocator, locate_parts
+from thermscout.types import Frame, Units
+from thermscout.vitals.breathing import BREATH_BAND_PER_MIN, BREATH_MIN_DURATION_S, breathing_rate
+from thermscout.vitals.pulsemap import SELECTION_MARGIN_DB, choose_cells, fill_gaps
+from thermscout.vitals.rate import HR_BAND_BPM, RateEstimate, heart_rate, pow2_length
+from thermscout.vitals.signal import PatchFollower, equalize, is_frozen, working_image
+from thermscout.vitals.spectrum import snr_gate_db
+from thermscout.vitals.wavelet import cwt_bandpass
+
+GRID_MAX = 32  # cells per side of the watched region (bounds memory and the per-second FFT)
+JUMP_FRACTION = 0.25  # the box centre moving more than this x its size restarts the window
+MAX_GAP_S = 1.0  # no update for longer restarts the window
+
+
+@dataclass(frozen=True)
+class VitalsReading:
+    """The latest estimate; rates None with a reason when there is no credible one."""
+
+    bpm: float | None
+    bpm_confidence: float
+    bpm_reason: str | None
+    breaths_per_min: float | None
+    breath_confidence: float
+    breath_reason: str | None
+    roi_xywh: tuple[int, int, int, int] | None
+    peak_skin_k: float | None
+    n_samples: int
+
+
+def _box(b) -> tuple[int, int, int, int]:
+    x, y, w, h = (float(v) for v in b)
+    return (int(round(x)), int(round(y)), max(int(round(w)), 1), max(int(round(h)), 1))
+
+
+def _union(boxes) -> tuple[int, int, int, int] | None:
+    boxes = [b for b in boxes if b is not None]
+    if not boxes:
+        return None
+    x0 = min(b[0] for b in boxes)
+    y0 = min(b[1] for b in boxes)
+    x1 = max(b[0] + b[2] for b in boxes)
+    y1 = max(b[1] + b[3] for b in boxes)
+    return (x0, y0, x1 - x0, y1 - y0)
+
+
+class VitalsMonitor:
+    """Heart and breathing rate of one person from the frames they are seen in.
+
+    ``update`` samples the person each frame (cheap: one registration and one resampled crop);
+    the rates are re-estimated at most every ``update_period_s`` over the last ``window_s``.
+    With ``roi_xywh`` the pulse is read from that fixed ROI (following the person's small
+    motion); otherwise head, neck and hands are located and the cells where the pulse shows
+    are chosen from their spectra. ``equalize=True`` applies the paper's per-frame histogram
+    equalisation before averaging (worse on radiometric input; see docs/vitals.md)."""
+
+    def __init__(
+        self,
+        fps: float,
+        *,
+        window_s: float = 20.0,
+        update_period_s: float = 1.0,
+        roi_xywh=None,
+        method: str = "paper",
+        equalize: bool = False,
+        follow: bool = True,
+        part_locator: PartLocator = locate_parts,
+        band_bpm: tuple[float, float] = HR_BAND_BPM,
+        breath_band_per_min: tuple[float, float] = BREATH_BAND_PER_MIN,
+        selection_margin_db: float = SELECTION_MARGIN_DB,
+        keep_debug: bool = True,
+    ) -> None:
+        if not fps > 0:
+            raise ConfigError(f"fps must be > 0, got {fps}")
+        if not window_s * fps >= 16:
+            raise ConfigError(f"window_s x fps must give >= 16 samples, got {window_s * fps:.0f}")
+        self.fps = float(fps)
+        self.window_s = float(window_s)
+        self.update_period_s = float(update_period_s)
+        self.fixed_roi = None if roi_xywh is None else _box(roi_xywh)
+        self.method = method
+        self.equalize = bool(equalize)
+        self.follow = bool(follow)
+        self.part_locator = part_locator
+        self.band_bpm = band_bpm
+        self.breath_band = breath_band_per_min
+        self.selection_margin_db = float(selection_margin_db)
+        self.keep_debug = keep_debug
+        self._cap = int(round(window_s * fps))
+        self.series: list[tuple[float, float | None]] = []  # (t_s, bpm) per estimate
+        self.reset()
+
+    # -- state -------------------------------------------------------------------------------
+    def reset(self) -> None:
+        """Forget the person: the next update starts a new window."""
+        self._rows: deque[np.ndarray] = deque(maxlen=self._cap)
+        self._times: deque[float] = deque(maxlen=self._cap)
+        self._ref_box: tuple[int, int, int, int] | None = None
+        self._region: tuple[int, int, int, int] | None = None
+        self._grid: tuple[int, int] = (1, 1)
+        self._follower: PatchFollower | None = None
+        self._prev_raw: np.ndarray | None = None
+        self._last_t: float | None = None
+        self._last_est_t: float | None = None
+        self.parts: BodyParts | None = None
+        self._peak_skin_k: float | None = None
+        self._reading = VitalsReading(None, 0.0, "no samples yet", None, 0.0, "no samples yet",
+                                      self.fixed_roi, None, 0)
+        self._debug: dict = {}
+
+    def _start(self, img: np.ndarray, box, mask) -> None:
+        self._rows.clear()
+        self._times.clear()
+        self._ref_box = box
+        h, w = img.shape
+        if self.fixed_roi is not None:
+            region = self.fixed_roi
+            self.parts = None
+        else:
+            self.parts = self.part_locator(img, box, mask)
+            p = self.parts
+            region = _union([p.head, p.neck, p.hand_left, p.hand_right, p.chest]) or box
+        x, y, rw, rh = region
+        x0, y0 = max(x, 0), max(y, 0)
+        x1, y1 = min(x + rw, w), min(y + rh, h)
+        self._region = (x0, y0, max(x1 - x0, 1), max(y1 - y0, 1))
+        rw, rh = self._region[2], self._region[3]
+        cell = max(1, int(np.ceil(max(rw, rh) / GRID_MAX)))
+        self._grid = (1, 1) if self.fixed_roi is not None else (max(rh // cell, 1), max(rw // cell, 1))
+        # follow the person with their box's content (or the ROI's surroundings)
+        follow_box = self._region if self.fixed_roi is None else _grow(self.fixed_roi, 8, (h, w))
+        self._follower = PatchFollower(img, follow_box, margin_px=2) if self.follow else None
+
+    # -- per frame ---------------------------------------------------------------------------
+    def update(self, frame: Frame, box_xywh, mask: np.ndarray | None = None) -> None:
+        """Add one frame in which the person is at ``box_xywh`` (``mask`` the box's person
+        pixels, optional). Frozen (FFC) frames are recorded as gaps."""
+        box = _box(box_xywh)
+        t = float(frame.t_s)
+        raw = frame.data
+        crop_box = self._region or box
+        raw_crop = raw[max(crop_box[1], 0) : crop_box[1] + crop_box[3],
+                       max(crop_box[0], 0) : crop_box[0] + crop_box[2]]
+        frozen = is_frozen(self._prev_raw, raw_crop)
+        self._prev_raw = raw_crop.copy()
+        img = working_image(frame)
+        if self.equalize:
+            img = equalize(frame.data if frame.units is Units.AGC else img)
+        restart = (
+            self._ref_box is None
+            or (self._last_t is not None and t - self._last_t > MAX_GAP_S)
+            or _jumped(self._ref_box, box)
+        )
+        if restart and not frozen:
+            self._start(img, box, mask)
+        self._last_t = t
+        if self._ref_box is None:
+            return
+        if frozen:
+            self._rows.append(np.full(self._grid[0] * self._grid[1], np.nan, np.float32))
+            self._times.append(t)
+        else:
+            coarse = ((box[0] + box[2] / 2) - (self._ref_box[0] + self._ref_box[2] / 2),
+                      (box[1] + box[3] / 2) - (self._ref_box[1] + self._ref_box[3] / 2))
+            shift = self._follower.update(img, coarse) if self._follower is not None else coarse
+            self._rows.append(self._sample(img, shift))
+            self._times.append(t)
+            if frame.units is not Units.AGC and not self.equalize:
+                self._peak_skin_k = _peak(img, box, mask)
+        if self._last_est_t is None or t - self._last_est_t >= self.update_period_s - 1e-9:
+            self._estimate_now()
+            self._last_est_t = t
+
+    def _sample(self, img: np.ndarray, shift) -> np.ndarray:
+        x, y, w, h = self._region  # type: ignore[misc]
+        centre = (x + (w - 1) / 2.0 + shift[0], y + (h - 1) / 2.0 + shift[1])
+        patch = cv2.getRectSubPix(np.asarray(img, np.float32), (w, h), centre)
+        gh, gw = self._grid
+        if (gh, gw) == (1, 1):
+            return np.array([patch.mean()], np.float32)
+        cells = cv2.resize(patch, (gw, gh), interpolation=cv2.INTER_AREA)
+        return cells.reshape(-1)
+
+    # -- estimation --------------------------------------------------------------------------
+    def _estimate_now(self) -> None:
+        n = len(self._rows)
+        hr_min = max(5.0 * self.fps, 16)
+        if n < hr_min:
+            reason = f"collecting: {n / self.fps:.1f} s of {self.window_s:g} s"
+            self._reading = VitalsReading(None, 0.0, reason, None, 0.0, reason,
+                                          self._roi_now(), self._peak_skin_k, n)
+            return
+        x = fill_gaps(np.stack(self._rows).astype(np.float64))
+        m = pow2_length(n)
+        xh = x[-m:]
+        band_hz = (self.band_bpm[0] / 60.0, self.band_bpm[1] / 60.0)
+        br_hz = (self.breath_band[0] / 60.0, self.breath_band[1] / 60.0)
+        if xh.shape[1] == 1:
+            hr_sig, margin, roi = xh[:, 0], 0.0, self._roi_now()
+            br_sig = x[:, 0]
+            score_map = None
+        else:
+            choice = choose_cells(xh, self.fps, band_hz, self._grid)
+            hr_sig = xh[:, choice.index].mean(axis=1)
+            margin, roi = self.selection_margin_db, self._cells_roi(choice.index)
+            score_map = choice.score_map
+            bchoice = choose_cells(x, self.fps, br_hz, self._grid)
+            br_sig = x[:, bchoice.index].mean(axis=1)
+        bins = (band_hz[1] - band_hz[0]) * m / self.fps
+        hr = heart_rate(hr_sig, self.fps, band_bpm=self.band_bpm, method=self.method,
+                        min_snr_db=snr_gate_db(bins) + margin)
+        if n >= BREATH_MIN_DURATION_S * self.fps:
+            bbins = (br_hz[1] - br_hz[0]) * n / self.fps
+            br = breathing_rate(br_sig, self.fps, band_per_min=self.breath_band,
+                                method=self.method, min_snr_db=snr_gate_db(bbins) + margin)
+        else:
+            br = RateEstimate(None, 0.0, -np.inf,
+                              f"collecting: {n / self.fps:.1f} s of {BREATH_MIN_DURATION_S:g} s", n)
+        self._reading = VitalsReading(
+            hr.rate_per_min, hr.confidence, hr.reason, br.rate_per_min, br.confidence, br.reason,
+            roi, self._peak_skin_k, n,
+        )
+        self.series.append((self._times[-1], hr.rate_per_min))
+        if self.keep_debug:
+            self._debug = self._make_debug(hr_sig, hr, br_sig, br, score_map, band_hz, m)
+
+    def _make_debug(self, hr_sig, hr, br_sig, br, score_map, band_hz, m) -> dict:
+        t = np.asarray(self._times, dtype=np.float64)[-m:]
+        wide = cwt_bandpass(hr_sig - hr_sig.mean(), self.fps, band_hz, margin_octaves=1.0)
+        mag = np.abs(wide.scalogram)
+        d = {
+            "fps": self.fps,
+            "t_s": t,
+            "raw": hr_sig,
+            "filtered": hr.filtered if hr.filtered is not None else np.zeros(0),
+            "scalogram": mag,
+            "scalogram_selected": mag * wide.kept[:, None],
+            "scalogram_freqs_hz": wide.freqs_hz,
+            "spectrum": hr.power if hr.power is not None else np.zeros(0),
+            "spectrum_freqs_hz": hr.freqs_hz if hr.freqs_hz is not None else np.zeros(0),
+            "bpm": np.nan if hr.rate_per_min is None else hr.rate_per_min,
+            "breath_raw": br_sig,
+            "breath_filtered": br.filtered if br.filtered is not None else np.zeros(0),
+        }
+        if score_map is not None:
+            d["pulse_map"] = score_map
+        return d
+
+    def _roi_now(self) -> tuple[int, int, int, int] | None:
+        if self._region is None:
+            return self.fixed_roi
+        return self._region
+
+    def _cells_roi(self, index: np.ndarray) -> tuple[int, int, int, int]:
+        """Bounding box (image pixels, reference frame) of the chosen cells."""
+        x, y, w, h = self._region  # type: ignore[misc]
+        gh, gw = self._grid
+        rows, cols = np.divmod(np.asarray(index), gw)
+        cw, ch = w / gw, h / gh
+        # the strongest cell and those adjacent to it; scattered picks would make a huge box
+        r0, c0 = rows[0], cols[0]
+        near = (np.abs(rows - r0) <= 1) & (np.abs(cols - c0) <= 1)
+        r, c = rows[near], cols[near]
+        return (int(x + c.min() * cw), int(y + r.min() * ch),
+                int(np.ceil((c.max() - c.min() + 1) * cw)), int(np.ceil((r.max() - r.min() + 1) * ch)))
+
+    # -- results -----------------------------------------------------------------------------
+    def estimate(self) -> VitalsReading:
+        """The latest reading (recomputed at most every ``update_period_s`` by ``update``)."""
+        return self._reading
+
+    def debug(self) -> dict:
+        """Arrays behind the latest estimate, for paper 000 figures 7-9 (see docs/vitals.md)."""
+        if not self._debug:
+            return {"fps": self.fps, **{k: np.zeros(0) for k in (
+                "t_s", "raw", "filtered", "scalogram", "scalogram_selected", "scalogram_freqs_hz",
+                "spectrum", "spectrum_freqs_hz", "breath_raw", "breath_filtered")}, "bpm": np.nan}
+        return dict(self._debug)
+
+
+def _grow(b, px: int, shape_hw) -> tuple[int, int, int, int]:
+    h, w = shape_hw
+    x0, y0 = max(b[0] - px, 0), max(b[1] - px, 0)
+    x1, y1 = min(b[0] + b[2] + px, w), min(b[1] + b[3] + px, h)
+    return (x0, y0, x1 - x0, y1 - y0)
+
+
+def _jumped(ref, box) -> bool:
+    dx = (box[0] + box[2] / 2) - (ref[0] + ref[2] / 2)
+    dy = (box[1] + box[3] / 2) - (ref[1] + ref[3] / 2)
+    return bool(np.hypot(dx, dy) > JUMP_FRACTION * max(ref[2], ref[3], 8))
+
+
+def _peak(img: np.ndarray, box, mask) -> float | None:
+    x, y, w, h = box
+    crop = img[max(y, 0) : y + h, max(x, 0) : x + w]
+    if crop.size == 0:
+        return None
+    if min(crop.shape) >= 3:
+        crop = cv2.GaussianBlur(crop, (3, 3), 0)
+    if mask is not None and np.asarray(mask).shape == crop.shape and np.asarray(mask).any():
+        return float(crop[np.asarray(mask, bool)].max())
+    return float(crop.max())

@@ -1,0 +1,207 @@
+"""ScanPipeline on synthetic scenes: alarms, ids, store, files, render, errors."""
+
+from __future__ import annotations
+
+import json
+import sqlite3
+
+import cv2
+import numpy as np
+import pytest
+from scan_truthmatch import coverage, label, majority, victim_labels
+
+from thermscout.errors import ConfigError, FrameError
+from thermscout.scan import ScanConfig, ScanPipeline
+from thermscout.store import ALARM_KEYS
+from thermscout.synth import generate
+from thermscout.types import Frame, Units
+
+VICTIM_KEYS = {"id", "verdict", "bpm", "breaths_per_min", "confidence", "first_seen_s", "last_seen_s",
+               "box", "peak_skin_c"}
+
+
+@pytest.fixture(scope="module")
+def short_frames():
+    scene = generate("victim-rubble", seed=1, frames=75)
+    return list(scene.frames()), scene.fps
+
+
+def test_alarm_is_committed_before_anyone_is_told(rubble_run):
+    assert rubble_run.committed_when_told and all(rubble_run.committed_when_told)
+
+
+def test_person_alarm_follows_three_close_detections(rubble_run):
+    alarms = rubble_run.pipeline.store.alarms(rubble_run.pipeline.session_id)
+    person = [a for a in alarms if a["kind"] == "person"]
+    assert person
+    by_index = {r.frame.index: r for r in rubble_run.results}
+    for a in person:
+        assert tuple(a) == ALARM_KEYS
+        # k = 3 of n = 5: at least three of the last five frames up to the alarm had a detection there
+        hits = 0
+        for i in range(a["frame"] - 4, a["frame"] + 1):
+            r = by_index.get(i)
+            if r is None:
+                continue
+            if any(coverage(a["box"], b) > 0.3 for b in r.detections.boxes_xywh):
+                hits += 1
+        assert hits >= 3
+        assert a["temp_max_c"] is not None and 25.0 < a["temp_max_c"] < 45.0
+
+
+def test_living_victim_keeps_one_id(rubble_run):
+    labels = victim_labels(rubble_run.results)
+    living = [vid for vid, c in labels.items() if majority(c) == "person:1"]
+    assert len(living) == 1, labels
+
+
+def test_no_alarm_and_no_victim_for_the_pipe(rubble_run):
+    labels = victim_labels(rubble_run.results)
+    assert all(majority(c) != "pipe" for c in labels.values()), labels
+    truth0 = rubble_run.results[0].frame.meta["truth"]
+    for a in rubble_run.pipeline.store.alarms():
+        assert label(a["box"], truth0) != "pipe"
+
+
+def test_victims_json_file_matches_the_api_and_the_issue(rubble_run):
+    p = rubble_run.pipeline
+    on_disk = json.loads((rubble_run.out / "victims.json").read_text())
+    assert on_disk == json.loads(json.dumps(p.victims_json()))
+    assert on_disk["victims"], "no victim found"
+    for v in on_disk["victims"]:
+        assert VICTIM_KEYS <= set(v)
+        assert v["verdict"] in ("alive", "no-vital-signs", "undetermined")
+        assert len(v["box"]) == 4 and v["first_seen_s"] <= v["last_seen_s"]
+    assert on_disk["frames"] == len(rubble_run.results)
+
+
+def test_database_holds_session_victims_series(rubble_run):
+    p = rubble_run.pipeline
+    db = sqlite3.connect(rubble_run.out / "events.sqlite")
+    assert db.execute("PRAGMA integrity_check").fetchone()[0] == "ok"
+    status, frames = db.execute("SELECT status, frames FROM sessions WHERE id = ?", (p.session_id,)).fetchone()
+    assert status == "complete" and frames == len(rubble_run.results)
+    n_victims = db.execute("SELECT COUNT(*) FROM victims WHERE session_id = ?", (p.session_id,)).fetchone()[0]
+    assert n_victims == len(p.victims_json()["victims"])
+    n_meas = db.execute("SELECT COUNT(*) FROM measurements").fetchone()[0]
+    assert n_meas >= 20  # ~1 estimate per second per victim over 30 s
+    counts = db.execute("SELECT SUM(frames) FROM counts WHERE session_id = ?", (p.session_id,)).fetchone()[0]
+    assert counts == len(rubble_run.results)
+    db.close()
+
+
+def test_report_is_self_contained(rubble_run):
+    text = (rubble_run.out / "report.html").read_text()
+    assert "data:image/png;base64," in text
+    assert "src='http" not in text and 'src="http' not in text
+    for heading in ("Summary", "Victims", "Heart-rate trends", "Detections over time", "Alarms"):
+        assert f"<h2>{heading}</h2>" in text
+    for v in rubble_run.pipeline.victims_json()["victims"]:
+        assert f"<td>{v['id']}</td>" in text
+
+
+def test_alarm_clip_and_snapshot_are_written(rubble_run):
+    p = rubble_run.pipeline
+    cfg = p.config
+    for a in p.store.alarms(p.session_id):
+        assert (rubble_run.out / a["snapshot"]).is_file()
+        clip = rubble_run.out / a["clip"]
+        assert clip.is_file(), a
+        cap = cv2.VideoCapture(str(clip))
+        n = int(cap.get(cv2.CAP_PROP_FRAME_COUNT))
+        cap.release()
+        pre = min(a["frame"], round(cfg.clip_pre_s * p.fps))
+        post = min(len(rubble_run.results) - a["frame"], round(cfg.clip_post_s * p.fps))
+        assert n == pre + post
+    assert not list((rubble_run.out / "clips").glob("*.part.avi"))
+
+
+def test_render_draws_victims_in_their_verdict_colour(rubble_run):
+    from thermscout.scan.pipeline import VERDICT_BGR
+
+    p = rubble_run.pipeline
+    r = next(r for r in reversed(rubble_run.results) if any(v.visible for v in r.victims))
+    img = p.render(r)
+    h, w = r.frame.shape
+    assert img.dtype == np.uint8 and img.shape[0] == h and img.shape[1] > w
+    v = next(v for v in r.victims if v.visible)
+    x, y, bw, bh = (int(round(b)) for b in v.box_xywh)
+    edge = img[min(y + bh, h - 1), x + bw // 2]
+    assert tuple(int(c) for c in edge) == VERDICT_BGR[v.verdict]
+
+
+def test_rerun_on_same_out_starts_a_new_session(short_frames, tmp_path):
+    frames, fps = short_frames
+    for _ in range(2):
+        with ScanPipeline(tmp_path, fps=fps, config={"clips": False, "report": False}) as p:
+            for f in frames:
+                p.process(f)
+    with ScanPipeline(tmp_path, fps=fps, config={"clips": False, "report": False}) as p3:
+        assert p3.session_id == 3
+        sessions = p3.store.sessions()
+        assert [s["status"] for s in sessions] == ["complete", "complete", "running"]
+        per = [len(p3.store.alarms(s["id"])) for s in sessions[:2]]
+        assert per[0] == per[1] >= 1  # same frames, same alarms, first session intact
+
+
+def test_bad_frame_raises_and_the_scan_goes_on(short_frames, tmp_path):
+    frames, fps = short_frames
+    with ScanPipeline(tmp_path, fps=fps, config={"clips": False}) as p:
+        for f in frames[:10]:
+            p.process(f)
+        odd = Frame(np.full((100, 120), 295.0, np.float32), frames[10].t_s, Units.KELVIN, 10)
+        with pytest.raises(FrameError):
+            p.process(odd)
+        p.note_skipped()
+        for f in frames[11:]:
+            p.process(f)
+        s = p.close()
+    assert s.frames == len(frames) - 1 and s.skipped_frames == 1
+
+
+def test_close_is_idempotent_and_final(short_frames, tmp_path):
+    frames, fps = short_frames
+    p = ScanPipeline(tmp_path, fps=fps, config={"clips": False})
+    for f in frames[:5]:
+        p.process(f)
+    s1 = p.close()
+    assert p.close() is s1
+    with pytest.raises(ConfigError, match="closed"):
+        p.process(frames[5])
+    assert (tmp_path / "report.html").is_file() and (tmp_path / "victims.json").is_file()
+    assert p.store.alarms() is not None  # still readable after close
+    p.store.close()
+
+
+def test_agc_frames_scan_without_temperatures(short_frames, tmp_path):
+    frames, fps = short_frames
+    scene = generate("victim-rubble", seed=1, frames=20, units="agc")
+    with ScanPipeline(tmp_path, fps=fps, config={"clips": False, "report": False}) as p:
+        for f in scene.frames():
+            assert f.units is Units.AGC
+            p.process(f)
+        alarms = p.store.alarms()
+    assert alarms and all(a["temp_max_c"] is None for a in alarms)
+
+
+@pytest.mark.parametrize(
+    "kw, match",
+    [
+        ({"config": {"alarm_k": 6, "alarm_n": 5}}, "k <= n"),
+        ({"config": {"no_such": 1}}, "unknown scan options"),
+        ({"config": {"palette": "sepia"}}, "palette"),
+        ({"config": {"max_age_s": 0}}, "max_age_s"),
+        ({"fps": 0}, "fps"),
+        ({"mode": "sideways"}, "mode"),
+    ],
+)
+def test_bad_options(tmp_path, kw, match):
+    args = {"fps": 30.0, **kw}
+    with pytest.raises(ConfigError, match=match):
+        ScanPipeline(tmp_path, **args)
+
+
+def test_config_from_dataclass_round_trips():
+    cfg = ScanConfig(alarm_k=2, alarm_n=4)
+    assert ScanConfig.from_any(cfg) is cfg
+    assert ScanConfig.from_any({"alarm_k": 2, "alarm_n": 4}) == cfg

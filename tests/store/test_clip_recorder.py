@@ -1,0 +1,80 @@
+"""Clip recorder: pre/post buffers hold the right frames; files appear only when complete."""
+
+import cv2
+import numpy as np
+import pytest
+
+from thermscout.errors import ConfigError
+from thermscout.store import ClipRecorder
+
+FPS = 10.0
+
+
+def render(i: int) -> np.ndarray:
+    """Frame i as a picture whose brightness encodes i (survives MJPEG)."""
+    img = np.zeros((48, 64, 3), np.uint8)
+    img[:] = (i * 5) % 250
+    return img
+
+
+def read_levels(path) -> list[int]:
+    cap = cv2.VideoCapture(str(path))
+    out = []
+    while True:
+        ok, img = cap.read()
+        if not ok:
+            break
+        out.append(int(round(float(img.mean()) / 5)))
+    cap.release()
+    return out
+
+
+def test_clip_holds_pre_and_post_buffer(tmp_path):
+    rec = ClipRecorder(tmp_path / "clips", fps=FPS, render=render, pre_s=1.0, post_s=2.0)
+    for i in range(30):
+        if i == 20:
+            assert rec.start("alarm_0001") == "alarm_0001.avi"
+        rec.push(i)
+    # 10 frames before the alarm, then 20 from the alarm frame on
+    for i in range(30, 45):
+        rec.push(i)
+    rec.close()
+    clip = tmp_path / "clips" / "alarm_0001.avi"
+    assert clip.is_file() and not list((tmp_path / "clips").glob("*.part.avi"))
+    assert read_levels(clip) == list(range(10, 40))
+    assert rec.errors == []
+
+
+def test_overlapping_clips_and_close_mid_clip(tmp_path):
+    rec = ClipRecorder(tmp_path, fps=FPS, render=render, pre_s=0.5, post_s=3.0)
+    for i in range(12):
+        if i == 6:
+            rec.start("a")
+        if i == 9:
+            rec.start("b")
+        rec.push(i)
+    assert rec.recording
+    rec.close()  # both clips end early, with what they have
+    assert read_levels(tmp_path / "a.avi") == list(range(1, 12))
+    assert read_levels(tmp_path / "b.avi") == list(range(4, 12))
+
+
+def test_no_alarm_no_rendering(tmp_path):
+    calls = []
+
+    def counting(i):
+        calls.append(i)
+        return render(i)
+
+    rec = ClipRecorder(tmp_path, fps=FPS, render=counting, pre_s=2.0, post_s=1.0)
+    for i in range(100):
+        rec.push(i)
+    rec.close()
+    assert calls == [] and list(tmp_path.iterdir()) == []
+
+
+def test_bad_options(tmp_path):
+    with pytest.raises(ConfigError, match="fps"):
+        ClipRecorder(tmp_path, fps=0, render=render)
+    with pytest.raises(ConfigError, match="pre_s"):
+        ClipRecorder(tmp_path, fps=FPS, render=render, pre_s=-1)
