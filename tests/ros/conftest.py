@@ -49,3 +49,14 @@ def ros_master(ros_home) -> Iterator[object]:
 @pytest.fixture()
 def sensor_msgs_available() -> None:
     _skip_without_ros(need_master=False)
+
+
+def pytest_collection_modifyitems(config: pytest.Config, items: list[pytest.Item]) -> None:
+    """rospy's own XML-RPC clients leave sockets to the garbage collector (rospy.impl.masterslave);
+    with warnings as errors those ResourceWarnings would fail whichever test runs next."""
+    here = os.path.dirname(__file__)
+    for item in items:
+        if str(item.fspath).startswith(here):
+            item.add_marker(pytest.mark.filterwarnings("ignore::ResourceWarning"))
+            item.add_marker(pytest.mark.filterwarnings(
+                r"ignore:Exception ignored in.*socket\.socket:pytest.PytestUnraisableExceptionWarning"))

@@ -11,6 +11,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
+from scipy import sparse
 
 from thermscout.cascade.errors import CascadeError
 from thermscout.cascade.model import THRESHOLD_EPS, Stage
@@ -29,27 +30,26 @@ class StageResult:
 def _bin(values: np.ndarray, n_bins: int, rng: np.random.Generator) -> tuple[np.ndarray, np.ndarray]:
     """Per-feature quantile edges (F, n_bins-1) from a sample, and bins uint8 (F, N)."""
     n = values.shape[0]
-    sample = values[rng.choice(n, min(n, 4000), replace=False)]
-    qs = np.linspace(0, 1, n_bins + 1)[1:-1]
-    edges = np.quantile(sample, qs, axis=0, method="nearest").T.astype(np.float32)  # (F, nb-1)
-    bins = np.empty((values.shape[1], n), dtype=np.uint8)
-    for f in range(values.shape[1]):
-        bins[f] = np.searchsorted(edges[f], values[:, f], side="right")
+    by_feature = np.ascontiguousarray(values.T)  # (F, N): rows contiguous for the loops below
+    sample = np.sort(by_feature[:, rng.choice(n, min(n, 4000), replace=False)], axis=1)
+    pick = np.rint(np.linspace(0, sample.shape[1] - 1, n_bins + 1)[1:-1]).astype(np.intp)
+    edges = np.ascontiguousarray(sample[:, pick], dtype=np.float32)  # (F, nb-1)
+    bins = np.empty(by_feature.shape, dtype=np.uint8)
+    for f in range(len(by_feature)):
+        bins[f] = np.searchsorted(edges[f], by_feature[f], side="right")
     return edges, bins
 
 
-def _hist(bins: np.ndarray, w: np.ndarray, n_bins: int, block: int = 256) -> np.ndarray:
-    """Weighted histogram (F, n_bins) of each feature's bins."""
-    f_total = bins.shape[0]
-    out = np.empty((f_total, n_bins))
-    for start in range(0, f_total, block):
-        b = bins[start : start + block]
-        off = (np.arange(len(b), dtype=np.intp) * n_bins)[:, None]
-        idx = (b + off).ravel()
-        out[start : start + len(b)] = np.bincount(
-            idx, weights=np.broadcast_to(w, b.shape).ravel(), minlength=len(b) * n_bins
-        ).reshape(len(b), n_bins)
-    return out
+def _bin_matrix(bins: np.ndarray, n_bins: int) -> sparse.csr_matrix:
+    """One-hot bin membership as a sparse (F * n_bins, N) matrix: row f*n_bins+b lists the
+    samples whose feature f falls in bin b, so one sparse product gives every histogram."""
+    f_total, n = bins.shape
+    order = np.argsort(bins, axis=1, kind="stable").astype(np.int32)
+    off = (np.arange(f_total, dtype=np.intp) * n_bins)[:, None]
+    counts = np.bincount((bins + off).ravel(), minlength=f_total * n_bins)
+    indptr = np.concatenate([[0], np.cumsum(counts)]).astype(np.int64)
+    data = np.ones(f_total * n, dtype=np.float32)
+    return sparse.csr_matrix((data, order.ravel(), indptr), shape=(f_total * n_bins, n))
 
 
 def train_stage(
@@ -75,6 +75,8 @@ def train_stage(
     values = np.concatenate([x_pos, x_neg]).astype(np.float32, copy=False)
     y = np.concatenate([np.ones(n_pos), -np.ones(len(x_neg))])
     edges, bins = _bin(values, n_bins, gen)
+    onehot = _bin_matrix(bins, n_bins)
+    del bins
     # equal total weight per class, as opencv_traincascade
     w = np.where(y > 0, 0.5 / n_pos, 0.5 / len(x_neg))
     score = np.zeros(len(y), dtype=np.float32)
@@ -87,10 +89,12 @@ def train_stage(
         # weight trimming: search splits on the samples holding `weight_trim` of the weight
         order = np.argsort(w)[::-1]
         cum = np.cumsum(w[order])
+        wt = np.zeros_like(w)
         keep = order[: int(np.searchsorted(cum, weight_trim * cum[-1])) + 1]
-        b = bins[:, keep]
-        hp = _hist(b, np.where(y[keep] > 0, w[keep], 0.0), n_bins)
-        hn = _hist(b, np.where(y[keep] < 0, w[keep], 0.0), n_bins)
+        wt[keep] = w[keep]
+        hp = (onehot @ np.where(y > 0, wt, 0.0).astype(np.float32)).reshape(-1, n_bins)
+        hn = (onehot @ np.where(y < 0, wt, 0.0).astype(np.float32)).reshape(-1, n_bins)
+        hp, hn = hp.astype(np.float64), hn.astype(np.float64)
         lp, ln = np.cumsum(hp, 1)[:, :-1], np.cumsum(hn, 1)[:, :-1]  # left side = bins <= k
         rp, rn = hp.sum(1, keepdims=True) - lp, hn.sum(1, keepdims=True) - ln
         if boost == "gentle":

@@ -226,8 +226,9 @@ def scene_samples(
         people = truth.get("people", [])
         ex = []
         for p in people:
-            ex.append(p["box_xywh"])
             boxes = _part_boxes(p, part)
+            # a part model learns the part against the rest of the body: only parts are masked
+            ex.extend([p["box_xywh"]] if part == "person" else _part_boxes(p, part, any_size=True))
             for b in boxes:
                 if b[3] >= min_height:
                     pos.append(crop_window(img, window_box(b, size, margin), size))
@@ -240,9 +241,9 @@ def scene_samples(
     return arr, negs
 
 
-def _part_boxes(person: dict, part: str) -> list:
+def _part_boxes(person: dict, part: str, any_size: bool = False) -> list:
     if part == "person":
-        return [person["box_xywh"]] if person.get("visible", 1.0) >= 0.6 else []
+        return [person["box_xywh"]] if any_size or person.get("visible", 1.0) >= 0.6 else []
     parts = person.get("parts", {})
     if part == "hand":
         return [parts[k] for k in ("hand_left", "hand_right") if k in parts]

@@ -13,6 +13,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
+from scipy import sparse
 
 from thermscout.cascade.errors import CascadeError
 
@@ -155,16 +156,45 @@ def feature_values(
     return out
 
 
+def corner_matrix(feats: HaarFeatures, width: int, height: int) -> sparse.csr_matrix:
+    """Sparse ((H+1)*(W+1), F) matrix of signed rectangle-corner weights: a flat window integral
+    image times it gives every raw feature value. The values are integers far below 2**24, so
+    they are exact and equal OpenCV's float32 sums; only the normalising product rounds."""
+    stride = width + 1
+    rows, cols, vals = [], [], []
+    for r in range(3):
+        x, y, w, h = (feats.rects[:, r, i].astype(np.int64) for i in range(4))
+        wt = feats.weights[:, r].astype(np.float64)
+        tl = y * stride + x
+        for off, sign in ((tl, 1.0), (tl + w, -1.0), (tl + h * stride, -1.0),
+                          (tl + h * stride + w, 1.0)):
+            rows.append(off)
+            cols.append(np.arange(len(feats)))
+            vals.append(sign * wt)
+    m = sparse.coo_matrix(
+        (np.concatenate(vals), (np.concatenate(rows), np.concatenate(cols))),
+        shape=((height + 1) * stride, len(feats)),
+    )
+    return m.tocsr()
+
+
 def window_stack_values(
-    windows: np.ndarray, feats: HaarFeatures
+    windows: np.ndarray, feats: HaarFeatures, *, chunk: int = 2048
 ) -> tuple[np.ndarray, np.ndarray]:
     """Feature values (N, F) and the OpenCV std gate (N,) of a stack of (N, H, W) uint8 windows."""
     if windows.ndim != 3:
         raise CascadeError(f"windows must be (N, H, W), got shape {windows.shape}")
     n, h, w = windows.shape
-    ii, sq = integral(windows)
-    stride = w + 1
-    base = np.arange(n, dtype=np.int64) * (h + 1) * (w + 1)
-    ii_f, sq_f = ii.reshape(-1), sq.reshape(-1)
-    norm, valid = window_norm(ii_f, sq_f, base, stride, w, h)
-    return feature_values(ii_f, base, stride, feats, norm), valid
+    corners = corner_matrix(feats, w, h).T.tocsr()  # (F, P)
+    out = np.empty((n, len(feats)), dtype=np.float32)
+    valid = np.empty(n, dtype=bool)
+    for start in range(0, n, chunk):
+        ii, sq = integral(windows[start : start + chunk])
+        m = len(ii)
+        ii_f, sq_f = ii.reshape(m, -1), sq.reshape(m, -1)
+        base = np.arange(m, dtype=np.int64) * ii_f.shape[1]
+        norm, ok = window_norm(ii_f.reshape(-1), sq_f.reshape(-1), base, w + 1, w, h)
+        raw = (corners @ ii_f.T.astype(np.float64)).T
+        out[start : start + m] = raw.astype(np.float32) * norm[:, None]
+        valid[start : start + m] = ok
+    return out, valid

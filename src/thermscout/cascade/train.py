@@ -94,6 +94,7 @@ class NegativeSampler:
         scale_factor: float = 1.25,
         max_scale: float = 8.0,
         per_draw: int = 3000,
+        max_share: float = 0.005,
         exclude_overlap: float = 0.2,
         rng: np.random.Generator | int | None = 0,
     ):
@@ -102,6 +103,7 @@ class NegativeSampler:
         self.width, self.height = width, height
         self.scale_factor, self.max_scale = scale_factor, max_scale
         self.per_draw = per_draw
+        self.max_share = max_share  # at most this share of a collection from one draw
         self.exclude_overlap = exclude_overlap
         self.rng = np.random.default_rng(rng)
 
@@ -113,7 +115,7 @@ class NegativeSampler:
             s *= self.scale_factor
         return out
 
-    def _draw(self, cascade: Cascade | None) -> tuple[np.ndarray, int]:
+    def _draw(self, cascade: Cascade | None, cap: int) -> tuple[np.ndarray, float]:
         neg = self.negatives[int(self.rng.integers(len(self.negatives)))]
         levels = self._levels(neg.image.shape)
         s = levels[int(self.rng.integers(len(levels)))]
@@ -140,27 +142,33 @@ class NegativeSampler:
             depth, _ = cascade.evaluate(ii.reshape(-1), sq.reshape(-1), base, w + 1)
             ok = depth == len(cascade.stages)
         idx = np.flatnonzero(ok)
+        tried = float(len(xs))
+        if len(idx) > cap:  # keep a random few so no image dominates; count tries pro rata
+            tried *= cap / len(idx)
+            idx = self.rng.choice(idx, cap, replace=False)
         if len(idx) == 0:
-            return np.zeros((0, self.height, self.width), np.uint8), len(xs)
+            return np.zeros((0, self.height, self.width), np.uint8), tried
         rows = ys[idx, None] + np.arange(self.height)[None, :]
         cols = xs[idx, None] + np.arange(self.width)[None, :]
         crops = img[rows[:, :, None], cols[:, None, :]]
-        return crops, len(xs)
+        return crops, tried
 
     def collect(
         self, cascade: Cascade | None, n: int, *, max_windows: int = 20_000_000
     ) -> tuple[np.ndarray, float, int]:
-        """Up to ``n`` accepted windows (n, H, W), the acceptance ratio and windows tried."""
+        """Up to ``n`` accepted windows (n, H, W), the acceptance ratio and windows tried.
+        No single draw (one image at one scale) contributes more than ``max_share`` of ``n``."""
         got: list[np.ndarray] = []
-        n_got = tried = 0
+        n_got, tried = 0, 0.0
+        cap = max(1, int(np.ceil(n * self.max_share)))
         while n_got < n and tried < max_windows:
-            crops, t = self._draw(cascade)
+            crops, t = self._draw(cascade, cap)
             tried += t
             if len(crops):
                 got.append(crops)
                 n_got += len(crops)
         windows = np.concatenate(got)[:n] if got else np.zeros((0, self.height, self.width), np.uint8)
-        return windows, n_got / max(tried, 1), tried
+        return windows, n_got / max(tried, 1.0), int(tried)
 
 
 def _overlaps(boxes: np.ndarray, exclude: np.ndarray, share: float) -> np.ndarray:
@@ -277,7 +285,7 @@ def train_cascade(
     cascade = _compact(width, height, pool, trained, params)
     final = acceptance
     if len(trained) == len(reports) and stop.startswith("reached"):
-        _, final, _ = sampler.collect(cascade, n_neg, max_windows=max_windows)
+        _, final, _ = sampler.collect(cascade, n_neg, max_windows=min(max_windows, 5_000_000))
     return TrainResult(cascade, reports, stop, n_positives, final)
 
 

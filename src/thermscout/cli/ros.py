@@ -21,7 +21,8 @@ MODES = ("auto", "still", "moving", "single")
 
 def register(subparsers: argparse._SubParsersAction, source_parent: argparse.ArgumentParser) -> None:
     p = subparsers.add_parser("ros", help="run the search module / processing station as ROS nodes",
-                              description=__doc__)
+                              description="The robot's search module and the processing station "
+                              "as ROS 1 nodes (paper 000 §II-A), and offline bag processing.")
     sub = p.add_subparsers(dest="ros_command", metavar="ROS_COMMAND")
     p.set_defaults(func=lambda _a: (p.print_help(), 2)[1])
 
@@ -64,6 +65,8 @@ def register(subparsers: argparse._SubParsersAction, source_parent: argparse.Arg
     st.add_argument("--console", default=None, metavar="[HOST:]PORT",
                     help="serve the operator console beside the station")
     st.add_argument("--console-token", default=None, help="access token of the console")
+    st.add_argument("--queue-s", type=float, default=2.0, metavar="S",
+                    help="seconds of images held while the pipeline is busy (default 2)")
     st.set_defaults(func=_station)
 
     dm = sub.add_parser(
@@ -152,7 +155,7 @@ def _search_module(args: argparse.Namespace) -> int:
 
     run_search_module(stream(), rate_hz=rate, uri=args.master, ambient_c=args.ambient_c,
                       frame_id=args.frame_id, hfov_deg=args.hfov_deg,
-                      wait_subscribers_s=args.wait_subscribers)
+                      wait_subscribers_s=args.wait_subscribers, replay=not live)
     return 0
 
 
@@ -180,7 +183,8 @@ def _station(args: argparse.Namespace) -> int:
     try:
         station = run_station(args.out, uri=args.master, start_master=args.start_master,
                               ros_home=args.ros_home, fps=args.fps, mode=args.mode,
-                              mcap_path=args.mcap, console=console, palette=args.palette)
+                              mcap_path=args.mcap, console=console, palette=args.palette,
+                              queue_s=args.queue_s)
     finally:
         if console is not None:
             console.stop()

@@ -14,6 +14,7 @@ from thermscout.detect.flow import MU_HARD, MU_SOFT, PAPER_FPS, lucas_kanade, mo
 from thermscout.detect.fusion import Blob, fuse
 from thermscout.detect.motion import ModeSwitch, ShiftEstimator, compensate, valid_mask
 from thermscout.detect.static import (
+    BACKGROUND_FRAC,
     MIN_AREA_FRAC,
     kelvin_threshold,
     min_area_px,
@@ -37,8 +38,9 @@ class Detector:
     told ``moving=``), ``"single"`` (every frame an unrelated still image: static analysis only).
     ``min_score``: detections below it are dropped (0 keeps every candidate, for ROC sweeps).
     ``paper_fusion``: the paper's AND/OR rules exactly (drops people who do not move when the
-    camera moves).  ``background_frac``: local instead of frame-wide background for the static
-    threshold (window = this fraction of the shorter side).  ``verifier(frame, detections)`` is
+    camera moves).  ``background_frac``: window of the local background of the static threshold,
+    as a fraction of the shorter side, or None for the frame-wide level; "auto" = local
+    (``static.BACKGROUND_FRAC``) for radiometric frames, frame-wide (the paper) for AGC.  ``verifier(frame, detections)`` is
     applied last (e.g. a Haar-cascade check).
     """
 
@@ -50,7 +52,7 @@ class Detector:
         verifier: Verifier | None = None,
         min_score: float = 0.5,
         paper_fusion: bool = False,
-        background_frac: float | None = None,
+        background_frac: float | None | str = "auto",
         min_area_frac: float = MIN_AREA_FRAC,
         diff_threshold: float = DIFF_THRESHOLD,
         mu_soft: float = MU_SOFT,
@@ -65,7 +67,9 @@ class Detector:
             raise ConfigError(f"min_score must be in [0, 1], got {min_score}")
         if not 0.0 < flow_scale <= 1.0:
             raise ConfigError(f"flow_scale must be in (0, 1], got {flow_scale}")
-        if background_frac is not None and not 0.0 < background_frac <= 1.0:
+        if background_frac != "auto" and background_frac is not None and not (
+            isinstance(background_frac, float | int) and 0.0 < background_frac <= 1.0
+        ):
             raise ConfigError(f"background_frac must be in (0, 1], got {background_frac}")
         if verifier is not None and not callable(verifier):
             raise ConfigError("verifier must be callable (frame, detections) -> Detections")
@@ -106,9 +110,11 @@ class Detector:
         shape = frame.shape
         img = static_image(frame)
         if frame.units is Units.AGC:
-            mask, contrast, hot = paper_threshold(img, background_frac=self.background_frac)
+            bf = None if self.background_frac == "auto" else self.background_frac
+            mask, contrast, hot = paper_threshold(img, background_frac=bf)
         else:
-            mask, contrast, hot = kelvin_threshold(img, background_frac=self.background_frac)
+            bf = BACKGROUND_FRAC if self.background_frac == "auto" else self.background_frac
+            mask, contrast, hot = kelvin_threshold(img, background_frac=bf)
         ties = tie_kernel(shape)
         exclude = mask
         st = static_blobs(mask.copy(), contrast, hot, min_area=min_area_px(shape, min_area_frac=self.min_area_frac), ties=ties)

@@ -29,8 +29,15 @@ SOFT_TOLERANCE = 5.0 / 4.0
 MIN_AREA_FRAC = 1.0 / 8000.0
 # Kelvin variant: living skin is 30–37 °C, clothing a few kelvin above ambient.
 MAX_PERSON_K = 318.15
-MIN_CONTRAST_K = 2.0
+# Clothed people are no cooler than this; below it a cool spot is not taken for a person.
+MIN_PERSON_K = 301.15
+MIN_CONTRAST_K = 1.0
 CONTRAST_SIGMAS = 4.0
+# Local background window, as a fraction of the shorter image side.
+BACKGROUND_FRAC = 0.25
+# The blurred glow round an incandescent spot: a blob lying mostly within this fraction of the
+# shorter side of one is its halo, not a person.
+HALO_FRAC = 0.03
 # Paper 001 §3.2.1 "ties" joining a head or legs split from the body: vertical closing over
 # this fraction of the image height.
 TIE_FRAC = 1.0 / 64.0
@@ -99,33 +106,76 @@ def paper_threshold(
     return mask, (norm - np.float32(gamma)) * scale, hot
 
 
+def _robust_level(sample: np.ndarray) -> tuple[float, float]:
+    """(level, spread) of the background: median and MAD×1.4826, once more without the warm tail."""
+    med = float(np.median(sample))
+    mad = 1.4826 * float(np.median(np.abs(sample - med)))
+    low = sample[sample < med + 2.0 * mad] if mad > 0 else sample
+    if low.size >= 16:
+        med = float(np.median(low))
+        mad = 1.4826 * float(np.median(np.abs(low - med)))
+    return med, mad
+
+
+def local_background(img: np.ndarray, weight: np.ndarray, level: float, frac: float) -> np.ndarray:
+    """Normalised box mean of ``img`` over pixels with ``weight`` 1, on a window of ``frac`` × the
+    shorter side, computed at reduced size; falls back to ``level`` where no pixel counts."""
+    h, w = img.shape
+    f = max(1, min(h, w) // 64)
+    size = (max(1, w // f), max(1, h // f))
+    wt = weight.astype(np.float32)
+    num = cv2.resize(img * wt, size, interpolation=cv2.INTER_AREA)
+    den = cv2.resize(wt, size, interpolation=cv2.INTER_AREA)
+    k = max(3, int(round(min(size) * frac)) | 1)
+    num = cv2.boxFilter(num, -1, (k, k), borderType=cv2.BORDER_REFLECT)
+    den = cv2.boxFilter(den, -1, (k, k), borderType=cv2.BORDER_REFLECT)
+    eps = np.float32(0.02)
+    small = (num + eps * np.float32(level)) / (den + eps)
+    return cv2.resize(small, (w, h), interpolation=cv2.INTER_LINEAR)
+
+
 def kelvin_threshold(
     temp_k: np.ndarray,
     *,
     max_person_k: float = MAX_PERSON_K,
+    min_person_k: float = MIN_PERSON_K,
     min_contrast_k: float = MIN_CONTRAST_K,
     contrast_sigmas: float = CONTRAST_SIGMAS,
-    background_frac: float | None = None,
+    background_frac: float | None = BACKGROUND_FRAC,
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Kelvin variant of eq. (1)–(5): (mask uint8 0/255, contrast image, hot mask).
 
-    Background = the frame median (or a local box mean with ``background_frac``); spread = the
-    median absolute deviation ×1.4826 of a subsample.  The contrast image is (T − background) in
-    units of the threshold contrast, so 1 at the threshold.
+    The background is a local mean over background-like pixels (within a few spreads of the
+    frame's robust level), on a window of ``background_frac`` × the shorter side (None: the
+    frame level).  A pixel is a candidate when it differs from it by more than
+    max(``min_contrast_k``, ``contrast_sigmas`` × the residual's robust spread): warmer, or, in a
+    room hotter than clothed people (``min_person_k`` ≤ T), cooler.  The contrast image is
+    |T − background| in units of that threshold, so 1 at the threshold.
     """
     hot = temp_k > max_person_k
     sample = temp_k[::4, ::4]
-    bg = float(np.median(sample))
-    mad = 1.4826 * float(np.median(np.abs(sample - bg)))
-    contrast_k = max(min_contrast_k, contrast_sigmas * mad)
+    sample = sample[sample <= max_person_k]
+    if sample.size < 16:
+        sample = temp_k[::4, ::4].ravel()
+    level, spread = _robust_level(sample)
     t = temp_k
     if hot.any():
         t = temp_k.copy()
-        t[hot] = bg
-    base = local_mean(t, background_frac) if background_frac is not None else np.float32(bg)
-    rel = (t - base) * np.float32(1.0 / contrast_k)
-    mask = np.where(rel > 1.0, np.uint8(255), np.uint8(0))
-    return mask, rel, hot
+        t[hot] = level  # eq. (3), kelvin form: incandescent pixels take the background level
+    like = np.abs(t - np.float32(level)) < np.float32(3.0 * spread + 0.5)
+    if background_frac is not None:
+        base = local_background(t, like, level, background_frac)
+        resid = t - base
+    else:
+        resid = t - np.float32(level)
+    r = resid[::4, ::4][like[::4, ::4]]
+    r_spread = 1.4826 * float(np.median(np.abs(r - np.median(r)))) if r.size >= 16 else spread
+    contrast_k = max(min_contrast_k, contrast_sigmas * r_spread)
+    rel = resid * np.float32(1.0 / contrast_k)
+    warm = rel > 1.0
+    cold = (rel < -1.0) & (t >= np.float32(min_person_k))
+    mask = np.where(warm | cold, np.uint8(255), np.uint8(0))
+    return mask, np.abs(rel), hot
 
 
 def static_blobs(
@@ -135,20 +185,26 @@ def static_blobs(
     *,
     min_area: int,
     ties: np.ndarray | None,
-    hot_margin_px: int = 2,
+    halo_frac: float = HALO_FRAC,
 ) -> StaticResult:
-    """Blobs of a threshold mask (paper's B_r): ties, halo removal round hot spots, B_min."""
+    """Blobs of a threshold mask (paper's B_r): ties, halos of hot spots removed, B_min."""
     if ties is not None:
         mask = cv2.morphologyEx(mask, cv2.MORPH_CLOSE, ties)
-    if hot.any():
-        # The blurred rim of an incandescent spot passes through the person range; drop it too.
-        k = 2 * hot_margin_px + 1
-        rim = cv2.dilate(hot.view(np.uint8), np.ones((k, k), np.uint8))
-        mask[rim > 0] = 0
     n, labels, stats, _ = cv2.connectedComponentsWithStats(mask, connectivity=8, ltype=cv2.CV_32S)
     area = stats[:, cv2.CC_STAT_AREA].astype(np.float64)
     sums = np.bincount(labels.ravel(), weights=contrast.ravel(), minlength=n)
     excess = sums / np.maximum(area, 1.0) - 1.0
     keep = area >= min_area
     keep[0] = False
+    if hot.any() and n > 1:
+        # The optics blur an incandescent spot into a glow that passes through the person range:
+        # a blob lying mostly within the glow's reach is that halo.
+        k = 2 * max(1, int(round(min(mask.shape) * halo_frac))) + 1
+        rim = cv2.dilate(hot.view(np.uint8), cv2.getStructuringElement(cv2.MORPH_ELLIPSE, (k, k))) > 0
+        in_rim = np.bincount(labels[rim], minlength=n)
+        halo = in_rim >= 0.5 * area
+        halo[0] = False
+        keep &= ~halo
+        stats = stats.copy()
+        stats[halo, cv2.CC_STAT_AREA] = 0
     return StaticResult(labels, stats, excess, keep, min_area, hot)

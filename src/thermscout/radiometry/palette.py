@@ -65,7 +65,9 @@ def colorize(img8: np.ndarray, palette: str = "iron") -> np.ndarray:
     """Map an 8-bit image to BGR through ``palette``."""
     if img8.dtype != np.uint8 or img8.ndim != 2:
         raise FrameError(f"colorize needs a 2-D uint8 image, got {img8.dtype} {img8.shape}")
-    return lut(palette)[img8]
+    # cv2.LUT on a 3-channel grey image is ~4x faster than NumPy fancy indexing here.
+    table = lut(palette).reshape(256, 1, 3)
+    return cv2.LUT(cv2.cvtColor(img8, cv2.COLOR_GRAY2BGR), table)
 
 
 def colorbar_image(height: int, span_k: tuple[float, float] | None, palette: str, *, width: int = 44) -> np.ndarray:

@@ -53,10 +53,10 @@ class StreamStats:
 
     received: int = 0
     processed: int = 0
-    dropped: int = 0  # gaps in the publisher's header.seq: lost on the way or by the queues
+    dropped: int = 0  # never processed: gaps in the publisher's header.seq (includes overflow)
     out_of_order: int = 0  # stamped no later than an image already processed; skipped
     malformed: int = 0  # wrong step, size mismatch, unknown encoding; skipped
-    overflow: int = 0  # the station's own queue was full; oldest image dropped
+    overflow: int = 0  # of the dropped: the station's own queue was full, oldest image went
     source_restarts: int = 0  # the publisher started over (seq back to a low number)
     master_restarts: int = 0
 
@@ -85,6 +85,8 @@ class FrameOrder:
             return "ok"
         if stamp_s <= last_stamp:
             self.stats.out_of_order += 1
+            if seq == last_seq + 1:  # sent in turn, stamped late: no gap to count later
+                self._seq = seq
             return "out-of-order"
         verdict = "ok"
         if seq < last_seq:

@@ -11,11 +11,26 @@ import logging
 import threading
 from pathlib import Path
 
-import rospy
-from rospy.impl.registration import RegManager, Registration, get_registration_listeners, get_topic_manager
 
-from thermscout.ros.errors import MasterError
-from thermscout.ros.master import Master, configure_env, master_pid, wait_for_master
+def _quiet_rospy() -> None:
+    """Keep rospy's chatter (it logs each registration at INFO) out of thermscout's stderr."""
+    if not logging.getLogger("thermscout").isEnabledFor(logging.DEBUG):
+        for name in ("rospy", "rosout", "rosgraph"):
+            logging.getLogger(name).setLevel(logging.WARNING)
+
+
+_quiet_rospy()  # before importing rospy, which logs on import
+
+import rospy  # noqa: E402
+from rospy.impl.registration import (  # noqa: E402
+    RegManager,
+    Registration,
+    get_registration_listeners,
+    get_topic_manager,
+)
+
+from thermscout.ros.errors import MasterError  # noqa: E402
+from thermscout.ros.master import Master, configure_env, master_pid, wait_for_master  # noqa: E402
 
 log = logging.getLogger(__name__)
 
@@ -31,17 +46,17 @@ def init_node(name: str, *, uri: str | None = None, ros_home: str | Path | None 
         return rospy.get_name()
     uri = configure_env(uri, ros_home=ros_home)
     wait_for_master(uri, timeout_s=wait_s)
+    root = logging.getLogger()
+    handlers, level = list(root.handlers), root.level
+    _quiet_rospy()
     rospy.init_node(name, anonymous=False, disable_signals=True)
-    _keep_our_logging()
+    # rospy's logging config replaces the root handlers with its log file: keep ours as well
+    for h in handlers:
+        if h not in root.handlers:
+            root.addHandler(h)
+    root.setLevel(level)
     log.debug("rospy node %s on master %s", rospy.get_name(), uri)
     return rospy.get_name()
-
-
-def _keep_our_logging() -> None:
-    """Keep rospy's chatter (it logs each registration at INFO) out of thermscout's stderr."""
-    if not logging.getLogger("thermscout").isEnabledFor(logging.DEBUG):
-        for name in ("rospy", "rosout", "rosgraph"):
-            logging.getLogger(name).setLevel(logging.WARNING)
 
 
 def shutdown_node(reason: str = "done") -> None:

@@ -47,7 +47,7 @@ def run_search_module(frames: Iterable[Frame], *, rate_hz: float | None, uri: st
                       ambient_c: float | None = None, frame_id: str = "thermal_camera",
                       hfov_deg: float | None = None, wait_subscribers_s: float = 0.0,
                       node_name: str = "thermscout_search_module",
-                      stop: threading.Event | None = None) -> int:
+                      stop: threading.Event | None = None, replay: bool = False) -> int:
     """Publish ``frames`` as the search module node; the number published."""
     from thermscout.ros.search_module import SearchModule
 
@@ -62,7 +62,7 @@ def run_search_module(frames: Iterable[Frame], *, rate_hz: float | None, uri: st
         with contextlib.ExitStack() as stack:
             if stop is None:
                 stop = stack.enter_context(stop_on_signals())
-            n = module.run(frames, rate_hz=rate_hz, stop=stop)
+            n = module.run(frames, rate_hz=rate_hz, stop=stop, stamp_from_frames=replay)
         log.info("search module published %d images", n)
         return n
     finally:
@@ -74,7 +74,7 @@ def run_search_module(frames: Iterable[Frame], *, rate_hz: float | None, uri: st
 def run_station(out_dir: str | Path, *, uri: str | None = None, start_master: bool = False,
                 ros_home: str | Path | None = None, fps: float | None = None, mode: str = "auto",
                 config: Any = None, mcap_path: str | Path | None = None, console: Any = None,
-                palette: str = "iron", stop: threading.Event | None = None,
+                palette: str = "iron", queue_s: float = 2.0, stop: threading.Event | None = None,
                 until: Callable[[Any], bool] | None = None,
                 node_name: str = "thermscout_station") -> Any:
     """Run the processing station until a signal, ``stop``, or ``until(station)`` is true.
@@ -94,7 +94,7 @@ def run_station(out_dir: str | Path, *, uri: str | None = None, start_master: bo
         watch = MasterWatch(uri, hosted=hosted).start()
         mcap = McapResults(mcap_path) if mcap_path else None
         station = Station(out_dir, fps=fps, mode=mode, config=config, palette=palette,
-                          mcap=mcap, console=console)
+                          queue_s=queue_s, mcap=mcap, console=console)
         log.info("station listening on %s (master %s); results in %s", station.topics.image,
                  uri, out_dir)
         with contextlib.ExitStack() as stack:

@@ -113,14 +113,17 @@ class SearchModule:
         return msg
 
     def run(self, frames: Iterable[Frame], *, rate_hz: float | None,
-            stop: threading.Event | None = None) -> int:
+            stop: threading.Event | None = None, stamp_from_frames: bool = False) -> int:
         """Publish ``frames`` at ``rate_hz`` (None: as fast as the source yields, e.g. a camera).
 
+        Images are stamped when published, or with ``stamp_from_frames`` (replays) at the first
+        one's publication time plus each frame's ``t_s``, keeping the recording's own timing.
         Returns the number published. Stops early when ``stop`` is set or rospy shuts down.
         """
         period_s = 1.0 / rate_hz if rate_hz else 0.0
         n = 0
         next_t = time.monotonic()
+        t0: tuple[float, float] | None = None  # (ROS time, frame t_s) of the first image
         for frame in frames:
             if (stop is not None and stop.is_set()) or rospy.is_shutdown():
                 break
@@ -132,7 +135,12 @@ class SearchModule:
                 elif delay > 0:
                     time.sleep(delay)
                 next_t = max(next_t + period_s, time.monotonic() - period_s)
-            self.publish(frame)
+            stamp = None
+            if stamp_from_frames:
+                if t0 is None:
+                    t0 = (rospy.Time.now().to_sec(), frame.t_s)
+                stamp = rospy.Time.from_sec(t0[0] + (frame.t_s - t0[1]))
+            self.publish(frame, stamp=stamp)
             n += 1
         flush(self.image_pub)
         return n

@@ -34,6 +34,7 @@ from thermscout.ros.markers import pinhole, victim_markers
 from thermscout.ros.motion import FrameOrder, OdomMotion, StreamStats
 from thermscout.ros.msgs import Alarm, VictimArray
 from thermscout.ros.results import alarm_msg, victim_array_msg
+from thermscout.scan import ScanPipeline
 
 log = logging.getLogger(__name__)
 
@@ -198,8 +199,6 @@ class Station:
         self._process(msg)
 
     def _start_pipeline(self) -> None:
-        from thermscout.scan import ScanPipeline
-
         if self.fps is None:
             self.fps = estimate_fps([m.header.stamp.to_sec() for m in self._probe])
             log.info("frame rate from image stamps: %.2f fps", self.fps)

@@ -16,7 +16,7 @@ from dataclasses import dataclass, field
 import cv2
 import numpy as np
 
-POSES = ("standing", "walking", "sitting", "lying", "crawling", "buried")
+POSES = ("standing", "walking", "sitting", "lying", "crawling", "buried", "supine")
 
 # Skin 32-35.5 C and clothing 26-33 C surface temperatures of people at room temperature
 # (issue 3; cf. Fernandez-Cuevas et al., Infrared Phys. Technol. 71:28, 2015).
@@ -89,7 +89,7 @@ class BodyLayer:
 
     x0: int
     y0: int
-    temp_k: np.ndarray  # (h, w) float32, valid where alpha > 0
+    pm_k: np.ndarray  # (h, w) float32 kelvin premultiplied by alpha (composite: I(1-a) + pm)
     alpha: np.ndarray  # (h, w) float32 coverage in [0, 1]
     part_index: np.ndarray  # (h, w) uint8: 1 + index into part_names, 0 outside
     part_names: tuple[str, ...]
@@ -113,25 +113,27 @@ def _chain(start, lengths, angles_deg) -> list[np.ndarray]:
 
 def skeleton(
     pose: str, height_m: float, *, phase: float = 0.0, breath: float = 0.0,
-    chest_excursion_m: float = 0.003, arm_raise_deg: float = 0.0,
+    chest_excursion_m: float = 0.003, arm_raise_deg: float = 0.0, elbow_deg: float = 0.0,
 ) -> Skeleton:
     """The parts and spots of a ``pose`` at gait ``phase`` (cycles) and breath level in [0, 1].
 
-    Front view for standing and buried people; side view (facing +x) for walking, sitting,
-    lying and crawling. Breathing lifts the shoulders (front) or pushes the chest wall out
+    Front view for standing, buried and supine (on the back, seen from above) people; side
+    view (facing +x) for walking, sitting, lying (on the side) and crawling. Breathing lifts the shoulders (front) or pushes the chest wall out
     (side) by ``breath * chest_excursion_m``.
     """
     if pose not in POSES:
         raise ValueError(f"unknown pose {pose!r}")
     h = height_m
     d = breath * chest_excursion_m
-    if pose in ("standing", "buried"):
-        return _front(h, d, phase, arm_raise_deg if pose == "buried" else 0.0, pose)
+    if pose in ("standing", "buried", "supine"):
+        raise_deg = arm_raise_deg if pose == "buried" else 0.0
+        return _front(h, d, phase, raise_deg, elbow_deg if pose == "buried" else 0.0, pose)
     return _side(h, d, phase, pose)
 
 
-def _front(h: float, d: float, phase: float, arm_raise_deg: float, pose: str) -> Skeleton:
-    sway = 2.0 * np.sin(2 * np.pi * phase)  # slow postural sway of a standing person, degrees
+def _front(h: float, d: float, phase: float, arm_raise_deg: float, elbow_deg: float,
+           pose: str) -> Skeleton:
+    sway = 0.0  # postural sway moves the whole body; the scene applies it as a translation
     sh_y = 0.818 * h + d
     sh_x = 0.115 * h
     hip_y, hip_x = 0.50 * h, 0.052 * h
@@ -141,7 +143,9 @@ def _front(h: float, d: float, phase: float, arm_raise_deg: float, pose: str) ->
     head_ax = (0.046 * h, 0.066 * h)
     arm_l = [0.186 * h, 0.146 * h]
     right = _chain((-sh_x, sh_y - 0.015 * h), arm_l, [-8 - sway, -4 - sway])
-    left = _chain((sh_x, sh_y - 0.015 * h), arm_l, [8 + arm_raise_deg + sway, 4 + arm_raise_deg])
+    # a raised arm bends at the elbow (by elbow_deg) so the hand comes back towards the head
+    left = _chain((sh_x, sh_y - 0.015 * h), arm_l,
+                  [8 + arm_raise_deg + sway, 4 + arm_raise_deg + sway - elbow_deg])
     legs = [
         _chain((s * hip_x, hip_y), [0.245 * h, 0.246 * h], [s * 3.0, s * 1.0]) for s in (-1, 1)
     ]
@@ -357,13 +361,16 @@ def render_body(
     y0 = int(np.floor(b[:, 1].min())) - margin
     x1 = int(np.ceil(b[:, 2].max())) + margin + 1
     y1 = int(np.ceil(b[:, 3].max())) + margin + 1
-    full_area = _full_area(shapes, pp, ell_deg, (x0, y0, x1, y1))
+    full_area = None
     if clip_xywh is not None:
         cx, cy, cw, ch = clip_xywh
-        x0, y0 = max(x0, cx - margin), max(y0, cy - margin)
-        x1, y1 = min(x1, cx + cw + margin), min(y1, cy + ch + margin)
-        if x1 <= x0 or y1 <= y0:
+        cut = (max(x0, cx - margin), max(y0, cy - margin), min(x1, cx + cw + margin),
+               min(y1, cy + ch + margin))
+        if cut[2] <= cut[0] or cut[3] <= cut[1]:
             return None
+        if cut != (x0, y0, x1, y1):
+            full_area = _full_area(shapes, pp, ell_deg, (x0, y0, x1, y1))
+            x0, y0, x1, y1 = cut
     w, h = x1 - x0, y1 - y0
     temp = np.zeros((h, w), np.float32)
     alpha = np.zeros((h, w), np.float32)
@@ -421,7 +428,9 @@ def render_body(
         if dk:
             temp[iy0:iy1, ix0:ix1] += np.float32(dk) * g
         spot_weights[f"{spot.name}#{k}"] = (ix0, iy0, g)
-    return BodyLayer(x0, y0, temp, alpha, part_index, names, spot_weights, full_area)
+    if full_area is None:
+        full_area = float(np.count_nonzero(alpha > 0.5))
+    return BodyLayer(x0, y0, temp * alpha, alpha, part_index, names, spot_weights, full_area)
 
 
 def _full_area(shapes, pp: np.ndarray, ell_deg: float, box: tuple[int, int, int, int]) -> float:

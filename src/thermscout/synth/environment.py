@@ -35,11 +35,19 @@ class Negative:
 
 @dataclass
 class Layer:
-    """A world-sized occluding layer (rubble in front of a victim, a pillar) at a depth."""
+    """A world-sized occluding layer (rubble in front of a victim, a pillar) at a depth.
+
+    ``temp_k`` matters only where ``alpha > 0``; the layer is composited premultiplied
+    (``pm_k = temp_k * alpha``) so sub-pixel warps never blend in the undefined outside.
+    """
 
     temp_k: np.ndarray
     alpha: np.ndarray
     depth_m: float
+
+    def __post_init__(self) -> None:
+        self.alpha = np.clip(self.alpha, 0.0, 1.0).astype(np.float32)
+        self.pm_k = (self.temp_k * self.alpha).astype(np.float32)
 
 
 def value_noise(rng: np.random.Generator, shape: tuple[int, int], scale_px: float,
@@ -181,7 +189,9 @@ def engine(rng: np.random.Generator, temp: np.ndarray, box_xywh: tuple[int, int,
     body = np.full((h, w), ambient_k + 2.0, np.float32)
     bx, by, bw, bh = w // 6, h // 5, (2 * w) // 3, (3 * h) // 5
     body[by:by + bh, bx:bx + bw] = temp_k
-    body += (temp_k - ambient_k) * 0.08 * value_noise(rng, (h, w), 5.0, octaves=1)
+    tex = value_noise(rng, (h, w), 5.0, octaves=1)
+    body += 0.3 * tex
+    body[by:by + bh, bx:bx + bw] += 0.04 * (temp_k - ambient_k) * tex[by:by + bh, bx:bx + bw]
     body = cv2.GaussianBlur(body, (0, 0), 1.2)
     temp[y:y + h, x:x + w] = body
     return Negative("engine", box_xywh, temp_k)

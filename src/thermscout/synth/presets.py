@@ -9,7 +9,7 @@ distance ``d`` has their feet at ``horizon_y + focal_px * camera_height_m / d``.
 from __future__ import annotations
 
 from collections.abc import Callable
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import cv2
 import numpy as np
@@ -34,6 +34,7 @@ class Preset:
     n_frames: int
     size: tuple[int, int]
     build: Callable[[Ctx], SceneSpec]
+    layout_overrides: tuple[str, ...] = ("ambient_k",)  # keys the builder itself reads
 
 
 @dataclass
@@ -43,6 +44,13 @@ class Ctx:
     size: tuple[int, int]
     fps: float
     n_frames: int
+    overrides: dict = field(default_factory=dict)
+
+    def pick(self, key: str, draw: Callable[[], float]) -> float:
+        """An override if given, else a draw (the draw is made either way, so overriding one
+        value leaves every other random choice of the scene unchanged)."""
+        value = draw()
+        return float(self.overrides[key]) if key in self.overrides else value
 
     @property
     def focal_px(self) -> float:
@@ -75,8 +83,9 @@ def clothing_k(rng: np.random.Generator, ambient_k: float, skin: float) -> float
     """Clothing surface between air and skin: T_amb + k (T_skin - T_amb), k 0.35-0.65 by
     insulation (ISO 9920 clothing-area heat balance, simplified)."""
     t = ambient_k + rng.uniform(0.35, 0.65) * (skin - ambient_k)
-    lo = CLOTHING_K_RANGE[0] if ambient_k > 290 else ambient_k + 2.0
-    return float(np.clip(t, lo, CLOTHING_K_RANGE[1]))
+    if ambient_k > 290.0 and skin > CLOTHING_K_RANGE[0]:  # indoors: keep to the measured range
+        t = min(max(t, CLOTHING_K_RANGE[0]), max(CLOTHING_K_RANGE[1], ambient_k + 0.3))
+    return float(t)
 
 
 def person(ctx: Ctx, pid: int, pose: str, distance_m: float, path, ambient_k: float, *,
@@ -132,7 +141,7 @@ def _victim_rubble(ctx: Ctx) -> SceneSpec:
     """Collapsed building, camera at ~1.3 m from a buried victim; a hot pipe; a dead body."""
     rng = ctx.rng
     w, h = ctx.size
-    amb = float(rng.uniform(286.0, 295.0))
+    amb = ctx.pick("ambient_k", lambda: rng.uniform(286.0, 295.0))
     shape = ctx.world()
     bg = env.indoor(rng, shape, amb, floor_y=int(MARGIN_PX + 0.18 * h))
     env.rubble(rng, bg, None, (0, int(MARGIN_PX + 0.15 * h), shape[1], shape[0]), amb,
@@ -142,7 +151,7 @@ def _victim_rubble(ctx: Ctx) -> SceneSpec:
     fg_t = np.zeros(shape, np.float32)
     fg_a = np.zeros(shape, np.float32)
     # the victim lies head up-right, body down-left under a rubble pile
-    victim_d = float(rng.uniform(1.2, 1.5))
+    victim_d = ctx.pick("distance_m", lambda: rng.uniform(1.2, 1.5))
     ppm = ctx.focal_px / victim_d
     height = 1.7
     roll = float(rng.uniform(-68.0, -56.0))
@@ -150,7 +159,8 @@ def _victim_rubble(ctx: Ctx) -> SceneSpec:
     up = np.array([np.sin(np.radians(-roll)), -np.cos(np.radians(-roll))])  # image direction
     origin = head_xy - 0.935 * height * ppm * up
     victim = person(ctx, 1, "buried", victim_d, [(0.0, *origin), (ctx.duration_s + 1, *origin)],
-                    amb, roll_deg=roll, mirror=False, arm_raise_deg=160.0)
+                    amb, roll_deg=roll, mirror=False, arm_raise_deg=110.0,
+                    elbow_deg=-110.0)
     victim.height_m = height
     victim.vitals = Vitals(
         heart_rate_bpm=float(rng.uniform(62, 98)), breath_rate_bpm=float(rng.uniform(12, 20)),
@@ -187,7 +197,7 @@ def _surveillance_still(ctx: Ctx) -> SceneSpec:
     """Fixed camera over a hall: people walk across, one stands, one sits; warm fixtures."""
     rng = ctx.rng
     w, h = ctx.size
-    amb = float(rng.uniform(292.0, 296.0))
+    amb = ctx.pick("ambient_k", lambda: rng.uniform(292.0, 296.0))
     shape = ctx.world()
     horizon, cam_h = 0.32, 2.5
     floor_y = int(ctx.ground_y(22.0, horizon, cam_h))
@@ -228,7 +238,7 @@ def _patrol_moving(ctx: Ctx) -> SceneSpec:
     rng = ctx.rng
     w, h = ctx.size
     T = ctx.duration_s
-    amb = float(rng.uniform(284.0, 292.0))
+    amb = ctx.pick("ambient_k", lambda: rng.uniform(284.0, 292.0))
     speed = 0.09 * w  # px/s of pan
     segs = (Segment(0.15 * T, 0.45 * T, speed, 0.0), Segment(0.6 * T, 0.9 * T, speed, 0.01 * h))
     pan = int(speed * 0.3 * T * 2) + 8
@@ -278,7 +288,7 @@ def _crowd_night(ctx: Ctx) -> SceneSpec:
     rng = ctx.rng
     w, h = ctx.size
     T = ctx.duration_s
-    amb = float(rng.uniform(273.5, 281.0))
+    amb = ctx.pick("ambient_k", lambda: rng.uniform(273.5, 281.0))
     shape = ctx.world()
     horizon, cam_h = 0.42, 4.0
     hy = int(ctx.ground_y(1e9, horizon, cam_h))
@@ -324,7 +334,7 @@ def _warm_room(ctx: Ctx) -> SceneSpec:
     rng = ctx.rng
     w, h = ctx.size
     T = ctx.duration_s
-    amb = float(rng.uniform(304.0, 308.0))
+    amb = ctx.pick("ambient_k", lambda: rng.uniform(304.0, 308.0))
     shape = ctx.world()
     horizon, cam_h = 0.3, 2.2
     floor_y = int(ctx.ground_y(9.0, horizon, cam_h))
@@ -361,6 +371,40 @@ def _warm_room(ctx: Ctx) -> SceneSpec:
                      sensor, ctx.focal_px, 0.05)
 
 
+def _vitals_closeup(ctx: Ctx) -> SceneSpec:
+    """One still person 1.3-1.8 m away, head to chest filling the view (paper 000, fig. 6),
+    a hot pipe beside them (warm, pulse-less), one FFC half-way."""
+    rng = ctx.rng
+    w, h = ctx.size
+    T = ctx.duration_s
+    amb = ctx.pick("ambient_k", lambda: rng.uniform(291.0, 297.0))
+    d = ctx.pick("distance_m", lambda: rng.uniform(1.3, 1.8))
+    pose = str(ctx.overrides.get("pose", "standing"))
+    if pose not in ("standing", "lying"):
+        raise ValueError(f"vitals-closeup poses are standing and lying, got {pose!r}")
+    shape = ctx.world()
+    bg = env.indoor(rng, shape, amb, floor_y=int(MARGIN_PX + 0.9 * h))
+    negs = [env.pipe(bg, ctx.px(0.9, -0.1), ctx.px(0.93, 1.1), 0.03 * w,
+                     float(rng.uniform(312.0, 325.0)), amb)]
+    ppm = ctx.focal_px / d
+    height = float(rng.uniform(1.6, 1.85))
+    if pose == "standing":
+        head = np.array(ctx.px(0.45, 0.27))
+        origin = head + np.array([0.0, 0.935 * height * ppm])
+        kw: dict = {}
+    else:  # lying on the back, seen from above, head to the right
+        head = np.array(ctx.px(0.62, 0.42))
+        origin = head - np.array([0.935 * height * ppm, 0.0])
+        kw = {"roll_deg": -90.0}
+    subject = person(ctx, 1, "supine" if pose == "lying" else "standing", d,
+                     [(0.0, *origin), (T + 1, *origin)], amb, mirror=False, **kw)
+    subject.height_m = height
+    traj = trajectory(rng, ctx.n_frames, ctx.fps, start_xy=(MARGIN_PX, MARGIN_PX))
+    sensor = SensorModel(ffc_times_s=(0.5 * T,))
+    return SceneSpec(ctx.name, ctx.size, ctx.fps, ctx.n_frames, amb, bg, [], negs, [subject],
+                     traj, sensor, ctx.focal_px, subject.vitals.pulse_amplitude_k)
+
+
 PRESETS: dict[str, Preset] = {
     p.name: p
     for p in (
@@ -375,7 +419,7 @@ PRESETS: dict[str, Preset] = {
         Preset("victim-rubble",
                "still robot 1.3 m from a partly buried living victim (head, neck, raised hand "
                "visible; pulse 30-80 mK, breathing); a hot pipe; a dead body cooling",
-               30.0, 900, (320, 256), _victim_rubble),
+               30.0, 900, (320, 256), _victim_rubble, ("ambient_k", "distance_m")),
         Preset("crowd-night",
                "street at night, air 0-8 C: eleven people at 8-30 m, most crossing; "
                "a warm car engine, a dog, a street lamp, a cold sky",
@@ -384,5 +428,9 @@ PRESETS: dict[str, Preset] = {
                "hot room, air 31-35 C (low contrast): sitting, lying and walking people; "
                "radiator, hot pipe, lamp and a cat",
                30.0, 600, (320, 256), _warm_room),
+        Preset("vitals-closeup",
+               "one still person 1.3-1.8 m away (head to chest in view; pose standing or "
+               "lying), a hot pipe beside them, an FFC half-way; for heart-rate tests",
+               30.0, 750, (320, 256), _vitals_closeup, ("ambient_k", "distance_m", "pose")),
     )
 }

@@ -37,6 +37,15 @@ PULSE_DELAY_S = {"carotid": 0.0, "temporal": 0.03, "radial": 0.08}
 # Newton cooling of a body after death: skin 3-5 h time constant at room temperature
 # (algor mortis ~0.8-1 K/h for the core in the first hours; Henssge's nomogram).
 DEAD_COOLING_TAU_S = 4 * 3600.0
+# spots that do not follow the pulse or the breath (alive, dead): warm canthi, cool nose tip
+_STATIC_SPOTS = {
+    True: {"canthus": bodies.CANTHUS_K, "nose": bodies.NOSE_TIP_K},
+    False: {"canthus": 0.3, "nose": bodies.NOSE_TIP_K / 2},
+}
+STATIC_POSES = ("standing", "sitting", "lying", "buried", "supine")
+# Postural sway of the centre of pressure: standing quietly 5-10 mm RMS at 0.1-0.5 Hz (Prieto
+# et al., IEEE TBME 43:956, 1996); seated ~2 mm; lying still only the breath moves the body.
+SWAY_M = {"standing": 0.006, "sitting": 0.002}
 
 
 @dataclass
@@ -62,6 +71,7 @@ class BodySpec:
     roll_deg: float = 0.0
     mirror: bool | None = None  # None: face the direction of motion
     arm_raise_deg: float = 0.0
+    elbow_deg: float = 0.0
     cooling: bool = False
     stride_m: float | None = None
 
@@ -99,6 +109,10 @@ class _Track:
     gait_phase: np.ndarray
     origin_xy: np.ndarray  # (n, 2) world pixels, NaN where absent
     mirror: np.ndarray  # (n,) bool
+    breath: np.ndarray  # (n,) chest displacement in [0, 1]
+    spots_k: dict[str, np.ndarray]  # spot name -> (n,) temperature change (pulse, nostril)
+    static: bool  # drawn once and blended (see Scene._static_layer)
+    sway_px: np.ndarray  # (n, 2) whole-body displacement in pixels (static bodies)
 
 
 class Scene:
@@ -124,6 +138,7 @@ class Scene:
         rng = np.random.default_rng([self.seed, 101])
         self._tracks = [self._track(b, rng) for b in spec.bodies]
         self._truth: dict[str, Any] | None = None
+        self._static: dict[int, tuple[bodies.BodyLayer, bodies.BodyLayer] | None] = {}
 
     def __len__(self) -> int:
         return self.n_frames
@@ -199,7 +214,28 @@ class Scene:
         if v.heart_rate_bpm is not None:
             hr = heart_rate_series(t, v, rng, br)
             hr_ph = phase_from_rate(hr, t, rng.uniform())
-        return _Track(b, px_per_m, hr, br, hr_ph, br_ph, gait, origin, mirror)
+        spots: dict[str, np.ndarray] = {}
+        breath = np.zeros(len(t))
+        if hr_ph is not None:
+            for name, delay in PULSE_DELAY_S.items():
+                ph = np.interp(t - delay, t, hr_ph, left=hr_ph[0] - delay * hr[0] / 60.0)
+                spots[name] = v.pulse_amplitude_k * pulse_waveform(ph)
+        if br_ph is not None:
+            breath = breath_waveform(br_ph)
+            spots["nostril"] = v.nostril_amplitude_k * nostril_waveform(br_ph)
+        static = (b.kind == "person" and b.pose in STATIC_POSES
+                  and bool(np.all(path[:, 1:] == path[0, 1:])))
+        sway = np.zeros((len(t), 2))
+        amp = SWAY_M.get(b.pose, 0.0) * px_per_m if b.vitals.alive else 0.0
+        if static and amp:
+            ph = rng.uniform(0, 2 * np.pi, 4)
+            f = (0.13, 0.37)  # two incommensurate sway components
+            sway[:, 0] = amp * (0.8 * np.sin(2 * np.pi * f[0] * t + ph[0])
+                                + 0.4 * np.sin(2 * np.pi * f[1] * t + ph[1]))
+            sway[:, 1] = 0.3 * amp * (np.sin(2 * np.pi * f[0] * t + ph[2])
+                                      + 0.5 * np.sin(2 * np.pi * f[1] * t + ph[3]))
+        return _Track(b, px_per_m, hr, br, hr_ph, br_ph, gait, origin, mirror, breath, spots,
+                      static, sway)
 
     # ---- rendering --------------------------------------------------------------------------
 
@@ -256,11 +292,12 @@ class Scene:
         drawn: list[tuple[_Track, bodies.BodyLayer]] = []
         for _, item in items:
             if isinstance(item, Layer):
-                lt = cv2.warpAffine(item.temp_k, m, (w, h), flags=cv2.INTER_LINEAR,
+                lt = cv2.warpAffine(item.pm_k, m, (w, h), flags=cv2.INTER_LINEAR,
                                     borderMode=cv2.BORDER_CONSTANT)
                 la = cv2.warpAffine(item.alpha, m, (w, h), flags=cv2.INTER_LINEAR,
                                     borderMode=cv2.BORDER_CONSTANT)
-                img += la * (lt - img)
+                img *= 1.0 - la
+                img += lt
                 owner[la > 0.5] = 0
                 continue
             layer = self._body_layer(item, i, off)
@@ -285,36 +322,99 @@ class Scene:
         vx, vy = o[0] - off[0], o[1] - off[1]
         if vx < -reach or vx > w + reach or vy < -reach or vy > h + reach:
             return None
-        t = self._t[i]
-        amb = self.spec.ambient_k
-        skin, cloth = b.skin_k, b.clothing_k
-        if b.cooling:
-            decay = np.exp(-t / DEAD_COOLING_TAU_S)
-            skin = amb + (skin - amb) * decay
-            cloth = amb + (cloth - amb) * decay
-        temps = {"skin": skin, "cloth": cloth, "hair": b.hair_k, "shoe": b.shoe_k, "fur": cloth}
-        spot_k: dict[str, float] = {"canthus": bodies.CANTHUS_K if b.vitals.alive else 0.3,
-                                    "nose": bodies.NOSE_TIP_K}
-        breath = 0.0
-        if tr.hr_phase is not None:
-            for name, delay in PULSE_DELAY_S.items():
-                ph = float(np.interp(t - delay, self._t, tr.hr_phase))
-                spot_k[name] = b.vitals.pulse_amplitude_k * float(pulse_waveform(np.asarray(ph)))
-        if tr.br_phase is not None:
-            breath = float(breath_waveform(np.asarray(tr.br_phase[i])))
-            spot_k["nostril"] = b.vitals.nostril_amplitude_k * float(
-                nostril_waveform(np.asarray(tr.br_phase[i])))
-        if b.kind == "person":
-            sk = bodies.skeleton(b.pose, b.height_m, phase=float(tr.gait_phase[i]), breath=breath,
-                                 chest_excursion_m=b.vitals.chest_excursion_m,
-                                 arm_raise_deg=b.arm_raise_deg)
-        else:
-            sk = bodies.animal_skeleton(b.height_m, phase=float(tr.gait_phase[i]))
+        if tr.static:
+            return self._static_layer(tr, i, off)
+        sk = self._skeleton(tr, i)
         return bodies.render_body(
             sk, origin_xy=(vx, vy), px_per_m=tr.px_per_m, roll_deg=b.roll_deg,
-            mirror=bool(tr.mirror[i]), temps_k=temps, ambient_k=amb, spot_k=spot_k,
+            mirror=bool(tr.mirror[i]), temps_k=self._temps(b, i), ambient_k=self.spec.ambient_k,
+            spot_k={**_STATIC_SPOTS[b.vitals.alive], **{k: float(v[i]) for k, v in
+                                                         tr.spots_k.items()}},
             clip_xywh=(0, 0, w, h),
         )
+
+    def _skeleton(self, tr: _Track, i: int, breath: float | None = None) -> bodies.Skeleton:
+        b = tr.spec
+        if b.kind != "person":
+            return bodies.animal_skeleton(b.height_m, phase=float(tr.gait_phase[i]))
+        return bodies.skeleton(
+            b.pose, b.height_m, phase=float(tr.gait_phase[i]),
+            breath=float(tr.breath[i]) if breath is None else breath,
+            chest_excursion_m=b.vitals.chest_excursion_m, arm_raise_deg=b.arm_raise_deg,
+            elbow_deg=b.elbow_deg)
+
+    def _temps(self, b: BodySpec, i: int) -> dict[str, float]:
+        amb = self.spec.ambient_k
+        decay = float(np.exp(-self._t[i] / DEAD_COOLING_TAU_S)) if b.cooling else 1.0
+        temps = {"skin": b.skin_k, "cloth": b.clothing_k, "hair": b.hair_k, "shoe": b.shoe_k,
+                 "fur": b.clothing_k}
+        return {k: amb + (v - amb) * decay for k, v in temps.items()}
+
+    def _static_layer(self, tr: _Track, i: int, off: np.ndarray) -> bodies.BodyLayer | None:
+        """A body that does not move except by breathing: rendered once at rest and once at
+        full inhalation in world pixels; each frame blends the two (sub-pixel chest motion
+        changes edge coverage linearly), adds the pulse and breath spots, cools a dead body,
+        and follows the camera with a sub-pixel warp like the background."""
+        cache = self._static.get(tr.spec.id)
+        if cache is None:
+            cache = self._static[tr.spec.id] = self._render_static(tr)
+        if cache is None:
+            return None
+        rest, full = cache
+        b = tr.spec
+        amb = np.float32(self.spec.ambient_k)
+        br = np.float32(tr.breath[i])
+        alpha = rest.alpha + br * (full.alpha - rest.alpha)
+        pm = rest.pm_k + br * (full.pm_k - rest.pm_k)
+        if b.cooling:
+            decay = np.float32(np.exp(-self._t[i] / DEAD_COOLING_TAU_S))
+            pm = alpha * amb + decay * (pm - alpha * amb)
+        for key, (sx0, sy0, g) in rest.spot_weights.items():
+            series = tr.spots_k.get(key.split("#")[0])
+            if series is not None and series[i]:
+                gh, gw = g.shape
+                pm[sy0:sy0 + gh, sx0:sx0 + gw] += np.float32(series[i]) * g * alpha[
+                    sy0:sy0 + gh, sx0:sx0 + gw]
+        off = off - tr.sway_px[i]  # the body sways, i.e. moves against the view
+        ix, iy = int(np.floor(off[0])), int(np.floor(off[1]))
+        fx, fy = float(off[0] - ix), float(off[1] - iy)
+        m = np.float32([[1, 0, 1 - fx], [0, 1, 1 - fy]])
+        h, w = alpha.shape
+        size = (w + 2, h + 2)
+        pm_v = cv2.warpAffine(pm, m, size, flags=cv2.INTER_LINEAR, borderMode=cv2.BORDER_CONSTANT)
+        a_v = cv2.warpAffine(alpha, m, size, flags=cv2.INTER_LINEAR, borderMode=cv2.BORDER_CONSTANT)
+        part = cv2.warpAffine(rest.part_index, m, size, flags=cv2.INTER_NEAREST,
+                              borderMode=cv2.BORDER_CONSTANT)
+        spots = {}
+        for key, (sx0, sy0, g) in rest.spot_weights.items():
+            spots[key] = (sx0 + 1 if fx < 0.5 else sx0, sy0 + 1 if fy < 0.5 else sy0, g)
+        return bodies.BodyLayer(rest.x0 - ix - 1, rest.y0 - iy - 1, pm_v, a_v, part,
+                                rest.part_names, spots, rest.full_area_px)
+
+    def _render_static(self, tr: _Track) -> tuple[bodies.BodyLayer, bodies.BodyLayer] | None:
+        b = tr.spec
+        offs = self.spec.trajectory.offsets_xy
+        w, h = self.size
+        lo = np.floor((offs - tr.sway_px).min(axis=0)).astype(int) - 2
+        hi = np.ceil((offs - tr.sway_px).max(axis=0)).astype(int) + 2
+        clip = (int(lo[0]), int(lo[1]), int(hi[0] - lo[0]) + w, int(hi[1] - lo[1]) + h)
+        i0 = int(np.flatnonzero(np.isfinite(tr.origin_xy[:, 0]))[0])
+        o = tr.origin_xy[i0]
+        temps = {k: v for k, v in self._temps(b, 0).items()}
+        layers = []
+        for breath in (0.0, 1.0):
+            layer = bodies.render_body(
+                self._skeleton(tr, i0, breath), origin_xy=(float(o[0]), float(o[1])),
+                px_per_m=tr.px_per_m, roll_deg=b.roll_deg, mirror=bool(tr.mirror[i0]),
+                temps_k=temps, ambient_k=self.spec.ambient_k, spot_k=_STATIC_SPOTS[b.vitals.alive],
+                clip_xywh=clip)
+            if layer is None:
+                return None
+            layers.append(layer)
+        rest, full = layers
+        if rest.alpha.shape != full.alpha.shape or (rest.x0, rest.y0) != (full.x0, full.y0):
+            full = _reframe(full, rest)
+        return rest, full
 
     # ---- truth ------------------------------------------------------------------------------
 
@@ -469,7 +569,8 @@ def _composite(img: np.ndarray, owner: np.ndarray, layer: bodies.BodyLayer, tag:
     csl = np.s_[y0 - layer.y0:y1 - layer.y0, x0 - layer.x0:x1 - layer.x0]
     a = layer.alpha[csl]
     sl = img[y0:y1, x0:x1]
-    sl += a * (layer.temp_k[csl] - sl)
+    sl *= 1.0 - a
+    sl += layer.pm_k[csl]
     owner[y0:y1, x0:x1][a > 0.5] = tag
     return True
 
@@ -478,3 +579,20 @@ def _union(a: list[int], b: list[int]) -> list[int]:
     x0, y0 = min(a[0], b[0]), min(a[1], b[1])
     x1, y1 = max(a[0] + a[2], b[0] + b[2]), max(a[1] + a[3], b[1] + b[3])
     return [x0, y0, x1 - x0, y1 - y0]
+
+
+def _reframe(layer: bodies.BodyLayer, like: bodies.BodyLayer) -> bodies.BodyLayer:
+    """``layer`` re-cut to the canvas of ``like`` (zero where it has no pixels)."""
+    h, w = like.alpha.shape
+    out = []
+    for arr in (layer.pm_k, layer.alpha):
+        o = np.zeros((h, w), arr.dtype)
+        dx, dy = layer.x0 - like.x0, layer.y0 - like.y0
+        lh, lw = arr.shape
+        x0, y0 = max(dx, 0), max(dy, 0)
+        x1, y1 = min(dx + lw, w), min(dy + lh, h)
+        if x1 > x0 and y1 > y0:
+            o[y0:y1, x0:x1] = arr[y0 - dy:y1 - dy, x0 - dx:x1 - dx]
+        out.append(o)
+    return bodies.BodyLayer(like.x0, like.y0, out[0], out[1], like.part_index, like.part_names,
+                            like.spot_weights, like.full_area_px)

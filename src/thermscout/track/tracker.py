@@ -92,6 +92,7 @@ class Tracker:
         gate_growth_per_s: float = 0.5,
         max_speed_px_s: float = 200.0,
         velocity_smoothing: float = 0.3,
+        max_size_ratio: float = 2.0,
     ) -> None:
         if max_age_s <= 0:
             raise ConfigError(f"max_age_s must be positive, got {max_age_s}")
@@ -99,6 +100,8 @@ class Tracker:
             raise ConfigError(f"min_iou must be in [0, 1), got {min_iou}")
         if gate_sizes <= 0:
             raise ConfigError(f"gate_sizes must be positive, got {gate_sizes}")
+        if max_size_ratio < 1:
+            raise ConfigError(f"max_size_ratio must be >= 1, got {max_size_ratio}")
         self.rule_factory = rule_factory
         self.max_age_s = max_age_s
         self.min_iou = min_iou
@@ -106,6 +109,7 @@ class Tracker:
         self.gate_growth_per_s = gate_growth_per_s
         self.max_speed_px_s = max_speed_px_s
         self.velocity_smoothing = velocity_smoothing
+        self.max_size_ratio = max_size_ratio
         self.tracks: list[Track] = []
         self.offset_px = np.zeros(2)  # accumulated camera shift: image = scene + offset
         self._next_key = 1
@@ -134,13 +138,19 @@ class Tracker:
 
     # -- association -----------------------------------------------------------------------
     def _cost(self, pred_abs: np.ndarray, det_abs: np.ndarray, unseen_s: np.ndarray) -> np.ndarray:
+        """Assignment cost: ``1 - IoU`` for overlapping boxes; otherwise ``1 + distance`` (in box
+        sizes) for boxes of similar size inside the gate; infinite (never) for the rest."""
         iou = iou_matrix(pred_abs, det_abs)
-        size = np.sqrt(pred_abs[:, 2] * pred_abs[:, 3])[:, None]
+        size_t = np.sqrt(pred_abs[:, 2] * pred_abs[:, 3])[:, None]
+        size_d = np.sqrt(det_abs[:, 2] * det_abs[:, 3])[None, :]
+        ratio = np.maximum(size_t, size_d) / np.maximum(np.minimum(size_t, size_d), 1e-6)
         dist = np.linalg.norm(_centres(pred_abs)[:, None, :] - _centres(det_abs)[None, :, :], axis=2)
-        dist_norm = dist / np.maximum(size, 1.0)
+        dist_norm = dist / np.maximum(0.5 * (size_t + size_d), 1.0)
         gate = self.gate_sizes * (1.0 + self.gate_growth_per_s * unseen_s)[:, None]
-        cost = np.where(iou >= max(self.min_iou, 1e-9), 1.0 - iou, 1.0 + dist_norm)
-        return np.where((iou >= max(self.min_iou, 1e-9)) | (dist_norm <= gate), cost, np.inf)
+        overlap = iou >= max(self.min_iou, 1e-9)
+        near = (dist_norm <= gate) & (ratio <= self.max_size_ratio)
+        cost = np.where(overlap, 1.0 - iou, 1.0 + dist_norm)
+        return np.where(overlap | near, cost, np.inf)
 
     def update(
         self,

@@ -11,14 +11,20 @@ import numpy as np
 from thermscout.errors import ConfigError
 from thermscout.roi.parts import BodyParts, PartLocator, locate_parts
 from thermscout.types import Frame, Units
-from thermscout.vitals.breathing import BREATH_BAND_PER_MIN, BREATH_MIN_DURATION_S, breathing_rate
-from thermscout.vitals.pulsemap import SELECTION_MARGIN_DB, choose_cells, fill_gaps
+from thermscout.vitals.breathing import (
+    BREATH_BAND_PER_MIN, BREATH_MIN_DURATION_S, best_breathing_rate,
+)
+from thermscout.vitals.pulsemap import (
+    SELECTION_MARGIN_DB, cell_spectra, choose_cells, fill_gaps, inverse_variance_signal,
+)
 from thermscout.vitals.rate import HR_BAND_BPM, RateEstimate, heart_rate, pow2_length
 from thermscout.vitals.signal import PatchFollower, equalize, is_frozen, working_image
 from thermscout.vitals.spectrum import snr_gate_db
 from thermscout.vitals.wavelet import cwt_bandpass
 
-GRID_MAX = 32  # cells per side of the watched region (bounds memory and the per-second FFT)
+GRID_MAX = 64  # cells per side of the watched region (bounds memory and the per-second FFT)
+ROI_GRID_MAX = 32  # pixels per side sampled from a given ROI (larger ROIs are area-averaged)
+FOLLOW_MARGIN_PX = 10  # context around the ROI / head and neck the follower registers
 JUMP_FRACTION = 0.25  # the box centre moving more than this x its size restarts the window
 MAX_GAP_S = 1.0  # no update for longer restarts the window
 
@@ -105,6 +111,7 @@ class VitalsMonitor:
         """Forget the person: the next update starts a new window."""
         self._rows: deque[np.ndarray] = deque(maxlen=self._cap)
         self._times: deque[float] = deque(maxlen=self._cap)
+        self._shifts: deque[tuple[float, float]] = deque(maxlen=self._cap)
         self._ref_box: tuple[int, int, int, int] | None = None
         self._region: tuple[int, int, int, int] | None = None
         self._grid: tuple[int, int] = (1, 1)
@@ -121,6 +128,7 @@ class VitalsMonitor:
     def _start(self, img: np.ndarray, box, mask) -> None:
         self._rows.clear()
         self._times.clear()
+        self._shifts.clear()
         self._ref_box = box
         h, w = img.shape
         if self.fixed_roi is not None:
@@ -135,11 +143,16 @@ class VitalsMonitor:
         x1, y1 = min(x + rw, w), min(y + rh, h)
         self._region = (x0, y0, max(x1 - x0, 1), max(y1 - y0, 1))
         rw, rh = self._region[2], self._region[3]
-        cell = max(1, int(np.ceil(max(rw, rh) / GRID_MAX)))
-        self._grid = (1, 1) if self.fixed_roi is not None else (max(rh // cell, 1), max(rw // cell, 1))
-        # follow the person with their box's content (or the ROI's surroundings)
-        follow_box = self._region if self.fixed_roi is None else _grow(self.fixed_roi, 8, (h, w))
-        self._follower = PatchFollower(img, follow_box, margin_px=2) if self.follow else None
+        cap = ROI_GRID_MAX if self.fixed_roi is not None else GRID_MAX
+        cell = max(1, int(np.ceil(max(rw, rh) / cap)))
+        self._grid = (max(rh // cell, 1), max(rw // cell, 1))
+        # follow the ROI's surroundings, or the head and neck (the most rigid skin in view)
+        if self.fixed_roi is not None:
+            anchor = self.fixed_roi
+        else:
+            anchor = _union([self.parts.head, self.parts.neck]) or self._region  # type: ignore[union-attr]
+        follow_box = _grow(anchor, FOLLOW_MARGIN_PX, (h, w))
+        self._follower = PatchFollower(img, follow_box, margin_px=0) if self.follow else None
 
     # -- per frame ---------------------------------------------------------------------------
     def update(self, frame: Frame, box_xywh, mask: np.ndarray | None = None) -> None:
@@ -169,12 +182,14 @@ class VitalsMonitor:
         if frozen:
             self._rows.append(np.full(self._grid[0] * self._grid[1], np.nan, np.float32))
             self._times.append(t)
+            self._shifts.append((np.nan, np.nan))
         else:
             coarse = ((box[0] + box[2] / 2) - (self._ref_box[0] + self._ref_box[2] / 2),
                       (box[1] + box[3] / 2) - (self._ref_box[1] + self._ref_box[3] / 2))
             shift = self._follower.update(img, coarse) if self._follower is not None else coarse
             self._rows.append(self._sample(img, shift))
             self._times.append(t)
+            self._shifts.append(shift)
             if frame.units is not Units.AGC and not self.equalize:
                 self._peak_skin_k = _peak(img, box, mask)
         if self._last_est_t is None or t - self._last_est_t >= self.update_period_s - 1e-9:
@@ -205,24 +220,26 @@ class VitalsMonitor:
         xh = x[-m:]
         band_hz = (self.band_bpm[0] / 60.0, self.band_bpm[1] / 60.0)
         br_hz = (self.breath_band[0] / 60.0, self.breath_band[1] / 60.0)
-        if xh.shape[1] == 1:
-            hr_sig, margin, roi = xh[:, 0], 0.0, self._roi_now()
-            br_sig = x[:, 0]
-            score_map = None
+        score_map = None
+        if self.fixed_roi is not None:
+            _, p = cell_spectra(xh, self.fps, band_hz)
+            hr_sig, margin, roi = inverse_variance_signal(xh, p), 0.0, self._roi_now()
+            _, pb = cell_spectra(x, self.fps, br_hz)
+            br_sig = inverse_variance_signal(x, pb)
         else:
-            choice = choose_cells(xh, self.fps, band_hz, self._grid)
-            hr_sig = xh[:, choice.index].mean(axis=1)
+            choice, hr_sig = choose_cells(xh, self.fps, band_hz, self._grid)
             margin, roi = self.selection_margin_db, self._cells_roi(choice.index)
             score_map = choice.score_map
-            bchoice = choose_cells(x, self.fps, br_hz, self._grid)
-            br_sig = x[:, bchoice.index].mean(axis=1)
+            _, br_sig = choose_cells(x, self.fps, br_hz, self._grid)
         bins = (band_hz[1] - band_hz[0]) * m / self.fps
         hr = heart_rate(hr_sig, self.fps, band_bpm=self.band_bpm, method=self.method,
                         min_snr_db=snr_gate_db(bins) + margin)
         if n >= BREATH_MIN_DURATION_S * self.fps:
-            bbins = (br_hz[1] - br_hz[0]) * n / self.fps
-            br = breathing_rate(br_sig, self.fps, band_per_min=self.breath_band,
-                                method=self.method, min_snr_db=snr_gate_db(bbins) + margin)
+            # breath shows as nostril temperature or as the chest/head rising (the follower)
+            sh = fill_gaps(np.asarray(self._shifts, dtype=np.float64))
+            cands = [br_sig] + ([sh[:, 0], sh[:, 1]] if self._follower is not None else [])
+            br = best_breathing_rate(cands, self.fps, band_per_min=self.breath_band,
+                                     method=self.method, extra_gate_db=1.0 + margin)
         else:
             br = RateEstimate(None, 0.0, -np.inf,
                               f"collecting: {n / self.fps:.1f} s of {BREATH_MIN_DURATION_S:g} s", n)

@@ -19,7 +19,7 @@ from scipy import signal as sps
 
 # Extra SNR a map-chosen ROI must show over the single-signal gate (noise-only FPR < 0.5 %).
 SELECTION_MARGIN_DB = 6.0
-TOP_CELLS = 4  # cells averaged into the chosen ROI (a spot of 1-2 cells plus its neighbours)
+TOP_CELLS = 8  # cells averaged into the chosen ROI (spots of 1-2 cells plus their neighbours)
 
 
 @dataclass(frozen=True, eq=False)
@@ -42,25 +42,41 @@ def fill_gaps(x: np.ndarray) -> np.ndarray:
     return x
 
 
-def choose_cells(
-    cells: np.ndarray, fps: float, band_hz: tuple[float, float], grid_hw: tuple[int, int],
-    *, top: int = TOP_CELLS, exclude_hz: tuple[float, float] | None = None,
-) -> CellChoice:
-    """The ``top`` cells of ``cells`` (N samples, P cells) with the most power at the band peak
-    of their averaged normalised spectra."""
+def cell_spectra(
+    cells: np.ndarray, fps: float, band_hz: tuple[float, float]
+) -> tuple[np.ndarray, np.ndarray]:
+    """In-band frequencies (F,) and Hann-windowed power (F, P) of each detrended cell series."""
     x = sps.detrend(cells, axis=0)
     n = len(x)
     nfft = 1 << int(np.ceil(np.log2(2 * n)))
     spec = np.abs(np.fft.rfft(x * np.hanning(n)[:, None], nfft, axis=0)) ** 2
     freqs = np.fft.rfftfreq(nfft, 1.0 / fps)
     inband = (freqs >= band_hz[0]) & (freqs <= band_hz[1])
-    p = spec[inband]
-    p = p / np.maximum(np.median(p, axis=0, keepdims=True), 1e-30)
-    mean_spec = p.mean(axis=1)
-    k = int(np.argmax(mean_spec))
-    peak_hz = float(freqs[inband][k])
-    lo, hi = max(k - 1, 0), min(k + 2, len(p))
-    score = p[lo:hi].sum(axis=0)
+    return freqs[inband], spec[inband]
+
+
+def inverse_variance_signal(cells: np.ndarray, band_power: np.ndarray) -> np.ndarray:
+    """Mean of the cells weighted by 1 / their in-band power: cells on an edge, where the
+    smallest motion swings the value by tenths of a kelvin, count for little, and cells of
+    evenly warm skin (where a pulse is read) for much. The weights ignore *where* in the band
+    the power lies, so they cannot favour a frequency."""
+    v = band_power.sum(axis=0)
+    w = 1.0 / np.maximum(v, 1e-30)
+    return cells @ (w / w.sum())
+
+
+def choose_cells(
+    cells: np.ndarray, fps: float, band_hz: tuple[float, float], grid_hw: tuple[int, int],
+    *, top: int = TOP_CELLS,
+) -> tuple[CellChoice, np.ndarray]:
+    """The ``top`` cells with the most power at the band peak of the cells' averaged
+    normalised spectra, and their inverse-variance weighted mean signal."""
+    freqs, p = cell_spectra(cells, fps, band_hz)
+    pn = p / np.maximum(np.median(p, axis=0, keepdims=True), 1e-30)
+    k = int(np.argmax(pn.mean(axis=1)))
+    lo, hi = max(k - 1, 0), min(k + 2, len(pn))
+    score = pn[lo:hi].sum(axis=0)
     top = min(top, score.size)
     index = np.argsort(-score)[:top]
-    return CellChoice(index, peak_hz, score.reshape(grid_hw))
+    sig = inverse_variance_signal(cells[:, index], p[:, index])
+    return CellChoice(index, float(freqs[k]), score.reshape(grid_hw)), sig

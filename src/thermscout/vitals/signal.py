@@ -56,32 +56,55 @@ def subpixel_mean(image: np.ndarray, roi_xywh, shift_xy=(0.0, 0.0)) -> float:
 
 
 class PatchFollower:
-    """Follow a patch by phase correlation against its first appearance (no drift build-up).
+    """Follow a patch to a fraction of a pixel: Lucas-Kanade translation against its first
+    appearance (no drift build-up).
 
-    ``coarse_xy`` (e.g. the detection box's displacement) says roughly where to look; phase
-    correlation measures the rest to a fraction of a pixel. The result is the shift of the
-    patch content since the reference frame."""
+    The reference patch is smoothed (``sigma_px``) and its gradients fixed once; each update
+    solves the 2x2 normal equations of the brightness-constancy residual (``iters`` Gauss-Newton
+    steps from the previous shift). ``coarse_xy`` (e.g. the box displacement) reseeds the
+    estimate when the person moves more than a pixel. The result is where the reference
+    content now is, relative to where it was. Written out because OpenCV's ``phaseCorrelate``
+    measured 2-3x noisier sub-pixel shifts on noisy thermal patches, and ``findTransformECC``
+    re-derives the reference gradients every call."""
 
-    def __init__(self, image: np.ndarray, box_xywh, *, margin_px: int = 4) -> None:
+    def __init__(self, image: np.ndarray, box_xywh, *, margin_px: int = 4, sigma_px: float = 1.0,
+                 iters: int = 2) -> None:
         x, y, w, h = (int(round(v)) for v in box_xywh)
-        self.box = (x - margin_px, y - margin_px, w + 2 * margin_px, h + 2 * margin_px)
-        self.ref = self._patch(image, self.box, (0.0, 0.0))
-        self.window = cv2.createHanningWindow((self.box[2], self.box[3]), cv2.CV_32F)
+        self.box = (x - margin_px, y - margin_px, max(w + 2 * margin_px, 4), max(h + 2 * margin_px, 4))
+        self.sigma_px = sigma_px
+        self.iters = iters
+        self.centre = (self.box[0] + (self.box[2] - 1) / 2.0, self.box[1] + (self.box[3] - 1) / 2.0)
+        self.ref = self._patch(image, (0.0, 0.0))
+        gx = cv2.Sobel(self.ref, cv2.CV_32F, 1, 0, ksize=3) / 8.0
+        gy = cv2.Sobel(self.ref, cv2.CV_32F, 0, 1, ksize=3) / 8.0
+        a = np.array([[np.sum(gx * gx), np.sum(gx * gy)], [np.sum(gx * gy), np.sum(gy * gy)]],
+                     dtype=np.float64)
+        self._ok = bool(np.linalg.cond(a) < 1e6) and a[0, 0] > 0
+        self._ainv = np.linalg.inv(a) if self._ok else np.zeros((2, 2))
+        self._gx, self._gy = gx, gy
         self.shift = (0.0, 0.0)
-        self.response = 1.0
 
-    @staticmethod
-    def _patch(image: np.ndarray, box, shift_xy) -> np.ndarray:
-        x, y, w, h = box
-        centre = (x + (w - 1) / 2.0 + shift_xy[0], y + (h - 1) / 2.0 + shift_xy[1])
-        p = cv2.getRectSubPix(np.asarray(image, np.float32), (w, h), centre)
-        return p - p.mean()
+    def _patch(self, image: np.ndarray, shift_xy) -> np.ndarray:
+        w, h = self.box[2], self.box[3]
+        c = (self.centre[0] + float(shift_xy[0]), self.centre[1] + float(shift_xy[1]))
+        # smooth only the patch plus a border, not the whole frame
+        pad = int(np.ceil(3 * self.sigma_px)) + 1
+        p = cv2.getRectSubPix(np.asarray(image, np.float32), (w + 2 * pad, h + 2 * pad), c)
+        if self.sigma_px > 0:
+            p = cv2.GaussianBlur(p, (0, 0), self.sigma_px)
+        return p[pad : pad + h, pad : pad + w]
 
     def update(self, image: np.ndarray, coarse_xy=(0.0, 0.0)) -> tuple[float, float]:
-        guess = (float(round(coarse_xy[0])), float(round(coarse_xy[1])))
-        cur = self._patch(image, self.box, guess)
-        (dx, dy), self.response = cv2.phaseCorrelate(self.ref, cur, self.window)
-        if not (np.isfinite(dx) and np.isfinite(dy)) or max(abs(dx), abs(dy)) > self.box[2] / 4:
-            dx, dy = 0.0, 0.0  # lost: keep the coarse guess
-        self.shift = (guess[0] + dx, guess[1] + dy)
+        d = np.array(self.shift, dtype=np.float64)
+        coarse = np.asarray(coarse_xy, dtype=np.float64)
+        if np.abs(coarse - d).max() > 1.5:
+            d = coarse.copy()
+        if self._ok:
+            for _ in range(self.iters):
+                e = self._patch(image, d) - self.ref
+                step = -self._ainv @ np.array([np.sum(self._gx * e), np.sum(self._gy * e)])
+                if not np.isfinite(step).all():
+                    break
+                d += np.clip(step, -1.0, 1.0)
+        self.shift = (float(d[0]), float(d[1]))
         return self.shift

@@ -23,7 +23,9 @@ from thermscout.radiometry.palette import LUTS, PALETTES, render_frame
 from thermscout.web.auth import AccessMiddleware
 from thermscout.web.clips import ClipCache, ClipError, PathEscape, clip_relative, safe_path
 from thermscout.web.state import Client, ConsoleState, clean_json
-from thermscout.web.view import ViewCache, box_stats_c, encode_jpeg, encode_png, frame_header, pack_frame, thumbnail
+from thermscout.web.view import (
+    ViewCache, box_stats_c, colorize_fast, encode_jpeg, encode_png, frame_header, pack_frame, thumbnail,
+)
 
 log = logging.getLogger("thermscout.web")
 
@@ -250,29 +252,42 @@ def vitals_payload(state: ConsoleState, victim_id: int) -> dict[str, Any] | None
     if got is None:
         return None
     t_s, debug = got
-    return {"id": victim_id, "t_s": t_s, **figures_from_debug(debug)}
+    return {"id": victim_id, "frame_t_s": t_s, **figures_from_debug(debug)}
 
 
 def figures_from_debug(debug: dict[str, Any]) -> dict[str, Any]:
-    """Plot-ready arrays (decimated) and the scalogram as a false-colour JPEG data URL."""
+    """Figures 7-9 from ``VitalsMonitor.debug()``: decimated 1-D series, the scalogram as a
+    false-colour JPEG data URL, and the selected heart-rate band (Hz) of the wavelet filter."""
     out: dict[str, Any] = {}
     for key, value in debug.items():
-        if isinstance(value, np.ndarray) and value.ndim == 2 and value.size > 0:
-            mag = np.abs(value).astype(np.float64)
-            peak = float(mag.max()) or 1.0
-            img8 = np.clip(mag / peak * 255.0, 0, 255).astype(np.uint8)
-            rgb = LUTS["rainbow"][img8]
-            if rgb.shape[1] > MAX_PLOT_POINTS:
-                step = int(np.ceil(rgb.shape[1] / MAX_PLOT_POINTS))
-                rgb = rgb[:, ::step]
-            out[key] = {"shape": list(value.shape), "jpeg": "data:image/jpeg;base64," + base64.b64encode(encode_jpeg(rgb, 90)).decode()}
+        if key == "scalogram_selected":
+            continue
+        if isinstance(value, np.ndarray) and value.ndim == 2:
+            out[key] = scalogram_image(value) if value.size else None
         elif isinstance(value, np.ndarray) and value.ndim == 1:
             out[key] = decimate(value)
-        elif isinstance(value, (list, tuple)) and value and all(isinstance(v, (int, float)) for v in value):
+        elif isinstance(value, (list, tuple)) and all(isinstance(v, (int, float)) for v in value):
             out[key] = decimate(value)
-        else:
-            out[key] = clean_json(value) if isinstance(value, (int, float, str, bool, type(None), dict)) else None
+        elif isinstance(value, (int, float, str, bool, type(None), np.floating, np.integer)):
+            out[key] = clean_json(value)
+    selected = debug.get("scalogram_selected")
+    freqs = debug.get("scalogram_freqs_hz")
+    if isinstance(selected, np.ndarray) and selected.ndim == 2 and freqs is not None and len(freqs) == selected.shape[0]:
+        rows = np.flatnonzero(np.abs(selected).sum(axis=1) > 0)
+        if rows.size:
+            band = np.asarray(freqs, dtype=np.float64)[rows]
+            out["band_hz"] = [float(band.min()), float(band.max())]
     return out
+
+
+def scalogram_image(values: np.ndarray) -> dict[str, Any]:
+    mag = np.abs(values).astype(np.float64)
+    peak = float(mag.max()) or 1.0
+    img8 = np.clip(mag / peak * 255.0, 0, 255).astype(np.uint8)
+    if img8.shape[1] > MAX_PLOT_POINTS:
+        img8 = img8[:, :: int(np.ceil(img8.shape[1] / MAX_PLOT_POINTS))]
+    jpeg = encode_jpeg(colorize_fast(np.ascontiguousarray(img8), "rainbow"), 90)
+    return {"shape": list(values.shape), "jpeg": "data:image/jpeg;base64," + base64.b64encode(jpeg).decode()}
 
 
 def parse_message(text: str) -> dict[str, Any]:

@@ -397,4 +397,7 @@ class ConsoleState:
             self._wake_pending = False
             clients = list(self._clients)
         for client in clients:
-            client.wake.set()
+            # A page with no credit left is not woken for frames (it wakes itself when it
+            # returns one); pending events always wake it.
+            if client.credits > 0 or client.events or client.probe_dirty:
+                client.wake.set()

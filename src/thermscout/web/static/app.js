@@ -28,7 +28,7 @@ const S = {
   victims: [], selected: null, alarms: new Map(),
   drawn: 0, fpsCount: 0, fpsT0: performance.now(), latencyMs: null,
 };
-window.consoleStats = { framesDrawn: 0, lastSeq: 0, latencyMs: null, fps: 0, connected: false, messages: 0 };
+window.consoleStats = { framesDrawn: 0, lastSeq: 0, latencyMs: null, fps: 0, connected: false, messages: 0, latencies: [] };
 
 // ---- palettes and colour bar ----------------------------------------------------------------
 async function loadPalettes() {
@@ -127,6 +127,8 @@ async function onFrame(buf) {
   S.drawn++; S.fpsCount++;
   const st = window.consoleStats;
   st.framesDrawn = S.drawn; st.lastSeq = header.seq; st.latencyMs = S.latencyMs;
+  st.latencies.push(S.latencyMs);
+  if (st.latencies.length > 1000) st.latencies.shift();
   $("nosignal").hidden = true;
   $("dropped").textContent = header.dropped;
   $("fps-in").textContent = header.fps_in.toFixed(1);
@@ -462,27 +464,27 @@ $("clip-seek").addEventListener("input", (e) => { stopClip(); P.i = Number(e.tar
 $("clip-close").addEventListener("click", () => { stopClip(); $("player").hidden = true; });
 
 // ---- figures 7-9 (paper 000) ---------------------------------------------------------------
-function pick(d, names) { for (const n of names) if (d[n] !== undefined && d[n] !== null) return d[n]; return null; }
-
 function drawFigures(id, d) {
   if (id !== S.selected) return;
   if (!d) { $("figures-note").textContent = "no vital-sign data for this victim yet"; return; }
-  $("figures-note").textContent = `t = ${fmt(d.t_s, 1, " s")}` + (d.fps ? `, ${d.fps.toFixed(1)} fps` : "");
-  const raw = pick(d, ["raw", "raw_signal", "signal"]), filt = pick(d, ["filtered", "filtered_signal"]);
-  const fps = d.fps || 1;
-  const n = raw ? raw.length : (filt ? filt.length : 0);
+  const ready = d.raw && d.raw.length > 1;
+  $("figures-note").textContent = (ready ? `${d.raw.length} samples` : "collecting samples…") +
+    (d.fps ? `, ${d.fps.toFixed(1)} fps` : "") + (d.bpm ? `, heart rate ${d.bpm.toFixed(0)} bpm` : "") +
+    `  (frame t = ${fmt(d.frame_t_s, 1, " s")})`;
+  $("figures").dataset.samples = ready ? String(d.raw.length) : "0";
+  const t = d.t_s && d.t_s.length ? d.t_s : null;
+  const x0 = t ? t[0] : 0, x1 = t ? t[t.length - 1] : 1;
   const series = [];
-  if (raw) series.push({ y: normalise(raw), colour: "#8b95a3", label: "raw" });
-  if (filt) series.push({ y: normalise(filt), colour: "#ff7a90", label: "filtered" });
-  plot($("fig7"), series, { x0: 0, x1: n / fps, xlabel: "time (s)" });
-  const scal = pick(d, ["scalogram", "cwt", "scalogram_abs"]);
-  const sf = pick(d, ["scalogram_freqs_hz", "cwt_freqs_hz", "scales_hz"]);
-  drawScalogram($("fig8"), scal, sf, n / fps);
-  const spec = pick(d, ["spectrum", "power", "psd"]), freqs = pick(d, ["freqs_hz", "freqs", "spectrum_freqs_hz"]);
-  if (spec && freqs) {
-    const peak = d.bpm ? d.bpm / 60 : null;
-    plot($("fig9"), [{ y: spec, colour: "#ffd54a", label: "spectrum", x: freqs }], { x0: freqs[0], x1: freqs[freqs.length - 1], xlabel: "frequency (Hz)", marker: peak });
-  } else plot($("fig9"), [], {});
+  if (ready) series.push({ y: normalise(d.raw), colour: "#8b95a3", label: "raw ROI mean" });
+  if (d.filtered && d.filtered.length > 1) series.push({ y: normalise(d.filtered), colour: "#ff7a90", label: "filtered" });
+  plot($("fig7"), series, { x0, x1, xlabel: "time (s)" });
+  drawScalogram($("fig8"), d.scalogram, d.scalogram_freqs_hz, [x0, x1], d.band_hz);
+  const spec = d.spectrum, freqs = d.spectrum_freqs_hz;
+  $("figures").dataset.spectrum = spec ? String(spec.length) : "0";
+  if (spec && freqs && spec.length > 1) {
+    plot($("fig9"), [{ y: spec, colour: "#ffd54a", label: "power", x: freqs }],
+      { x0: freqs[0], x1: freqs[freqs.length - 1], xlabel: "frequency (Hz)", marker: d.bpm ? d.bpm / 60 : null });
+  } else plot($("fig9"), [], { x0: 0, x1: 1, xlabel: "frequency (Hz)" });
 }
 function normalise(a) {
   const v = a.filter((x) => x !== null);
@@ -522,21 +524,30 @@ function plot(c, series, o) {
   }
   series.forEach((s, i) => { g.fillStyle = s.colour; g.fillText(s.label, L + 6 + 60 * i, 16); });
 }
-function drawScalogram(c, scal, freqs, dur) {
+function drawScalogram(c, scal, freqs, span, band) {
   const g = c.getContext("2d"), W = c.width, H = c.height, L = 34, B = 22;
   g.fillStyle = "#0d1014"; g.fillRect(0, 0, W, H);
   g.fillStyle = "#8b95a3"; g.font = "10px system-ui";
   if (!scal || !scal.jpeg) { g.fillText("no scalogram yet", L + 10, H / 2); return; }
   const img = new Image();
   img.onload = () => {
+    const top = 4, h = H - B - 4;
     g.imageSmoothingEnabled = false;
-    g.drawImage(img, L, 4, W - L - 4, H - B - 4);
+    g.drawImage(img, L, top, W - L - 4, h);
     g.fillStyle = "#8b95a3";
-    if (freqs && freqs.length) {
-      g.fillText(fmt(freqs[0], 1), 2, 12); g.fillText(fmt(freqs[freqs.length - 1], 1), 2, H - B);
-      g.fillText("Hz", 2, H / 2);
+    g.fillText(fmt(span[0], 1), L, H - 6);
+    g.fillText(fmt(span[1], 1) + " s", W - 40, H - 6);
+    g.fillText("time (s)", W / 2 - 20, H - 6);
+    if (freqs && freqs.length > 1) {   // rows: highest frequency first
+      const fHi = freqs[0], fLo = freqs[freqs.length - 1];
+      const yOf = (f) => top + (fHi - f) / (fHi - fLo) * h;
+      g.fillText(fmt(fHi, 1), 2, top + 8); g.fillText(fmt(fLo, 1), 2, top + h); g.fillText("Hz", 2, top + h / 2);
+      if (band) {
+        g.strokeStyle = "#ffffff"; g.setLineDash([4, 3]); g.beginPath();
+        for (const f of band) { g.moveTo(L, yOf(f)); g.lineTo(W - 4, yOf(f)); }
+        g.stroke(); g.setLineDash([]);
+      }
     }
-    g.fillText("0", L, H - 6); g.fillText(fmt(dur, 1) + " s", W - 36, H - 6);
   };
   img.src = scal.jpeg;
 }

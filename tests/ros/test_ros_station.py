@@ -1,0 +1,174 @@
+"""The station's subscription side on a real master: what it counts, skips and publishes.
+
+Search module, station and a test subscriber share this process's node (rospy allows one per
+process); images still travel over TCPROS through the master's registrations.
+"""
+
+from __future__ import annotations
+
+import threading
+import time
+
+import pytest
+
+from .scenes import warm_body_frames
+
+pytestmark = pytest.mark.usefixtures("ros_master")
+
+
+class Inbox:
+    """A test subscriber that keeps every message of one topic."""
+
+    def __init__(self, topic: str, cls: type) -> None:
+        import rospy
+
+        self.messages: list = []
+        self._lock = threading.Lock()
+        self.sub = rospy.Subscriber(topic, cls, self._on, queue_size=1000)
+
+    def _on(self, msg) -> None:  # type: ignore[no-untyped-def]
+        with self._lock:
+            self.messages.append(msg)
+
+    def wait_connected(self, timeout_s: float = 10.0) -> None:
+        deadline = time.monotonic() + timeout_s
+        while self.sub.get_num_connections() == 0:
+            assert time.monotonic() < deadline, "subscriber never connected"
+            time.sleep(0.02)
+
+    def close(self) -> None:
+        self.sub.unregister()
+
+
+def _connect(station, module, *inboxes) -> None:  # type: ignore[no-untyped-def]
+    assert module.wait_for_subscribers(timeout_s=10.0)
+    for box in inboxes:
+        box.wait_connected()
+
+
+def _pump(station, until, timeout_s: float = 30.0) -> None:  # type: ignore[no-untyped-def]
+    deadline = time.monotonic() + timeout_s
+    while not until():
+        assert time.monotonic() < deadline, f"timed out; stats {station.stats}"
+        station.spin_once(0.05)
+
+
+def _publish(module, frames, *, stamp0: float, fps: float = 30.0) -> None:  # type: ignore[no-untyped-def]
+    import rospy
+
+    for i, f in enumerate(frames):
+        module.publish(f, stamp=rospy.Time.from_sec(stamp0 + i / fps))
+
+
+def test_malformed_and_late_images_are_skipped_and_counted(tmp_path) -> None:
+    import rospy
+
+    from thermscout.ros.convert import array_to_image
+    from thermscout.ros.msgs import VictimArray
+    from thermscout.ros.search_module import SearchModule
+    from thermscout.ros.station import Station
+
+    station = Station(tmp_path / "out", fps=30.0)
+    module = SearchModule()
+    victims = Inbox("/thermscout/victims", VictimArray)
+    try:
+        _connect(station, module, victims)
+        frames = warm_body_frames(12)
+        t0 = rospy.Time.now().to_sec()
+        _publish(module, frames[:6], stamp0=t0)
+        bad = array_to_image(frames[0].data.astype("uint16"), "mono16",
+                             stamp=rospy.Time.from_sec(t0 + 0.21))
+        bad.step = 3  # shorter than a row
+        module.image_pub.publish(bad)
+        unknown = array_to_image(frames[0].data.astype("uint16"), "mono16",
+                                 stamp=rospy.Time.from_sec(t0 + 0.22))
+        unknown.encoding = "yuv422"
+        module.image_pub.publish(unknown)
+        late = array_to_image(frames[0].data.astype("uint16"), "mono16",
+                              stamp=rospy.Time.from_sec(t0 + 0.05))  # before images already sent
+        module.image_pub.publish(late)
+        _publish(module, frames[6:], stamp0=t0 + 0.3)
+        _pump(station, lambda: station.stats.processed + station.stats.malformed
+              + station.stats.out_of_order >= 15)
+        _pump(station, lambda: len(victims.messages) >= 12)
+    finally:
+        station.close()
+        module.close()
+        victims.close()
+    s = station.stats
+    assert (s.received, s.processed, s.malformed, s.out_of_order, s.dropped) == (15, 12, 2, 1, 0)
+    # one VictimArray per processed image, carrying the image's stamp and frame_id
+    assert len(victims.messages) == 12
+    assert victims.messages[0].header.stamp.to_sec() == pytest.approx(t0, abs=1e-6)
+    assert victims.messages[-1].header.frame_id == "thermal_camera"
+    assert [m.frame for m in victims.messages] == list(range(12))
+    assert (tmp_path / "out" / "victims.json").exists()
+    assert (tmp_path / "out" / "ros_stream.json").exists()
+
+
+def test_odometry_switches_the_detection_mode(tmp_path) -> None:
+    import rospy
+    from nav_msgs.msg import Odometry
+
+    from thermscout.ros.msgs import VictimArray
+    from thermscout.ros.search_module import SearchModule
+    from thermscout.ros.station import Station
+
+    station = Station(tmp_path / "out", fps=30.0, mode="auto")
+    module = SearchModule()
+    victims = Inbox("/thermscout/victims", VictimArray)
+    odom_pub = rospy.Publisher("/odom", Odometry, queue_size=10)
+    try:
+        _connect(station, module, victims)
+        deadline = time.monotonic() + 10
+        while odom_pub.get_num_connections() == 0:
+            assert time.monotonic() < deadline
+            time.sleep(0.02)
+        frames = warm_body_frames(24)
+        t0 = rospy.Time.now().to_sec()
+        for phase, speed in enumerate((0.0, 0.4, 0.0)):
+            odom = Odometry()
+            odom.twist.twist.linear.x = speed
+            odom_pub.publish(odom)
+            deadline = time.monotonic() + 5
+            while station.odom.moving(time.monotonic()) is not (speed > 0):
+                assert time.monotonic() < deadline, "odometry never reached the station"
+                time.sleep(0.01)
+            if phase == 2:  # let the braking sway settle (OdomMotion.settle_s)
+                time.sleep(station.odom.settle_s + 0.05)
+                odom_pub.publish(odom)
+                time.sleep(0.1)
+            chunk = frames[8 * phase: 8 * phase + 8]
+            _publish(module, chunk, stamp0=t0 + 8 * phase / 30)
+            _pump(station, lambda n=8 * phase + 8: station.stats.processed >= n)
+        _pump(station, lambda: len(victims.messages) >= 24)
+    finally:
+        station.close()
+        module.close()
+        victims.close()
+        odom_pub.unregister()
+    modes = [m.mode for m in victims.messages]
+    assert modes[:8] == ["still"] * 8
+    assert modes[8:16] == ["moving"] * 8
+    assert modes[16:] == ["still"] * 8
+
+
+def test_without_odometry_the_image_estimate_decides(tmp_path) -> None:
+    import rospy
+
+    from thermscout.ros.search_module import SearchModule
+    from thermscout.ros.station import Station
+
+    station = Station(tmp_path / "out", fps=None, fps_probe=6)
+    module = SearchModule()
+    try:
+        _connect(station, module)
+        _publish(module, warm_body_frames(10, fps=9.0), stamp0=rospy.Time.now().to_sec(), fps=9.0)
+        _pump(station, lambda: station.stats.processed >= 10)
+        assert station.odom.moving(time.monotonic()) is None  # no /odom at all
+    finally:
+        station.close()
+        module.close()
+    assert station.fps == pytest.approx(9.0)  # estimated from the stamps
+    assert station.pipeline.fps == pytest.approx(9.0)
+    assert station.last_mode == "still"  # a still camera, told apart from the images alone
