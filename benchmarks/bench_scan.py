@@ -5,9 +5,11 @@
 Frames are synthesised into memory first (not timed). Three runs per scene, in this process:
 ``baseline`` (render each frame to false colour, the cheapest useful per-frame work),
 ``detect`` (the Detector alone) and ``scan`` (the full ScanPipeline writing its database, clips and
-report). Scenes: ``victim-rubble`` cropped to 1 living person, and 5 people composed from
-``crowd-night``; both 320x256 at 30 fps. The process is pinned to one CPU with one OpenCV
-thread. Prints frames/s, the real-time factor against 30 fps and ratios to the baseline.
+report). Scenes (320x256, 30 fps): ``vitals-closeup`` (1 person), the stretch of ``crowd-night``
+with ~5 people in view, and the ``victim-rubble`` demo scene. Speed is frames per CPU second of
+this process (``time.process_time``), so other jobs on the machine do not distort it. The process is pinned to one CPU with one OpenCV
+thread. Prints frames/s, the real-time factor against 30 fps and the share of everything after
+detection (scan/detect); "tracked" is the mean number of confirmed victims in view.
 """
 
 from __future__ import annotations
@@ -43,10 +45,11 @@ def people_in_view(frames: list) -> float:
     return float(np.mean([len(f.meta["truth"]["people"]) for f in frames]))
 
 
-def timed(fn, frames) -> float:
-    t = time.perf_counter()
+def timed(fn, frames) -> tuple[float, float]:
+    """(frames per CPU second of this process, frames per wall second)."""
+    c, t = time.process_time(), time.perf_counter()
     fn(frames)
-    return len(frames) / (time.perf_counter() - t)
+    return len(frames) / (time.process_time() - c), len(frames) / (time.perf_counter() - t)
 
 
 def run_baseline(frames) -> None:
@@ -60,13 +63,18 @@ def run_detect(frames) -> None:
         det.update(f)
 
 
+TRACKED: list[float] = []
+
+
 def run_scan(frames) -> None:
     with tempfile.TemporaryDirectory() as out:
         p = ScanPipeline(out, fps=REALTIME_FPS, mode="auto", source="bench")
+        n = 0
         for f in frames:
-            p.process(f)
+            n += len(p.process(f).victims)
         p.close()
         p.store.close()
+    TRACKED.append(n / len(frames))
 
 
 def pick_crowd_window(frames: list, n: int, want: int) -> list:
@@ -85,22 +93,31 @@ def main() -> None:
         os.sched_setaffinity(0, {sorted(os.sched_getaffinity(0))[0]})
     cv2.setNumThreads(1)
 
-    one, _, _ = scene_frames("victim-rubble", args.frames, 0)
+    rubble, _, _ = scene_frames("victim-rubble", args.frames, 0)
+    closeup, _, _ = scene_frames("vitals-closeup", args.frames, 0)
     crowd_all, _, _ = scene_frames("crowd-night", 600, 0)
-    five = pick_crowd_window(crowd_all, args.frames, 5)
+    scenes = [
+        ("vitals-closeup, 1 person", closeup),
+        ("crowd-night window, ~5 people", pick_crowd_window(crowd_all, args.frames, 5)),
+        ("victim-rubble (demo scene)", rubble),
+    ]
     rows = []
-    for label, frames in (("victim-rubble (1 living + 1 dead)", one), ("crowd-night window (~5 people)", five)):
+    for label, frames in scenes:
         res = {}
         for name, fn in (("baseline", run_baseline), ("detect", run_detect), ("scan", run_scan)):
-            res[name] = max(timed(fn, frames) for _ in range(args.repeat))
-        rows.append((label, people_in_view(frames), res))
-    print(f"{'scene':<36} {'people':>6} {'baseline':>9} {'detect':>8} {'scan':>8} {'x realtime':>10} {'scan/baseline':>13}")
-    for label, ppl, r in rows:
+            runs = [timed(fn, frames) for _ in range(args.repeat)]
+            res[name] = max(r[0] for r in runs)
+            res[name + "_wall"] = max(r[1] for r in runs)
+        rows.append((label, people_in_view(frames), TRACKED[-1], res))
+    print(f"{'scene':<30} {'people':>6} {'tracked':>7} {'baseline':>8} {'detect':>7} {'scan':>6}"
+          f" {'x realtime':>10} {'scan/detect':>11} {'scan wall':>9}")
+    for label, ppl, trk, r in rows:
         print(
-            f"{label:<36} {ppl:>6.1f} {r['baseline']:>9.0f} {r['detect']:>8.0f} {r['scan']:>8.0f}"
-            f" {r['scan'] / REALTIME_FPS:>10.1f} {r['scan'] / r['baseline']:>13.3f}"
+            f"{label:<30} {ppl:>6.1f} {trk:>7.1f} {r['baseline']:>8.0f} {r['detect']:>7.0f} {r['scan']:>6.0f}"
+            f" {r['scan'] / REALTIME_FPS:>10.1f} {r['scan'] / r['detect']:>11.2f} {r['scan_wall']:>9.0f}"
         )
-    print(f"frames/s on one core, {args.frames} frames of 320x256; x realtime = scan fps / {REALTIME_FPS:.0f}")
+    print(f"frames per CPU second on one core, {args.frames} frames of 320x256 (scan wall: per wall second,"
+          f" shows contention); x realtime = scan / {REALTIME_FPS:.0f}")
 
 
 if __name__ == "__main__":

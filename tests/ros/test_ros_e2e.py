@@ -13,7 +13,7 @@ import time
 import numpy as np
 import pytest
 
-from .scenes import warm_body_frames
+from .scenes import scene_frames
 from .test_ros_station import Inbox, _pump
 
 pytestmark = pytest.mark.usefixtures("ros_master")
@@ -87,7 +87,7 @@ def test_station_survives_search_module_restart_and_master_restart(tmp_path, ros
     from thermscout.ros.station import Station
 
     src = tmp_path / "frames"
-    write_frames(src, (kelvin_to_centikelvin(f.data) for f in warm_body_frames(10)), fps=30.0,
+    write_frames(src, (kelvin_to_centikelvin(f.data) for f in scene_frames(10)), fps=30.0,
                  units="centikelvin")
     module_cmd = _cli("ros", "search-module", str(src), "--wait-subscribers", "60")
     station = Station(tmp_path / "out", fps=30.0)

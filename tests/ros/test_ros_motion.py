@@ -45,6 +45,18 @@ def test_stale_odometry_falls_back_to_unknown() -> None:
     assert m.moving(2.2) is None
 
 
+def test_images_get_the_motion_of_their_own_moment() -> None:
+    m = OdomMotion(settle_s=0.2)
+    m.update(1.0, (0.5, 0.0, 0.0), (0.0, 0.0, 0.0))
+    m.update(2.0, *STILL)
+    m.update(2.5, *STILL)
+    m.update(1.5, (0.5, 0.0, 0.0), (0.0, 0.0, 0.0))  # arrived late
+    # asked after all of it arrived (a backlog): each image's own time decides
+    assert m.moving(1.05) is True and m.moving(1.6) is True
+    assert m.moving(2.6) is False
+    assert m.moving(0.5) is None  # before the first odometry
+
+
 def test_in_order_stream_counts_gaps_as_drops() -> None:
     stats = StreamStats()
     order = FrameOrder(stats)
@@ -61,7 +73,7 @@ def test_out_of_order_is_flagged_and_not_counted_as_drop() -> None:
     assert order.check(2, 1.1) == "out-of-order"  # arrived late
     assert order.check(4, 1.2) == "out-of-order"  # same stamp as one processed
     assert order.check(5, 1.3) == "ok"
-    assert stats.out_of_order == 2 and stats.dropped == 1 + 1
+    assert stats.out_of_order == 2 and stats.dropped == 1  # seq 2, counted when 3 came first
 
 
 def test_restarted_publisher_is_not_disorder() -> None:

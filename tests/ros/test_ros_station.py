@@ -11,7 +11,7 @@ import time
 
 import pytest
 
-from .scenes import warm_body_frames
+from .scenes import scene_frames
 
 pytestmark = pytest.mark.usefixtures("ros_master")
 
@@ -73,7 +73,7 @@ def test_malformed_and_late_images_are_skipped_and_counted(tmp_path) -> None:
     victims = Inbox("/thermscout/victims", VictimArray)
     try:
         _connect(station, module, victims)
-        frames = warm_body_frames(12)
+        frames = scene_frames(12)
         t0 = rospy.Time.now().to_sec()
         _publish(module, frames[:6], stamp0=t0)
         bad = array_to_image(frames[0].data.astype("uint16"), "mono16",
@@ -124,23 +124,25 @@ def test_odometry_switches_the_detection_mode(tmp_path) -> None:
         while odom_pub.get_num_connections() == 0:
             assert time.monotonic() < deadline
             time.sleep(0.02)
-        frames = warm_body_frames(24)
-        t0 = rospy.Time.now().to_sec()
-        for phase, speed in enumerate((0.0, 0.4, 0.0)):
-            odom = Odometry()
-            odom.twist.twist.linear.x = speed
-            odom_pub.publish(odom)
-            deadline = time.monotonic() + 5
-            while station.odom.moving(time.monotonic()) is not (speed > 0):
-                assert time.monotonic() < deadline, "odometry never reached the station"
-                time.sleep(0.01)
-            if phase == 2:  # let the braking sway settle (OdomMotion.settle_s)
-                time.sleep(station.odom.settle_s + 0.05)
-                odom_pub.publish(odom)
-                time.sleep(0.1)
-            chunk = frames[8 * phase: 8 * phase + 8]
-            _publish(module, chunk, stamp0=t0 + 8 * phase / 30)
-            _pump(station, lambda n=8 * phase + 8: station.stats.processed >= n)
+        frames = iter(scene_frames(24))
+
+        def odom(speed: float) -> None:
+            msg = Odometry()
+            msg.header.stamp = rospy.Time.now()
+            msg.twist.twist.linear.x = speed
+            odom_pub.publish(msg)
+
+        for speed in (0.0, 0.4, 0.0):
+            # odometry of the new phase first, for longer than the braking sway (settle_s)
+            t_end = time.monotonic() + station.odom.settle_s + 0.3
+            while time.monotonic() < t_end:
+                odom(speed)
+                time.sleep(0.02)
+            assert station.odom.moving(rospy.Time.now().to_sec()) is (speed > 0)
+            for _ in range(8):
+                odom(speed)
+                module.publish(next(frames), stamp=rospy.Time.now())
+                time.sleep(1 / 30)
         _pump(station, lambda: len(victims.messages) >= 24)
     finally:
         station.close()
@@ -163,7 +165,7 @@ def test_without_odometry_the_image_estimate_decides(tmp_path) -> None:
     module = SearchModule()
     try:
         _connect(station, module)
-        _publish(module, warm_body_frames(10, fps=9.0), stamp0=rospy.Time.now().to_sec(), fps=9.0)
+        _publish(module, scene_frames(10, fps=9.0), stamp0=rospy.Time.now().to_sec(), fps=9.0)
         _pump(station, lambda: station.stats.processed >= 10)
         assert station.odom.moving(time.monotonic()) is None  # no /odom at all
     finally:
@@ -172,3 +174,39 @@ def test_without_odometry_the_image_estimate_decides(tmp_path) -> None:
     assert station.fps == pytest.approx(9.0)  # estimated from the stamps
     assert station.pipeline.fps == pytest.approx(9.0)
     assert station.last_mode == "still"  # a still camera, told apart from the images alone
+
+
+def test_console_runs_beside_the_station(tmp_path) -> None:
+    pytest.importorskip("uvicorn")
+    import httpx
+    import rospy
+
+    from thermscout.ros.search_module import SearchModule
+    from thermscout.ros.station import Station
+    from thermscout.web import ConsoleServer
+
+    console = ConsoleServer(host="127.0.0.1", port=0).start()
+    station = Station(tmp_path / "out", fps=30.0, console=console)
+    module = SearchModule()
+    try:
+        assert httpx.get(console.base_url + "/api/status", timeout=10).json()["status"] == "waiting"
+        _connect(station, module)
+        _publish(module, scene_frames(8), stamp0=rospy.Time.now().to_sec())
+        _pump(station, lambda: station.stats.processed >= 8)
+        status = httpx.get(console.base_url + "/api/status", timeout=10).json()
+        assert status["status"] == "running"
+        victims = httpx.get(console.base_url + "/api/victims", timeout=10).json()
+        alarms = httpx.get(console.base_url + "/api/alarms", timeout=10).json()
+        assert alarms, "the warm body raised no alarm"
+        ack = httpx.post(f"{console.base_url}/api/alarms/{alarms[0]['id']}/ack", timeout=10)
+        assert ack.status_code == 200
+    finally:
+        station.close()
+        module.close()
+        console.stop()
+    # the console serves the station's own pipeline: its victims, its alarms, acks in its database
+    assert [v["id"] for v in victims["victims"]] == [
+        v["id"] for v in station.pipeline.victims_json()["victims"]]
+    stored = {a["id"]: a for a in station.pipeline.store.alarms()}
+    assert {a["id"] for a in alarms} == set(stored)
+    assert stored[alarms[0]["id"]]["acked_at"] is not None

@@ -93,7 +93,9 @@ def test_person_alarm_follows_three_close_detections(rubble_run):
             if any(coverage(a["box"], b) > 0.3 for b in r.detections.boxes_xywh):
                 hits += 1
         assert hits >= 3
-        assert a["temp_max_c"] is not None and 25.0 < a["temp_max_c"] < 45.0
+        # a warm body: hotter than the air, not hotter than skin gets
+        ambient_c = rubble_run.truth["ambient_k"] - 273.15
+        assert a["temp_max_c"] is not None and ambient_c + 1.0 < a["temp_max_c"] < 42.0
 
 
 def test_living_victim_keeps_one_id(rubble_run):
@@ -252,3 +254,32 @@ def test_config_from_dataclass_round_trips():
     cfg = ScanConfig(alarm_k=2, alarm_n=4)
     assert ScanConfig.from_any(cfg) is cfg
     assert ScanConfig.from_any({"alarm_k": 2, "alarm_n": 4}) == cfg
+
+
+# -- the correctness bar (README): victim-rubble, seed 0, the whole 30 s preset ---------------------
+
+
+def test_living_victim_is_alive_with_heart_rate_within_3_bpm(rubble_run):
+    labels = victim_labels(rubble_run.results)
+    living = [vid for vid, c in labels.items() if majority(c) == "person:1"]
+    assert len(living) == 1, labels
+    v = next(v for v in rubble_run.pipeline.victims_json()["victims"] if v["id"] == living[0])
+    assert v["verdict"] == "alive", v
+    # the reported rate summarises the last estimates, each over the ~20 s window before it
+    hr = rubble_run.truth["people"]["1"]["heart_rate_bpm"]
+    last = v["last_frame"]
+    window = int(round(rubble_run.pipeline.config.vitals_window_s * rubble_run.pipeline.fps))
+    truth_bpm = float(np.mean(hr[max(0, last - window):last + 1]))
+    assert v["bpm"] is not None and abs(v["bpm"] - truth_bpm) <= 3.0, (v["bpm"], truth_bpm)
+
+
+def test_dead_body_and_pipe_are_never_alive(rubble_run):
+    labels = victim_labels(rubble_run.results)
+    not_alive = {vid for vid, c in labels.items() if majority(c) in ("person:2", "pipe", "background")}
+    for r in rubble_run.results:
+        for v in r.victims:
+            if v.id in not_alive:
+                assert v.verdict != "alive", (r.frame.index, v)
+    for ev in rubble_run.events:
+        if ev["type"] == "verdict" and ev["victim"]["id"] in not_alive:
+            assert ev["victim"]["verdict"] != "alive", ev

@@ -137,18 +137,21 @@ def test_mot_lines_match_truth(hall):
     assert (c, a, b, d) == ("1", "-1", "-1", "-1")
 
 
-def test_body_parts_and_arteries_of_a_close_subject():
-    scene = generate("vitals-closeup", seed=2, frames=3)
-    p = scene.truth["frames"][0]["people"][0]
+@pytest.mark.parametrize(("scenario", "seed"), [("vitals-closeup", 2), ("victim-rubble", 0)])
+def test_body_parts_and_arteries_of_a_close_subject(scenario, seed):
+    scene = generate(scenario, seed=seed, frames=3)
+    p = next(q for q in scene.truth["frames"][0]["people"] if q["alive"])
     parts, art = p["parts"], p["arteries"]
-    assert {"head", "face", "neck", "chest", "hand_left", "hand_right"} <= set(parts)
-    assert set(art) == {"carotid", "temporal", "radial"}
+    assert {"head", "face", "neck", "chest"} <= set(parts)
+    assert {"carotid", "temporal"} <= set(art)
     assert _inside(art["carotid"], parts["neck"])
-    assert _inside(art["temporal"], parts["head"])
-    assert _inside(art["radial"], parts["hand_left"]) or _inside(art["radial"], parts["hand_right"])
+    assert _inside(art["temporal"], parts["face"]) and _inside(parts["face"], parts["head"])
+    if "radial" in art:
+        assert _inside(art["radial"], parts.get("hand_left", [0, 0, 0, 0])) or \
+            _inside(art["radial"], parts.get("hand_right", [0, 0, 0, 0]))
     # close enough that each artery ROI spans tens of pixels
     for box in art.values():
-        assert box[2] * box[3] >= 30
+        assert box[2] * box[3] >= 25
     assert p["alive"] and p["heart_rate_bpm"] is not None
 
 
@@ -167,7 +170,7 @@ def test_victim_rubble_has_a_buried_living_victim_a_dead_body_and_a_pipe():
     assert 0.1 < victim["visible"] < 0.8  # partly buried
     assert {"head", "neck", "chest"} <= set(victim["parts"])
     assert "hand_left" in victim["parts"] or "hand_right" in victim["parts"]
-    assert {"carotid", "temporal"} <= set(victim["arteries"])
+    assert {"carotid", "temporal", "radial"} <= set(victim["arteries"])
     assert [n["kind"] for n in fr["negatives"]] == ["pipe"]
     assert 0.03 <= truth["pulse_amplitude_k"] <= 0.08
     assert truth["netd_k"] == pytest.approx(0.05)

@@ -118,7 +118,7 @@ def test_slow_client_gets_the_newest_frame_not_a_queue(server: ConsoleServer) ->
     seen, caught_up, clients = asyncio.run(go())
     assert 1 <= len(seen) <= credits  # never more than the credit window in flight
     assert caught_up["seq"] == 60  # the newest, not the next queued one
-    assert caught_up["dropped"] >= 60 - credits - 1
+    assert caught_up["dropped"] == 60 - len(seen) - 1  # every frame it did not get is counted
     assert clients == 1
 
 
@@ -179,3 +179,46 @@ def test_agc_frames_show_levels_not_temperatures(server: ConsoleServer) -> None:
     assert png.status_code == 200 and png.headers["content-type"] == "image/png"
     decoded = cv2.imdecode(np.frombuffer(png.content, np.uint8), cv2.IMREAD_GRAYSCALE)
     assert decoded.shape == (H, W) and np.array_equal(decoded[0], img8[0])
+
+
+def test_a_new_scan_session_resets_the_page_state(server: ConsoleServer, tmp_path) -> None:
+    """The source restarting (a new pipeline) is announced; victims and alarms follow the new scan."""
+    pytest.importorskip("thermscout.scan")
+    from thermscout.scan import ScanPipeline
+    from thermscout.synth import generate
+
+    frames = list(generate("victim-rubble", seed=1, frames=4, fps=10.0).frames())
+    cfg = {"clips": False, "report": False}
+    first = ScanPipeline(tmp_path / "a", fps=10.0, config=cfg)
+    second = ScanPipeline(tmp_path / "b", fps=10.0, config=cfg)
+    try:
+        async def go() -> tuple[dict, dict, list]:
+            async with websockets.connect(ws_url(server)) as ws:
+                await next_event(ws, "hello")
+                for f in frames:
+                    server.publish(first.process(f), first)
+                one = await next_event(ws, "session")
+                alarms_a = httpx.get(server.base_url + "/api/alarms").json()
+                for f in frames[:2]:
+                    server.publish(second.process(f), second)
+                two = await next_event(ws, "session")
+                for _ in range(server.state.credits):  # frames skipped while waiting for the event
+                    await ws.send(json.dumps({"type": "got"}))
+                header, _ = await next_frame(ws)
+                while header["session"] != two["session"]:
+                    await ws.send(json.dumps({"type": "got"}))
+                    header, _ = await next_frame(ws)
+                return one, two, alarms_a
+
+        one, two, alarms_a = asyncio.run(go())
+        assert two["session"] == one["session"] + 1
+        assert alarms_a and all(a["session_id"] == first.session_id for a in alarms_a)
+        assert alarms_a[0]["clip_url"] is None  # clips are off in this scan
+        assert server.state.out_dir == tmp_path / "b"
+        server.refresh_victims()  # during a scan the list is re-read 4 times a second
+        assert httpx.get(server.base_url + "/api/victims").json() == second.victims_json()
+        assert server.state.frame_by_seq(1).session == two["session"]  # old frames are gone
+    finally:
+        for p in (first, second):
+            p.close()
+            p.store.close()

@@ -51,7 +51,7 @@ class Recipe:
 
 
 RECIPES = {
-    "person": Recipe("person", "person", (12, 20), stages=14, n_neg=5000, max_features=3000,
+    "person": Recipe("person", "person", (12, 20), stages=9, n_neg=5000, max_features=3000,
                      hit_uav_images=450, synth_frames=120, synth_every=10, min_height=10,
                      scenes=SYNTH_SCENES[:4]),
     "head": Recipe("head", "head", (12, 12), stages=10, n_neg=3000, max_features=2000,
@@ -81,18 +81,10 @@ def _hit_uav(root: Path, split: str, n_images: int, size, rng: np.random.Generat
     return positives_from_annotated(items, size), negatives_from_annotated(items)
 
 
-def build_model(
-    recipe: Recipe,
-    out_dir: Path,
-    *,
-    data_root: Path | None,
-    seed: int = 0,
-    scale: float = 1.0,
-    on_stage: Callable[[StageReport], None] | None = None,
-) -> dict:
-    """Train one shipped model; ``scale`` < 1 shrinks data and stages (smoke runs)."""
+def training_data(recipe: Recipe, *, data_root: Path | None, seed: int = 0, scale: float = 1.0):
+    """The recipe's augmented positive windows, negative images, source counts and held-back
+    sets {name: (positive windows, negative images)} (also used by the HOG baseline)."""
     rng = np.random.default_rng(seed)
-    t0 = time.process_time()
     frames = max(16, int(recipe.synth_frames * scale))
     pos, negs = _synth(recipe, seed=1000 + seed, frames=frames, every=recipe.synth_every)
     sources = {"synthetic_windows": int(len(pos))}
@@ -107,6 +99,23 @@ def build_model(
         tp, tn = _hit_uav(data_root, "test", max(40, int(200 * scale)), recipe.size, rng)
         held["hit_uav_test"] = (tp, tn)
     pos = augment(pos, copies=recipe.augment_copies, rng=seed)
+    sp, sn = _synth(recipe, seed=5000 + seed, frames=max(16, int(60 * scale)), every=6)
+    held["synthetic"] = (sp, sn)
+    return pos, negs, sources, held
+
+
+def build_model(
+    recipe: Recipe,
+    out_dir: Path,
+    *,
+    data_root: Path | None,
+    seed: int = 0,
+    scale: float = 1.0,
+    on_stage: Callable[[StageReport], None] | None = None,
+) -> dict:
+    """Train one shipped model; ``scale`` < 1 shrinks data and stages (smoke runs)."""
+    t0 = time.process_time()
+    pos, negs, sources, held = training_data(recipe, data_root=data_root, seed=seed, scale=scale)
     stages = max(2, int(round(recipe.stages * min(1.0, scale * 2))))
     res = train_cascade(
         pos, negs, stages=stages, n_neg=max(200, int(recipe.n_neg * scale)),
@@ -117,8 +126,6 @@ def build_model(
         res.cascade, out_dir / f"{recipe.name}.xml",
         comment=f"thermscout {recipe.name} cascade; trained by `thermscout cascade build-models`",
     )
-    sp, sn = _synth(recipe, seed=5000 + seed, frames=max(16, int(60 * scale)), every=6)
-    held["synthetic"] = (sp, sn)
     roc = {k: window_roc(res.cascade, p, n, n_neg=int(40_000 * max(scale, 0.1)))
            for k, (p, n) in held.items() if len(p)}
     return {

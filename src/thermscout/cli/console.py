@@ -39,7 +39,8 @@ def register(sub: argparse._SubParsersAction, parent: argparse.ArgumentParser) -
     p.add_argument("--token", default=None, help="access token (generated and printed when --host is not loopback)")
     p.add_argument("--palette", choices=PALETTES, default="iron", help="initial false-colour palette of the page")
     p.add_argument("--out", default="thermscout-console", help="output directory (events.sqlite, clips/, report)")
-    p.add_argument("--mode", choices=("auto", "still", "moving"), default="auto", help="detection mode")
+    p.add_argument("--mode", choices=("auto", "still", "moving", "single"), default="auto",
+                   help="detection mode (single: unrelated still images, e.g. HIT-UAV)")
     p.add_argument("--speed", type=float, default=1.0,
                    help="play recordings at this multiple of real time (0: as fast as possible)")
     p.add_argument("--loop", action="store_true", help="restart a recording when it ends (a new scan session each time)")

@@ -48,6 +48,8 @@ def register(subparsers: argparse._SubParsersAction, source_parent: argparse.Arg
                     help="wait up to S seconds for a subscriber before the first image")
     sm.add_argument("--master", default=None, metavar="URI", help="ROS master (default $ROS_MASTER_URI)")
     sm.add_argument("--seed", type=int, default=0, help="seed of a synth:SCENARIO source")
+    sm.add_argument("--publish-odom", action="store_true",
+                    help="synth:SCENARIO only: publish /odom from the scene's camera motion")
     sm.set_defaults(func=_search_module)
 
     st = sub.add_parser(
@@ -134,6 +136,8 @@ def _search_module(args: argparse.Namespace) -> int:
 
     if args.rate is not None and args.rate <= 0:
         raise ConfigError(f"--rate must be positive, got {args.rate}")
+    if args.publish_odom and not args.source.startswith("synth:"):
+        raise ConfigError("--publish-odom needs a synth:SCENARIO source (a robot has its own /odom)")
     make, fps, live = _frames_of(args)
     rate = args.rate if args.rate is not None else (None if live else fps)
 
@@ -155,7 +159,8 @@ def _search_module(args: argparse.Namespace) -> int:
 
     run_search_module(stream(), rate_hz=rate, uri=args.master, ambient_c=args.ambient_c,
                       frame_id=args.frame_id, hfov_deg=args.hfov_deg,
-                      wait_subscribers_s=args.wait_subscribers, replay=not live)
+                      wait_subscribers_s=args.wait_subscribers, replay=not live,
+                      odom_from_truth=args.publish_odom)
     return 0
 
 

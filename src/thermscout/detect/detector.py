@@ -11,7 +11,7 @@ import numpy as np
 from thermscout.detect.difference import DIFF_THRESHOLD, moving_mask
 from thermscout.detect.errors import DetectError
 from thermscout.detect.flow import MU_HARD, MU_SOFT, PAPER_FPS, lucas_kanade, moments_image, refined_moments
-from thermscout.detect.fusion import Blob, fuse
+from thermscout.detect.fusion import Blob, fuse, split_people
 from thermscout.detect.motion import ModeSwitch, ShiftEstimator, compensate, valid_mask
 from thermscout.detect.static import (
     BACKGROUND_FRAC,
@@ -41,7 +41,8 @@ class Detector:
     camera moves).  ``background_frac``: window of the local background of the static threshold,
     as a fraction of the shorter side, or None for the frame-wide level; "auto" = local
     (``static.BACKGROUND_FRAC``) for radiometric frames, frame-wide (the paper) for AGC.  ``verifier(frame, detections)`` is
-    applied last (e.g. a Haar-cascade check).
+    applied last (e.g. a Haar-cascade check).  ``split``: cut blobs of people standing side by
+    side (``split.py``).
     """
 
     def __init__(
@@ -58,6 +59,7 @@ class Detector:
         mu_soft: float = MU_SOFT,
         mu_hard: float = MU_HARD,
         flow_scale: float = 0.5,
+        split: bool = True,
     ) -> None:
         if mode not in MODES:
             raise ConfigError(f"mode must be one of {', '.join(MODES)}, got {mode!r}")
@@ -83,6 +85,7 @@ class Detector:
         self.diff_threshold = diff_threshold
         self.mu_soft, self.mu_hard = mu_soft, mu_hard
         self.flow_scale = flow_scale
+        self.split = split
         # Subtract the frame one paper frame interval (1/5 s) back, so θ = 20 sees the motion
         # the paper's 5 fps camera saw, at any frame rate.
         self.diff_lag = max(1, int(round(self.fps / PAPER_FPS)))
@@ -212,6 +215,8 @@ class Detector:
         self._size, self._units = size, frame.units
 
     def _finish(self, frame: Frame, blobs: list[Blob]) -> Detections:
+        if self.split:
+            blobs = split_people(blobs)
         # Motion evidence per detection, before the verifier (0 in single mode).
         self.motion_frac = np.array([b.motion_frac for b in blobs])
         if blobs:

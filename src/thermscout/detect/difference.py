@@ -4,7 +4,9 @@ I_d = |I^n(t−1) − I^n(t)| (eq. 6) holds both the object at its new place and
 old one.  The paper removes the ghost when binarising at θ = 20.  For an object warmer than what
 it covers the sign tells the two apart: where the object arrived the pixel got warmer, where it
 left it got cooler.  So the binarisation keeps I^n(t) − I^n(t−1) > θ, which is |I_d| > θ on the
-new side only.  "Ties" (a vertical closing) then join split legs and heads.
+new side only.  "Ties" (a vertical closing) then join split legs and heads.  The median
+difference is removed first: a flat-field correction step changes every pixel at once; and the
+change a sub-pixel shake would make at an edge (|∇I| × ``jitter_px``) is not counted.
 """
 
 from __future__ import annotations
@@ -14,6 +16,8 @@ import numpy as np
 
 # Paper 001 §3.2.1: θ = 20 grey levels on the normalised 8-bit scale.
 DIFF_THRESHOLD = 20.0
+# Camera shake tolerated by the differencing, pixels.
+JITTER_PX = 0.5
 
 
 def moving_mask(
@@ -23,6 +27,7 @@ def moving_mask(
     theta: float = DIFF_THRESHOLD,
     ties: np.ndarray | None = None,
     valid: np.ndarray | None = None,
+    jitter_px: float = JITTER_PX,
 ) -> np.ndarray:
     """I_θ of paper 001 (uint8 0/255): pixels that got warmer by more than ``theta``.
 
@@ -30,6 +35,16 @@ def moving_mask(
     (uint8, nonzero where both frames saw the scene) masks the border a camera shift uncovered.
     """
     diff = cv2.subtract(cur, prev)  # eq. (6), signed: the ghost side is negative
+    # A change of the whole image (flat-field correction, gain or offset drift) is no motion.
+    offset = float(np.median(diff[::4, ::4]))
+    if abs(offset) > 0.5:
+        diff -= np.float32(offset)
+    if jitter_px > 0:
+        # A sub-pixel shake of the camera changes a pixel by about |∇I|·shift at an edge; only a
+        # change larger than that (and than θ) is an object arriving.
+        gx = cv2.Sobel(cur, cv2.CV_32F, 1, 0, ksize=3, scale=0.125)
+        gy = cv2.Sobel(cur, cv2.CV_32F, 0, 1, ksize=3, scale=0.125)
+        diff -= cv2.magnitude(gx, gy) * np.float32(jitter_px)
     _, mask = cv2.threshold(diff, theta, 255, cv2.THRESH_BINARY)
     mask = mask.astype(np.uint8)
     if valid is not None:

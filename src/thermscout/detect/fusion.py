@@ -13,9 +13,12 @@ with no heat behind them are kept below the 0.5 operating point, so they count o
 sweep.  Flow blobs without heat are never detections: after camera-motion compensation what is
 left of them is mostly parallax and compensation error.
 
-Scores in [0, 1]: a static blob of B_min pixels just at the threshold scores 0.5; contrast and
-size raise it towards ``STATIC_MAX``; motion evidence m (fraction of moving pixels, saturating at
-``MOTION_FULL_FRAC``) raises it further as 1 − (1 − s)(1 − m).
+Scores in [0, 1]: a static blob just at the threshold scores ``STATIC_MIN``; contrast and size
+raise it towards ``STATIC_MAX`` (0.5 is passed at a mean contrast 1.4× the threshold); motion
+evidence m (fraction of moving pixels, saturating at ``MOTION_FULL_FRAC``) raises it further to
+s + (1 − s)·m (flow evidence is weighed by the blob's heat quality); blobs under B_min stay
+below 0.5.  So at the 0.5 operating point a weak warm spot needs motion to count, a clearly warm
+body does not.
 """
 
 from __future__ import annotations
@@ -24,15 +27,25 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from thermscout.detect.split import split_columns
 from thermscout.detect.static import StaticResult
 
 MOTION_FULL_FRAC = 0.1
-# Heat alone scores at most this; motion lifts a blob above it.
+# Heat alone scores STATIC_MIN…STATIC_MAX; motion lifts a blob above it.  A blob of 4·B_min
+# pixels reaches 0.5 at a mean contrast 1.4× the threshold (excess 0.4).
+STATIC_MIN = 0.3
 STATIC_MAX = 0.8
+EXCESS_FULL = 1.0
 # Paper eq. (7) "a sufficient amount of pixels in movement": this fraction of the blob.
 PAPER_MIN_MOTION_FRAC = 0.02
 # Blobs below B_min down to this fraction of it stay as low-score candidates (ROC sweep only).
 SUB_AREA_FRAC = 0.25
+SUB_CAP = 0.49
+# Blobs filling this much of their box (with both sides at least RECT_MIN_SIDE_PX) are man-made
+# rectangles; heat alone scores them at most RECT_CAP.
+RECT_FILL = 0.9
+RECT_MIN_SIDE_PX = 5
+RECT_CAP = 0.45
 
 
 @dataclass(frozen=True)
@@ -60,10 +73,14 @@ def _union_box(boxes: list[np.ndarray]) -> tuple[int, int, int, int]:
     return int(x0), int(y0), int(x1 - x0), int(y1 - y0)
 
 
+def static_quality(excess: np.ndarray, area: np.ndarray, min_area: int) -> np.ndarray:
+    """0…1: contrast (mean excess over the threshold, full at ``EXCESS_FULL``) × size."""
+    return np.clip(excess / EXCESS_FULL, 0.0, 1.0) * np.sqrt(np.clip(area / (4.0 * min_area), 0.0, 1.0))
+
+
 def static_score(excess: np.ndarray, area: np.ndarray, min_area: int) -> np.ndarray:
-    """0.5 at the threshold with B_min pixels, up to ``STATIC_MAX`` with contrast and size."""
-    q = np.clip(excess, 0.0, 1.0) * np.sqrt(np.clip(area / (4.0 * min_area), 0.0, 1.0))
-    return 0.5 + (STATIC_MAX - 0.5) * q
+    """``STATIC_MIN`` for a blob just at the threshold, up to ``STATIC_MAX`` with contrast and size."""
+    return STATIC_MIN + (STATIC_MAX - STATIC_MIN) * static_quality(excess, area, min_area)
 
 
 def fuse(
@@ -92,10 +109,20 @@ def fuse(
     frac[0] = 0.0
     s_motion = np.clip(frac / MOTION_FULL_FRAC, 0.0, 1.0)
     s_static = static_score(st.excess, area, st.min_area)
+    # A filled rectangle (window, screen, radiator, pipe) is not a person's silhouette.
+    bw, bh = stats[:, 2].astype(np.float64), stats[:, 3].astype(np.float64)
+    rect = (area >= RECT_FILL * bw * bh) & (np.minimum(bw, bh) >= RECT_MIN_SIDE_PX)
+    s_static[rect] = np.minimum(s_static[rect], RECT_CAP)
     sub = (~st.keep) & (area >= SUB_AREA_FRAC * st.min_area)
     sub[0] = False
-    s_static[sub] = 0.45 * area[sub] / st.min_area
-    score = 1.0 - (1.0 - s_static) * (1.0 - s_motion)
+    s_static[sub] = np.minimum(s_static[sub], STATIC_MIN) * area[sub] / st.min_area
+    # Motion lifts a blob towards 1, a blob under B_min only towards SUB_CAP (never past 0.5).
+    cap = np.where(sub, SUB_CAP, 1.0)
+    if kind == "flow":
+        # After compensation flow still holds parallax and compensation error: it lifts a
+        # blob only as far as the blob's own heat evidence goes.
+        s_motion = s_motion * static_quality(st.excess, area, st.min_area)
+    score = s_static + (cap - s_static) * s_motion
     keep = st.keep | sub
     if paper and kind == "flow":
         keep &= frac >= PAPER_MIN_MOTION_FRAC
@@ -139,6 +166,25 @@ def fuse(
         box, m = _crop(labels, [int(i)], tuple(stats[i, :4]))
         blobs.append(Blob(box, m, float(score[i]), float(frac[i])))
     return blobs
+
+
+def split_people(blobs: list[Blob]) -> list[Blob]:
+    """Cut upright multi-person blobs (``split.split_columns``) into one blob per person."""
+    out: list[Blob] = []
+    for b in blobs:
+        cuts = split_columns(b.mask)
+        if not cuts:
+            out.append(b)
+            continue
+        x, y, w, h = b.box_xywh
+        edges = [0, *cuts, w]
+        for c0, c1 in zip(edges[:-1], edges[1:]):
+            part = np.zeros_like(b.mask)
+            part[:, c0:c1] = b.mask[:, c0:c1]
+            if part.any():
+                box, m = _tight((x, y, w, h), part)
+                out.append(Blob(box, m, b.score, b.motion_frac))
+    return out
 
 
 def _tight(box: tuple[int, int, int, int], m: np.ndarray) -> tuple[tuple[int, int, int, int], np.ndarray]:

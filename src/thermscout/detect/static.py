@@ -26,7 +26,7 @@ from thermscout.detect.working import GAMMA
 INCANDESCENT_FACTOR = 3.0 * 5.0 / 4.0
 SOFT_TOLERANCE = 5.0 / 4.0
 # Paper 001 §3.1: B_min is "a function of the image size"; we use this fraction of the area.
-MIN_AREA_FRAC = 1.0 / 8000.0
+MIN_AREA_FRAC = 1.0 / 4000.0
 # Kelvin variant: living skin is 30–37 °C, clothing a few kelvin above ambient.
 MAX_PERSON_K = 318.15
 # Clothed people are no cooler than this; below it a cool spot is not taken for a person.
@@ -37,7 +37,7 @@ CONTRAST_SIGMAS = 4.0
 BACKGROUND_FRAC = 0.25
 # The blurred glow round an incandescent spot: a blob lying mostly within this fraction of the
 # shorter side of one is its halo, not a person.
-HALO_FRAC = 0.03
+HALO_FRAC = 0.06
 # Paper 001 §3.2.1 "ties" joining a head or legs split from the body: vertical closing over
 # this fraction of the image height.
 TIE_FRAC = 1.0 / 64.0

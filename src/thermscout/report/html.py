@@ -16,11 +16,11 @@ from thermscout.store import EventStore
 from thermscout.report.plots import counts_plot, rates_plot
 
 _CSS = """
-body{font-family:system-ui,sans-serif;margin:1.5em;color:#222;max-width:1100px}
+body{font-family:system-ui,sans-serif;margin:1.5em;color:#222;max-width:1250px}
 h1{font-size:1.4em}h2{font-size:1.15em;margin-top:1.6em;border-bottom:1px solid #ccc}
 table{border-collapse:collapse;font-size:.88em}td,th{border:1px solid #ccc;padding:3px 7px;text-align:left;vertical-align:top}
 th{background:#f2f2f2}.alive{background:#d5f5e3}.no-vital-signs{background:#fadbd8}.undetermined{background:#fcf3cf}
-.kv td:first-child{font-weight:600}img.thumb{height:90px;image-rendering:pixelated}.small{color:#666;font-size:.85em}
+.kv td:first-child{font-weight:600}img.thumb{height:90px;image-rendering:pixelated}img.snap{height:64px}.small{color:#666;font-size:.85em}
 """
 
 
@@ -121,7 +121,7 @@ def build_report(store: EventStore, session_id: int, out_dir: str | Path, *, min
             snap = None
             if a["snapshot"] and (out_dir / a["snapshot"]).is_file():
                 snap = (out_dir / a["snapshot"]).read_bytes()
-            snap_html = _img(snap, cls="thumb", alt=f"alarm {a['id']}")
+            snap_html = _img(snap, cls="snap", alt=f"alarm {a['id']}")
             clip = a["clip"]
             if clip and (out_dir / clip).is_file():
                 clip_txt = f"<a href='{e(clip)}'>{e(os.path.basename(clip))}</a>"

@@ -64,6 +64,7 @@ def counts_plot(counts: Sequence[dict[str, Any]]) -> bytes:
     vic = [c["victims"] / max(1, c["frames"]) for c in counts]
     ax.step(t, det, where="post", label="detections / frame", color="#d35400")
     ax.step(t, vic, where="post", label="confirmed victims in view / frame", color="#1e8449")
+    ax.set_ylim(0, max([1.0, *det, *vic]) * 1.15)
     ax.set_xlabel("time (s)")
     ax.set_ylabel("count")
     ax.grid(alpha=0.3)

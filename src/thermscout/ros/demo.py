@@ -52,7 +52,8 @@ def run_demo(out_dir: str | Path, *, scenario: str = "victim-rubble", frames: in
         log_path = Path(home) / "search_module.log"
         log_file = stack.enter_context(open(log_path, "wb"))
         proc = subprocess.Popen(
-            search_module_command(f"synth:{scenario}", master.uri, seed=seed, frames=frames),
+            search_module_command(f"synth:{scenario}", master.uri, seed=seed, frames=frames,
+                                  extra=["--publish-odom"]),
             env=dict(os.environ), stdin=subprocess.DEVNULL, stdout=log_file, stderr=log_file,
         )
         stack.callback(_stop_process, proc)

@@ -7,44 +7,57 @@ images (``moving=None``). Pure logic, no rospy, so it is tested without a master
 
 from __future__ import annotations
 
+import bisect
 import math
+import threading
 from dataclasses import dataclass
 
 
 class OdomMotion:
-    """Still / moving from odometry twists.
+    """Still / moving from odometry twists, looked up at each image's stamp.
 
-    Moving when the linear speed exceeds ``linear_mps`` or the yaw rate ``angular_rps``; it
-    stays "moving" for ``settle_s`` after motion stops (the platform and camera mast sway
-    when the robot brakes). Odometry older than ``stale_s`` means "unknown" (None), so the
-    image-based estimate takes over.
+    Moving when the linear speed exceeds ``linear_mps`` or the turn rate ``angular_rps``; an
+    image counts as "moving" when any twist of the ``settle_s`` before it did (the platform
+    and camera mast sway when the robot brakes). No odometry within ``stale_s`` before the
+    image means "unknown" (None), so the image-based estimate takes over. Keyed by stamps,
+    not arrival, so images processed late (a backlog) still get the motion of their moment.
+    Thread-safe: rospy delivers odometry on its own thread.
     """
 
     # A 0.03 rad/s turn shifts a 320 px, 50° image by ~0.4 px per frame at 30 fps: already
     # enough to leave edge residue in a frame difference (paper 001 eq. (6), θ = 20).
     def __init__(self, *, linear_mps: float = 0.05, angular_rps: float = 0.03,
-                 settle_s: float = 0.5, stale_s: float = 1.0) -> None:
+                 settle_s: float = 0.5, stale_s: float = 1.0, history_s: float = 120.0) -> None:
         self.linear_mps = linear_mps
         self.angular_rps = angular_rps
         self.settle_s = settle_s
         self.stale_s = stale_s
-        self._last_msg_s: float | None = None
-        self._last_motion_s: float | None = None
+        self.history_s = history_s
+        self._t: list[float] = []
+        self._moving: list[bool] = []
+        self._lock = threading.Lock()
 
     def update(self, t_s: float, linear_mps: tuple[float, float, float],
                angular_rps: tuple[float, float, float]) -> None:
-        """One odometry twist (m/s, rad/s) received at ``t_s`` (station clock)."""
-        self._last_msg_s = t_s
+        """One odometry twist (m/s, rad/s) stamped ``t_s``."""
         speed = math.sqrt(sum(v * v for v in linear_mps))
         turn = math.sqrt(sum(w * w for w in angular_rps))
-        if speed > self.linear_mps or turn > self.angular_rps:
-            self._last_motion_s = t_s
+        with self._lock:
+            i = bisect.bisect_right(self._t, t_s)  # odometry may arrive slightly out of order
+            self._t.insert(i, t_s)
+            self._moving.insert(i, speed > self.linear_mps or turn > self.angular_rps)
+            cut = bisect.bisect_left(self._t, self._t[-1] - self.history_s)
+            if cut > len(self._t) // 2:
+                del self._t[:cut], self._moving[:cut]
 
-    def moving(self, now_s: float) -> bool | None:
-        """True / False from fresh odometry, None when there is none (or it is stale)."""
-        if self._last_msg_s is None or now_s - self._last_msg_s > self.stale_s:
-            return None
-        return self._last_motion_s is not None and now_s - self._last_motion_s <= self.settle_s
+    def moving(self, t_s: float) -> bool | None:
+        """True / False from odometry at ``t_s``, None when there is none that fresh."""
+        with self._lock:
+            hi = bisect.bisect_right(self._t, t_s)
+            if hi == 0 or t_s - self._t[hi - 1] > self.stale_s:
+                return None
+            lo = bisect.bisect_left(self._t, t_s - self.settle_s)
+            return any(self._moving[lo:hi])
 
 
 @dataclass

@@ -12,6 +12,7 @@ from collections.abc import Iterator
 from pathlib import Path
 from typing import Any
 
+from thermscout.errors import SourceError
 from thermscout.io import open_source
 from thermscout.io.rosbag import BAG_SUFFIXES, _bag_paths
 from thermscout.ros.motion import OdomMotion
@@ -30,6 +31,8 @@ def odometry_twists(path: Path, topic: str) -> list[tuple[int, tuple[float, floa
     out = []
     with AnyReader([_bag_paths(path)], default_typestore=get_typestore(Stores.ROS2_HUMBLE)) as r:
         conns = [c for c in r.connections if c.topic == topic and c.msgtype in ODOM_TYPES]
+        if not conns:  # (an empty list would make rosbags read every topic)
+            return out
         for conn, t_ns, raw in r.messages(connections=conns):
             tw = r.deserialize(raw, conn.msgtype).twist.twist
             out.append((int(t_ns), (tw.linear.x, tw.linear.y, tw.linear.z),
@@ -63,11 +66,14 @@ def process_bag(source: str | Path, *, out_dir: Path, fps: float | None = None,
     from thermscout.scan import ScanPipeline
 
     path = Path(source)
-    twists = odometry_twists(path, odom_topic) if _is_bag(path) else []
-    if twists:
-        log.info("%d odometry messages on %s pick still/moving", len(twists), odom_topic)
     counts = {"processed": 0, "alarms": 0, "moving_frames": 0}
     with open_source(source, fps=fps, units=units, topic=topic) as src:
+        try:
+            twists = odometry_twists(path, odom_topic) if _is_bag(path) else []
+        except Exception as err:  # rosbags has its own error types for damaged bags
+            raise SourceError(f"{path}: cannot read odometry from {odom_topic}: {err}") from err
+        if twists:
+            log.info("%d odometry messages on %s pick still/moving", len(twists), odom_topic)
         pipeline = ScanPipeline(out_dir, fps=src.fps, mode=mode, source=str(path))
         mcap = McapResults(mcap_path) if mcap_path else None
         try:

@@ -47,14 +47,16 @@ def run_search_module(frames: Iterable[Frame], *, rate_hz: float | None, uri: st
                       ambient_c: float | None = None, frame_id: str = "thermal_camera",
                       hfov_deg: float | None = None, wait_subscribers_s: float = 0.0,
                       node_name: str = "thermscout_search_module",
-                      stop: threading.Event | None = None, replay: bool = False) -> int:
+                      stop: threading.Event | None = None, replay: bool = False,
+                      odom_from_truth: bool = False) -> int:
     """Publish ``frames`` as the search module node; the number published."""
     from thermscout.ros.search_module import SearchModule
 
     uri = configure_env(uri)
     init_node(node_name, uri=uri)
     watch = MasterWatch(uri).start()
-    module = SearchModule(frame_id=frame_id, ambient_c=ambient_c, hfov_deg=hfov_deg)
+    module = SearchModule(frame_id=frame_id, ambient_c=ambient_c, hfov_deg=hfov_deg,
+                          odom_from_truth=odom_from_truth)
     try:
         if wait_subscribers_s > 0 and not module.wait_for_subscribers(timeout_s=wait_subscribers_s):
             log.warning("nobody subscribed to %s within %g s; publishing anyway",

@@ -8,6 +8,8 @@ processing station over ROS; a thermometer on the module gives the ambient tempe
 - ``/thermal/camera_info`` sensor_msgs/CameraInfo (uncalibrated unless ``hfov_deg`` is given)
 - ``/thermal/ambient_temperature`` sensor_msgs/Temperature, Celsius, about once a second,
   when a thermometer reading exists (``ambient_c`` or the source's ``meta["ambient_k"]``)
+- ``/odom`` nav_msgs/Odometry only for synthetic scenes (``odom_from_truth``), standing in
+  for the robot base's odometry
 """
 
 from __future__ import annotations
@@ -20,6 +22,7 @@ from collections.abc import Iterable
 from dataclasses import dataclass
 
 import rospy
+from nav_msgs.msg import Odometry
 from sensor_msgs.msg import CameraInfo, Image, Temperature
 
 from thermscout.radiometry import k_to_c
@@ -34,6 +37,7 @@ class ThermalTopics:
     image: str = "/thermal/image_raw"
     camera_info: str = "/thermal/camera_info"
     ambient: str = "/thermal/ambient_temperature"
+    odom: str = "/odom"
 
 
 def camera_info(width: int, height: int, *, frame_id: str, stamp: rospy.Time,
@@ -69,7 +73,8 @@ class SearchModule:
 
     def __init__(self, *, frame_id: str = "thermal_camera", topics: ThermalTopics = ThermalTopics(),
                  ambient_c: float | None = None, ambient_period_s: float = 1.0,
-                 hfov_deg: float | None = None, queue_size: int = 30) -> None:
+                 hfov_deg: float | None = None, queue_size: int = 30,
+                 odom_from_truth: bool = False) -> None:
         self.frame_id = frame_id
         self.topics = topics
         self.ambient_c = ambient_c
@@ -81,6 +86,9 @@ class SearchModule:
                                          tcp_nodelay=True)
         self.info_pub = rospy.Publisher(topics.camera_info, CameraInfo, queue_size=queue_size)
         self.ambient_pub = rospy.Publisher(topics.ambient, Temperature, queue_size=2, latch=True)
+        self.odom_pub = (rospy.Publisher(topics.odom, Odometry, queue_size=queue_size)
+                         if odom_from_truth else None)
+        self._last_t_s: float | None = None
 
     def wait_for_subscribers(self, *, timeout_s: float) -> bool:
         """Wait until something subscribes to the image topic; False after ``timeout_s``."""
@@ -109,8 +117,30 @@ class SearchModule:
             t.variance = 0.25  # a ±0.5 °C thermometer
             self.ambient_pub.publish(t)
             self._last_ambient = now
+        if self.odom_pub is not None:
+            self._publish_odometry(frame, msg.width, stamp)
         self.published += 1
         return msg
+
+    def _publish_odometry(self, frame: Frame, width: int, stamp: rospy.Time) -> None:
+        """Odometry of a synthetic scene's robot, from its camera motion (``meta["truth"]``).
+
+        A horizontal image shift of dx px per frame through a pinhole of focal length f px is a
+        yaw rate of dx / f rad per frame; a drive with no shift still counts as motion.
+        """
+        truth = frame.meta.get("truth")
+        dt_s = frame.t_s - self._last_t_s if self._last_t_s is not None else 0.0
+        self._last_t_s = frame.t_s
+        if not truth or dt_s <= 0:
+            return
+        f_px = 0.5 * width / math.tan(math.radians(self.hfov_deg or 50.0) / 2.0)
+        odom = Odometry()
+        odom.header.stamp, odom.header.frame_id = stamp, "odom"
+        odom.child_frame_id = "base_link"
+        odom.twist.twist.angular.z = -float(truth.get("shift_xy", (0.0, 0.0))[0]) / f_px / dt_s
+        if truth.get("moving") and abs(odom.twist.twist.angular.z) < 1e-6:
+            odom.twist.twist.linear.x = 0.3
+        self.odom_pub.publish(odom)
 
     def run(self, frames: Iterable[Frame], *, rate_hz: float | None,
             stop: threading.Event | None = None, stamp_from_frames: bool = False) -> int:
@@ -146,5 +176,6 @@ class SearchModule:
         return n
 
     def close(self) -> None:
-        for pub in (self.image_pub, self.info_pub, self.ambient_pub):
-            pub.unregister()
+        for pub in (self.image_pub, self.info_pub, self.ambient_pub, self.odom_pub):
+            if pub is not None:
+                pub.unregister()

@@ -123,7 +123,8 @@ class Station:
         self.color_pub = rospy.Publisher(topics.color, Image, queue_size=5)
         self.victims_pub = rospy.Publisher(topics.victims, VictimArray, queue_size=30,
                                            tcp_nodelay=True)
-        self.alarms_pub = rospy.Publisher(topics.alarms, Alarm, queue_size=100)
+        # latched: an operator tool that connects late still gets the latest alarm
+        self.alarms_pub = rospy.Publisher(topics.alarms, Alarm, queue_size=100, latch=True)
         self.markers_pub = rospy.Publisher(topics.markers, MarkerArray, queue_size=5)
         self._subs = [
             rospy.Subscriber(topics.image, Image, self._on_image, queue_size=self._queue.maxlen,
@@ -132,6 +133,11 @@ class Station:
             rospy.Subscriber(topics.ambient, Temperature, self._on_ambient, queue_size=2),
             rospy.Subscriber(topics.odom, Odometry, self._on_odom, queue_size=50),
         ]
+        self._status("waiting", f"for images on {topics.image}")
+
+    def _status(self, status: str, detail: str = "") -> None:
+        if self.console is not None:
+            self.console.set_status(status, detail)
 
     def _queue_len(self, fps: float | None) -> int:
         return max(4, int(round(self.queue_s * (fps or 30.0))))
@@ -155,7 +161,8 @@ class Station:
 
     def _on_odom(self, msg: Odometry) -> None:
         lin, ang = msg.twist.twist.linear, msg.twist.twist.angular
-        self.odom.update(time.monotonic(), (lin.x, lin.y, lin.z), (ang.x, ang.y, ang.z))
+        stamp = msg.header.stamp if not msg.header.stamp.is_zero() else rospy.Time.now()
+        self.odom.update(stamp.to_sec(), (lin.x, lin.y, lin.z), (ang.x, ang.y, ang.z))
 
     # ---- processing thread ----
     def pending(self) -> int:
@@ -187,6 +194,7 @@ class Station:
             return
         if verdict == "restart":
             log.warning("the search module started over (image seq %d)", msg.header.seq)
+            self._status("running", "the search module restarted")
         if self.pipeline is None:
             self._probe.append(msg)
             if self.fps is None and len(self._probe) < self.fps_probe:
@@ -222,7 +230,7 @@ class Station:
             self.stats.malformed += 1
             self._bad.warn(f"image:{type(err).__name__}", "skipped a malformed image: %s", err)
             return
-        moving = self.odom.moving(time.monotonic())
+        moving = self.odom.moving(stamp_s)
         try:
             result = self.pipeline.process(frame, moving=moving)
         except FrameError as err:  # e.g. the image size changed mid-stream
@@ -230,6 +238,8 @@ class Station:
             self._bad.warn(f"frame:{type(err).__name__}", "skipped an image: %s", err)
             return
         self.stats.processed += 1
+        if self.stats.processed == 1:
+            self._status("running", f"images from {self.topics.image}")
         self.last_mode = result.mode
         self._publish(msg, frame, result)
 
@@ -304,6 +314,9 @@ class Station:
                 self._process(m)
         try:
             self.summary = self.pipeline.close()
+            if self.console is not None:
+                self.console.refresh_victims()
+            self._status("ended", "station stopped")
         finally:
             for pub in (self.color_pub, self.victims_pub, self.alarms_pub, self.markers_pub):
                 pub.unregister()

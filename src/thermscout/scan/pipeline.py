@@ -25,7 +25,7 @@ from thermscout.report import write_report
 from thermscout.scan.results import Alarm, FrameResult, Summary, Victim
 from thermscout.store import ClipRecorder, EventStore
 from thermscout.track import ALIVE, NO_VITAL_SIGNS, UNDETERMINED, LivenessJudge, Track, Tracker
-from thermscout.types import Detections, Frame, Units
+from thermscout.types import Frame, Units
 
 log = logging.getLogger("thermscout.scan")
 
@@ -245,7 +245,10 @@ class ScanPipeline:
                 st.box = np.array(upd.detections.boxes_xywh[tr.det_index], dtype=np.float64)
                 st.last_seen_s, st.last_frame = t, frame.index
                 mask = None if upd.detections.masks is None else upd.detections.masks[tr.det_index]
-                st.monitor.update(frame, tuple(float(b) for b in st.box), mask)
+                try:
+                    st.monitor.update(frame, tuple(float(b) for b in st.box), mask)
+                except ThermscoutError as err:  # one unusable ROI must not stop the search
+                    log.debug("victim %d: vitals sample skipped at frame %d: %s", st.victim_id, frame.index, err)
                 if tr.score > st.thumb_score:
                     st.thumb_score, st.thumb_dirty = tr.score, True
             else:
@@ -285,7 +288,11 @@ class ScanPipeline:
         return result
 
     def _estimate(self, st: _VictimState, frame: Frame, new_alarms: list[Alarm]) -> list[dict[str, Any]]:
-        r = st.monitor.estimate()
+        try:
+            r = st.monitor.estimate()
+        except ThermscoutError as err:
+            log.debug("victim %d: no vitals estimate at frame %d: %s", st.victim_id, frame.index, err)
+            return []
         st.reading = r
         if r.peak_skin_k is not None:
             st.peak_skin_c = float(r.peak_skin_k) - ZERO_C_K

@@ -93,7 +93,8 @@ class BodyLayer:
     alpha: np.ndarray  # (h, w) float32 coverage in [0, 1]
     part_index: np.ndarray  # (h, w) uint8: 1 + index into part_names, 0 outside
     part_names: tuple[str, ...]
-    spot_weights: dict[str, tuple[int, int, np.ndarray]] = field(default_factory=dict)
+    # spot key -> (x0, y0, effect weight (h, w) float32, ROI mask (h, w) bool) on the canvas
+    spot_weights: dict[str, tuple[int, int, np.ndarray, np.ndarray]] = field(default_factory=dict)
     full_area_px: float = 0.0  # whole silhouette, including parts outside the canvas
 
 
@@ -190,11 +191,11 @@ def _front(h: float, d: float, phase: float, arm_raise_deg: float, elbow_deg: fl
         Spot("canthus", (0.008 * h, eye_y), 0.004 * h, "face"),
         Spot("nose", (0.0, nose_y), 0.006 * h, "face"),
         Spot("nostril", (0.0, nose_y - 0.01 * h), 0.006 * h, "face"),
-        Spot("temporal", (-0.036 * h, head_c[1] + 0.012 * h), 0.0055 * h, "face"),
-        Spot("temporal", (0.036 * h, head_c[1] + 0.012 * h), 0.0055 * h, "face"),
-        Spot("carotid", (-0.02 * h, chin[1] - 0.02 * h - d), 0.0065 * h, "neck"),
-        Spot("carotid", (0.02 * h, chin[1] - 0.02 * h - d), 0.0065 * h, "neck"),
-        Spot("radial", tuple(np.asarray(left_hand) + 0.0 * h), 0.0065 * h, "hand_left"),
+        Spot("temporal", (-0.027 * h, head_c[1] + 0.012 * h), 0.005 * h, "face"),
+        Spot("temporal", (0.027 * h, head_c[1] + 0.012 * h), 0.005 * h, "face"),
+        Spot("carotid", (-0.017 * h, chin[1] - 0.02 * h - d), 0.006 * h, "neck"),
+        Spot("carotid", (0.017 * h, chin[1] - 0.02 * h - d), 0.006 * h, "neck"),
+        Spot("radial", tuple(left_hand), 0.0065 * h, "hand_left"),
         Spot("radial", tuple(np.asarray(right_hand)), 0.0065 * h, "hand_right"),
     ]
     _ = pose
@@ -402,7 +403,7 @@ def render_body(
     sigma = max(0.6, 0.02 * px_per_m)
     inner = cv2.GaussianBlur(alpha, (0, 0), sigma)
     temp -= np.float32(LIMB_DARKENING) * (1.0 - np.clip(inner, 0, 1)) * (temp - np.float32(ambient_k))
-    spot_weights: dict[str, tuple[int, int, np.ndarray]] = {}
+    spot_weights: dict[str, tuple[int, int, np.ndarray, np.ndarray]] = {}
     for k, spot in enumerate(sk.spots):
         if spot.on not in part_alpha:
             continue
@@ -423,14 +424,45 @@ def render_body(
         if oy1 > oy0 and ox1 > ox0:
             on[oy0 - iy0:oy1 - iy0, ox0 - ix0:ox1 - ix0] = pa[oy0 - psl[0].start:oy1 - psl[0].start,
                                                                ox0 - psl[1].start:ox1 - psl[1].start]
+        # the ROI: a box inside the 2-sigma circle (pulse >= 14 % of its peak), wholly on the
+        # part's interior, one pixel clear of its edge so sub-pixel motion never brings
+        # background into it
+        interior = cv2.erode((on > 0.99).astype(np.uint8), np.ones((3, 3), np.uint8)) > 0
+        roi = _inner_box(interior, ccx - ix0, ccy - iy0, 1.41 * sig)
         g *= on
         dk = spot_k.get(spot.name, 0.0)
         if dk:
             temp[iy0:iy1, ix0:ix1] += np.float32(dk) * g
-        spot_weights[f"{spot.name}#{k}"] = (ix0, iy0, g)
+        spot_weights[f"{spot.name}#{k}"] = (ix0, iy0, g, roi)
     if full_area is None:
         full_area = float(np.count_nonzero(alpha > 0.5))
     return BodyLayer(x0, y0, temp * alpha, alpha, part_index, names, spot_weights, full_area)
+
+
+def _inner_box(ok: np.ndarray, cx: float, cy: float, half: float) -> np.ndarray:
+    """The square of half-side ``half`` around (cx, cy), shrunk side by side until every pixel
+    is ``ok``; returned as a mask the shape of ``ok`` (empty when nothing is left)."""
+    h, w = ok.shape
+    x0, x1 = max(int(np.ceil(cx - half)), 0), min(int(np.floor(cx + half)) + 1, w)
+    y0, y1 = max(int(np.ceil(cy - half)), 0), min(int(np.floor(cy + half)) + 1, h)
+    out = np.zeros_like(ok)
+    while x1 > x0 and y1 > y0:
+        box = ok[y0:y1, x0:x1]
+        if box.all():
+            out[y0:y1, x0:x1] = True
+            break
+        bad = {"top": (~box[0]).sum(), "bottom": (~box[-1]).sum(),
+               "left": (~box[:, 0]).sum(), "right": (~box[:, -1]).sum()}
+        side = max(bad, key=lambda k: bad[k])
+        if side == "top":
+            y0 += 1
+        elif side == "bottom":
+            y1 -= 1
+        elif side == "left":
+            x0 += 1
+        else:
+            x1 -= 1
+    return out
 
 
 def _full_area(shapes, pp: np.ndarray, ell_deg: float, box: tuple[int, int, int, int]) -> float:

@@ -10,7 +10,6 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.ndimage import uniform_filter1d
 
 # A still robot on its wheels still vibrates (fans, motors, wind): ~0.05-0.2 px RMS jitter.
 JITTER_PX = 0.08
@@ -60,16 +59,19 @@ def trajectory(
     vel = np.zeros((n_frames, 2))
     moving = np.zeros(n_frames, bool)
     ramp_s = 0.3
+    drive = np.zeros(n_frames)  # 0..1: how much the robot is under way
     for seg in segments:
         inside = (t >= seg.t0_s) & (t < seg.t1_s)
         env = np.clip(np.minimum(t - seg.t0_s, seg.t1_s - t) / ramp_s, 0, 1) * inside
         vel[:, 0] += env * seg.vx_px_s
         vel[:, 1] += env * seg.vy_px_s
-        moving |= inside
+        drive = np.maximum(drive, env)
+        moving |= env > 0
     pos = np.concatenate([[[0.0, 0.0]], np.cumsum(vel[:-1] / fps, axis=0)]) if n_frames else vel
-    # bobbing only while driving, with the phase running continuously
-    bob_env = uniform_filter1d(moving.astype(float), max(int(0.3 * fps), 1), mode="nearest")
-    pos[:, 1] += bob_px * bob_env * np.sin(2 * np.pi * bob_hz * t)
+    # frame i is "moving" when the robot drove between frame i-1 and frame i (or at frame i)
+    moving[1:] |= drive[:-1] > 0
+    # bobbing only while driving, fading in and out with the speed; phase runs continuously
+    pos[:, 1] += bob_px * drive * np.sin(2 * np.pi * bob_hz * t)
     # jitter: an Ornstein-Uhlenbeck process (correlation time ~0.1 s), RMS jitter_px
     rho = np.exp(-1.0 / (0.1 * fps))
     jit = np.zeros((n_frames, 2))

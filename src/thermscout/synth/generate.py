@@ -49,8 +49,8 @@ def generate(
     if not isinstance(n, (int, np.integer)) or not 1 <= n <= MAX_FRAMES:
         raise SynthError(f"frames must be an integer in 1..{MAX_FRAMES}, got {frames!r}")
     rate = preset.fps if fps is None else fps
-    if not isinstance(rate, (int, float)) or not np.isfinite(rate) or not 0.5 <= rate <= 1000:
-        raise SynthError(f"fps must be in 0.5..1000, got {fps!r}")
+    if not isinstance(rate, (int, float)) or not np.isfinite(rate) or not 1e-4 <= rate <= 1000:
+        raise SynthError(f"fps must be in 0.0001..1000, got {fps!r}")
     wh = preset.size if size is None else size
     try:
         w, h = (int(v) for v in wh)
@@ -111,7 +111,11 @@ def _apply_overrides(spec: SceneSpec, ov: dict[str, Any], rng: np.random.Generat
     if subject is None or not SUBJECT_KEYS & set(ov):
         return
     v = subject.vitals
+    fields = {k: float(ov[k]) for k in ("heart_rate_bpm", "breath_rate_bpm", "pulse_amplitude_k")
+              if k in ov}
     if ov.get("alive") is False:
+        if fields:
+            raise SynthError(f"the subject is dead (alive=False); it takes no {', '.join(fields)}")
         dk = float(rng.uniform(4.0, 6.0))
         amb = spec.ambient_k
         subject.vitals = Vitals(heart_rate_bpm=None, breath_rate_bpm=None, pulse_amplitude_k=0.0)
@@ -120,8 +124,6 @@ def _apply_overrides(spec: SceneSpec, ov: dict[str, Any], rng: np.random.Generat
         subject.hair_k = amb + 0.45 * dk
         subject.cooling = True
         return
-    fields = {k: float(ov[k]) for k in ("heart_rate_bpm", "breath_rate_bpm", "pulse_amplitude_k")
-              if k in ov}
     if v.heart_rate_bpm is None and fields:
         raise SynthError("the subject of this scene is dead; add alive=True to give it vitals")
     subject.vitals = replace(v, **fields)

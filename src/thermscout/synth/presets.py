@@ -372,13 +372,13 @@ def _warm_room(ctx: Ctx) -> SceneSpec:
 
 
 def _vitals_closeup(ctx: Ctx) -> SceneSpec:
-    """One still person 1.3-1.8 m away, head to chest filling the view (paper 000, fig. 6),
+    """One still person 1.1-1.5 m away, head to chest filling the view (paper 000, fig. 6),
     a hot pipe beside them (warm, pulse-less), one FFC half-way."""
     rng = ctx.rng
     w, h = ctx.size
     T = ctx.duration_s
     amb = ctx.pick("ambient_k", lambda: rng.uniform(291.0, 297.0))
-    d = ctx.pick("distance_m", lambda: rng.uniform(1.3, 1.8))
+    d = ctx.pick("distance_m", lambda: rng.uniform(1.1, 1.5))
     pose = str(ctx.overrides.get("pose", "standing"))
     if pose not in ("standing", "lying"):
         raise ValueError(f"vitals-closeup poses are standing and lying, got {pose!r}")
@@ -429,7 +429,7 @@ PRESETS: dict[str, Preset] = {
                "radiator, hot pipe, lamp and a cat",
                30.0, 600, (320, 256), _warm_room),
         Preset("vitals-closeup",
-               "one still person 1.3-1.8 m away (head to chest in view; pose standing or "
+               "one still person 1.1-1.5 m away (head to chest in view; pose standing or "
                "lying), a hot pipe beside them, an FFC half-way; for heart-rate tests",
                30.0, 750, (320, 256), _vitals_closeup, ("ambient_k", "distance_m", "pose")),
     )

@@ -369,7 +369,7 @@ class Scene:
         if b.cooling:
             decay = np.float32(np.exp(-self._t[i] / DEAD_COOLING_TAU_S))
             pm = alpha * amb + decay * (pm - alpha * amb)
-        for key, (sx0, sy0, g) in rest.spot_weights.items():
+        for key, (sx0, sy0, g, _) in rest.spot_weights.items():
             series = tr.spots_k.get(key.split("#")[0])
             if series is not None and series[i]:
                 gh, gw = g.shape
@@ -386,8 +386,8 @@ class Scene:
         part = cv2.warpAffine(rest.part_index, m, size, flags=cv2.INTER_NEAREST,
                               borderMode=cv2.BORDER_CONSTANT)
         spots = {}
-        for key, (sx0, sy0, g) in rest.spot_weights.items():
-            spots[key] = (sx0 + 1 if fx < 0.5 else sx0, sy0 + 1 if fy < 0.5 else sy0, g)
+        for key, (sx0, sy0, g, roi) in rest.spot_weights.items():
+            spots[key] = (sx0 + 1 if fx < 0.5 else sx0, sy0 + 1 if fy < 0.5 else sy0, g, roi)
         return bodies.BodyLayer(rest.x0 - ix - 1, rest.y0 - iy - 1, pm_v, a_v, part,
                                 rest.part_names, spots, rest.full_area_px)
 
@@ -466,13 +466,13 @@ class Scene:
             if "face" in parts and "head" in parts:  # the face is part of the head
                 parts["head"] = _union(parts["head"], parts["face"])
             best: dict[str, tuple[int, list[int]]] = {}
-            for key, (sx0, sy0, g) in layer.spot_weights.items():
+            for key, (sx0, sy0, g, spot_roi) in layer.spot_weights.items():
                 name = key.split("#")[0]
                 if name not in bodies.ARTERIES:
                     continue
                 roi = np.zeros(layer.alpha.shape, bool)
                 gh, gw = g.shape
-                roi[sy0:sy0 + gh, sx0:sx0 + gw] = g > np.exp(-2.0)  # within 2 sigma
+                roi[sy0:sy0 + gh, sx0:sx0 + gw] = spot_roi
                 roi_vis = roi[csl] & vis
                 n = int(roi_vis.sum())
                 if n and (name not in best or n > best[name][0]):

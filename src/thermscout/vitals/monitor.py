@@ -9,22 +9,27 @@ import cv2
 import numpy as np
 
 from thermscout.errors import ConfigError
-from thermscout.roi.parts import BodyParts, PartLocator, locate_parts
+from thermscout.roi.parts import BodyParts, PartLocator, locate_parts, person_mask
 from thermscout.types import Frame, Units
 from thermscout.vitals.breathing import (
     BREATH_BAND_PER_MIN, BREATH_MIN_DURATION_S, best_breathing_rate,
 )
 from thermscout.vitals.pulsemap import (
-    SELECTION_MARGIN_DB, cell_spectra, choose_cells, fill_gaps, inverse_variance_signal,
+    SELECTION_MARGIN_DB, breath_dominated, cell_spectra, choose_cells, fill_gaps, inverse_variance_signal,
 )
 from thermscout.vitals.rate import HR_BAND_BPM, RateEstimate, heart_rate, pow2_length
 from thermscout.vitals.signal import PatchFollower, equalize, is_frozen, working_image
 from thermscout.vitals.spectrum import snr_gate_db
 from thermscout.vitals.wavelet import cwt_bandpass
 
-GRID_MAX = 64  # cells per side of the watched region (bounds memory and the per-second FFT)
+GRID_MAX = 48  # cells per side of the watched region (bounds memory and the per-second FFT)
 ROI_GRID_MAX = 32  # pixels per side sampled from a given ROI (larger ROIs are area-averaged)
-FOLLOW_MARGIN_PX = 10  # context around the ROI / head and neck the follower registers
+# A cell whose mean gradient exceeds this is on an edge: 0.05 px of vibration there moves its
+# value by > 15 mK, a third of a typical pulse.
+EDGE_K_PER_PX = 0.3
+PART_MARGIN_PX = 10  # slack around located parts, for the locator's errors
+FOLLOW_MARGIN_PX = 10
+AGC_UNIT_K = 0.1  # kelvin per 8-bit level assumed for edge tests on AGC input (~25 K span)  # context around the ROI / head and neck the follower registers
 JUMP_FRACTION = 0.25  # the box centre moving more than this x its size restarts the window
 MAX_GAP_S = 1.0  # no update for longer restarts the window
 
@@ -124,6 +129,8 @@ class VitalsMonitor:
         self._reading = VitalsReading(None, 0.0, "no samples yet", None, 0.0, "no samples yet",
                                       self.fixed_roi, None, 0)
         self._debug: dict = {}
+        self.last_heart: RateEstimate | None = None
+        self.last_breath: RateEstimate | None = None
 
     def _start(self, img: np.ndarray, box, mask) -> None:
         self._rows.clear()
@@ -137,7 +144,9 @@ class VitalsMonitor:
         else:
             self.parts = self.part_locator(img, box, mask)
             p = self.parts
-            region = _union([p.head, p.neck, p.hand_left, p.hand_right, p.chest]) or box
+            grown = [_grow(b, PART_MARGIN_PX, (h, w)) if b is not None else None
+                     for b in (p.head, p.neck, p.hand_left, p.hand_right, p.chest)]
+            region = _intersect(_union(grown), box) or box
         x, y, rw, rh = region
         x0, y0 = max(x, 0), max(y, 0)
         x1, y1 = min(x + rw, w), min(y + rh, h)
@@ -153,6 +162,33 @@ class VitalsMonitor:
             anchor = _union([self.parts.head, self.parts.neck]) or self._region  # type: ignore[union-attr]
         follow_box = _grow(anchor, FOLLOW_MARGIN_PX, (h, w))
         self._follower = PatchFollower(img, follow_box, margin_px=0) if self.follow else None
+        self._exclude = None if self.fixed_roi is not None else self._bad_cells(img, box, mask)
+
+    def _bad_cells(self, img: np.ndarray, box, mask) -> np.ndarray:
+        """Cells not to read a pulse from: mostly off the person, or on a steep edge where the
+        least motion (vibration, breathing) swings the value more than a pulse does."""
+        x, y, w, h = self._region  # type: ignore[misc]
+        gh, gw = self._grid
+        patch = np.asarray(img[y : y + h, x : x + w], np.float32)
+        gx = cv2.Sobel(patch, cv2.CV_32F, 1, 0, ksize=3) / 8.0
+        gy = cv2.Sobel(patch, cv2.CV_32F, 0, 1, ksize=3) / 8.0
+        grad = cv2.resize(np.hypot(gx, gy), (gw, gh), interpolation=cv2.INTER_AREA).reshape(-1)
+        person = np.zeros(patch.shape, np.float32)
+        bx, by, bw, bh = box
+        if mask is not None and np.asarray(mask).shape == (bh, bw):
+            m = np.asarray(mask, np.float32)
+        else:
+            crop = np.asarray(img[max(by, 0) : by + bh, max(bx, 0) : bx + bw])
+            m = person_mask(crop).astype(np.float32)
+            bx, by = max(bx, 0), max(by, 0)
+        # paste the box mask into region coordinates
+        ox0, oy0 = max(bx, x), max(by, y)
+        ox1, oy1 = min(bx + m.shape[1], x + w), min(by + m.shape[0], y + h)
+        if ox1 > ox0 and oy1 > oy0:
+            person[oy0 - y : oy1 - y, ox0 - x : ox1 - x] = m[oy0 - by : oy1 - by, ox0 - bx : ox1 - bx]
+        cover = cv2.resize(person, (gw, gh), interpolation=cv2.INTER_AREA).reshape(-1)
+        unit = self._unit_k
+        return (cover < 0.5) | (grad * unit > EDGE_K_PER_PX)
 
     # -- per frame ---------------------------------------------------------------------------
     def update(self, frame: Frame, box_xywh, mask: np.ndarray | None = None) -> None:
@@ -167,6 +203,7 @@ class VitalsMonitor:
         frozen = is_frozen(self._prev_raw, raw_crop)
         self._prev_raw = raw_crop.copy()
         img = working_image(frame)
+        self._unit_k = 1.0 if frame.units is not Units.AGC and not self.equalize else AGC_UNIT_K
         if self.equalize:
             img = equalize(frame.data if frame.units is Units.AGC else img)
         restart = (
@@ -227,7 +264,9 @@ class VitalsMonitor:
             _, pb = cell_spectra(x, self.fps, br_hz)
             br_sig = inverse_variance_signal(x, pb)
         else:
-            choice, hr_sig = choose_cells(xh, self.fps, band_hz, self._grid)
+            busy = np.zeros(xh.shape[1], bool)
+            bad = busy | self._exclude if self._exclude is not None else busy
+            choice, hr_sig = choose_cells(xh, self.fps, band_hz, self._grid, exclude=bad)
             margin, roi = self.selection_margin_db, self._cells_roi(choice.index)
             score_map = choice.score_map
             _, br_sig = choose_cells(x, self.fps, br_hz, self._grid)
@@ -243,6 +282,7 @@ class VitalsMonitor:
         else:
             br = RateEstimate(None, 0.0, -np.inf,
                               f"collecting: {n / self.fps:.1f} s of {BREATH_MIN_DURATION_S:g} s", n)
+        self.last_heart, self.last_breath = hr, br
         self._reading = VitalsReading(
             hr.rate_per_min, hr.confidence, hr.reason, br.rate_per_min, br.confidence, br.reason,
             roi, self._peak_skin_k, n,
@@ -292,6 +332,12 @@ class VitalsMonitor:
                 int(np.ceil((c.max() - c.min() + 1) * cw)), int(np.ceil((r.max() - r.min() + 1) * ch)))
 
     # -- results -----------------------------------------------------------------------------
+    def refresh(self) -> VitalsReading:
+        """Re-estimate now from all samples held (e.g. at the end of a recording)."""
+        if self._rows:
+            self._estimate_now()
+        return self._reading
+
     def estimate(self) -> VitalsReading:
         """The latest reading (recomputed at most every ``update_period_s`` by ``update``)."""
         return self._reading
@@ -310,6 +356,14 @@ def _grow(b, px: int, shape_hw) -> tuple[int, int, int, int]:
     x0, y0 = max(b[0] - px, 0), max(b[1] - px, 0)
     x1, y1 = min(b[0] + b[2] + px, w), min(b[1] + b[3] + px, h)
     return (x0, y0, x1 - x0, y1 - y0)
+
+
+def _intersect(a, b) -> tuple[int, int, int, int] | None:
+    if a is None:
+        return None
+    x0, y0 = max(a[0], b[0]), max(a[1], b[1])
+    x1, y1 = min(a[0] + a[2], b[0] + b[2]), min(a[1] + a[3], b[1] + b[3])
+    return (x0, y0, x1 - x0, y1 - y0) if x1 > x0 and y1 > y0 else None
 
 
 def _jumped(ref, box) -> bool:

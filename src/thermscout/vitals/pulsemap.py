@@ -15,10 +15,13 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-from scipy import signal as sps
+from scipy import fft as sfft
 
 # Extra SNR a map-chosen ROI must show over the single-signal gate (noise-only FPR < 0.5 %).
 SELECTION_MARGIN_DB = 6.0
+# white noise puts ~1/4 of the pulse band's power in the breathing band (0.57 vs 2.33 Hz wide);
+# a cell with 100 x that is ruled by breathing
+BREATH_RATIO = 25.0
 TOP_CELLS = 8  # cells averaged into the chosen ROI (spots of 1-2 cells plus their neighbours)
 
 
@@ -46,13 +49,17 @@ def cell_spectra(
     cells: np.ndarray, fps: float, band_hz: tuple[float, float]
 ) -> tuple[np.ndarray, np.ndarray]:
     """In-band frequencies (F,) and Hann-windowed power (F, P) of each detrended cell series."""
-    x = sps.detrend(cells, axis=0)
-    n = len(x)
-    nfft = 1 << int(np.ceil(np.log2(2 * n)))
-    spec = np.abs(np.fft.rfft(x * np.hanning(n)[:, None], nfft, axis=0)) ** 2
+    n = len(cells)
+    x = np.ascontiguousarray(np.asarray(cells, dtype=np.float64).T)  # (P, N): FFT on the fast axis
+    # remove each cell's mean and linear trend (least squares against a centred ramp)
+    ramp = np.arange(n) - (n - 1) / 2.0
+    x -= x.mean(axis=1, keepdims=True)
+    x -= np.outer(x @ ramp / (ramp @ ramp), ramp)
+    nfft = 1 << int(np.ceil(np.log2(n)))
     freqs = np.fft.rfftfreq(nfft, 1.0 / fps)
     inband = (freqs >= band_hz[0]) & (freqs <= band_hz[1])
-    return freqs[inband], spec[inband]
+    spec = sfft.rfft((x * np.hanning(n)).astype(np.float32), nfft, axis=1)[:, inband]
+    return freqs[inband], (spec.real**2 + spec.imag**2).T
 
 
 def inverse_variance_signal(cells: np.ndarray, band_power: np.ndarray) -> np.ndarray:
@@ -65,18 +72,35 @@ def inverse_variance_signal(cells: np.ndarray, band_power: np.ndarray) -> np.nda
     return cells @ (w / w.sum())
 
 
+def breath_dominated(
+    cells: np.ndarray, fps: float, breath_hz: tuple[float, float], pulse_hz: tuple[float, float],
+    *, ratio: float = BREATH_RATIO,
+) -> np.ndarray:
+    """Cells whose breathing-band power exceeds ``ratio`` x their pulse-band power: nostrils,
+    mouth and edges that the breath moves. Their breathing harmonics reach into the pulse band
+    (a 12 /min breath has its 4th harmonic at 48 bpm), so they must not be read for a pulse."""
+    _, pb = cell_spectra(cells, fps, breath_hz)
+    _, ph = cell_spectra(cells, fps, pulse_hz)
+    return pb.sum(axis=0) > ratio * np.maximum(ph.sum(axis=0), 1e-30)
+
+
 def choose_cells(
     cells: np.ndarray, fps: float, band_hz: tuple[float, float], grid_hw: tuple[int, int],
-    *, top: int = TOP_CELLS,
+    *, top: int = TOP_CELLS, exclude: np.ndarray | None = None,
 ) -> tuple[CellChoice, np.ndarray]:
     """The ``top`` cells with the most power at the band peak of the cells' averaged
-    normalised spectra, and their inverse-variance weighted mean signal."""
+    normalised spectra, and their inverse-variance weighted mean signal. ``exclude`` (P,) bool
+    marks cells not to choose."""
     freqs, p = cell_spectra(cells, fps, band_hz)
     pn = p / np.maximum(np.median(p, axis=0, keepdims=True), 1e-30)
-    k = int(np.argmax(pn.mean(axis=1)))
+    if exclude is not None and not exclude.all():
+        pn[:, exclude] = 0.0
+    # the frequency at which the ``top`` most responsive cells respond most: a pulse lives in a
+    # few cells, so a mean over all cells would be ruled by motion and noise elsewhere
+    top = min(top, pn.shape[1])
+    k = int(np.argmax(np.partition(pn, pn.shape[1] - top, axis=1)[:, -top:].mean(axis=1)))
     lo, hi = max(k - 1, 0), min(k + 2, len(pn))
     score = pn[lo:hi].sum(axis=0)
-    top = min(top, score.size)
     index = np.argsort(-score)[:top]
     sig = inverse_variance_signal(cells[:, index], p[:, index])
     return CellChoice(index, float(freqs[k]), score.reshape(grid_hw)), sig

@@ -29,6 +29,7 @@ class RateEstimate:
     [0, 1] (0.5 at the detection threshold); ``snr_db``; ``n_samples`` used; for plots
     ``filtered`` (the band-limited signal), ``freqs_hz`` / ``power`` (the spectrum)."""
 
+
     rate_per_min: float | None
     confidence: float
     snr_db: float
@@ -37,6 +38,7 @@ class RateEstimate:
     filtered: np.ndarray | None = None
     freqs_hz: np.ndarray | None = None
     power: np.ndarray | None = None
+    peak_per_min: float | None = None  # the spectrum's band peak even when gated (evaluation)
 
     @property
     def bpm(self) -> float | None:
@@ -104,9 +106,11 @@ def estimate_rate(
     conf = confidence_from_snr(peak.snr_db, gate)
     if not peak.snr_db >= gate:
         reason = f"no credible {what}: SNR {peak.snr_db:.1f} dB < {gate:.1f} dB"
-        return RateEstimate(None, conf, peak.snr_db, reason, n, filtered, peak.freqs_hz, peak.power)
+        return RateEstimate(None, conf, peak.snr_db, reason, n, filtered, peak.freqs_hz, peak.power,
+                            peak.hz * 60.0)
     return RateEstimate(
-        peak.hz * 60.0, conf, peak.snr_db, None, n, filtered, peak.freqs_hz, peak.power
+        peak.hz * 60.0, conf, peak.snr_db, None, n, filtered, peak.freqs_hz, peak.power,
+        peak.hz * 60.0,
     )
 
 

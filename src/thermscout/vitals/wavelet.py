@@ -13,7 +13,8 @@ from dataclasses import dataclass
 from functools import lru_cache
 
 import numpy as np
-from ssqueezepy import Wavelet, cwt, icwt
+from ssqueezepy import Wavelet, cwt
+from ssqueezepy.utils import adm_ssq
 
 from thermscout.vitals.errors import VitalsConfigError
 
@@ -27,6 +28,27 @@ def _wavelet(name: str) -> tuple[Wavelet, float]:
     # radian frequency (per sample at scale 1) where the wavelet's spectrum peaks
     peak_omega = float(omega[np.argmax(np.abs(np.asarray(wav(omega))))])
     return wav, peak_omega
+
+
+@lru_cache(maxsize=24)
+def _bank(name: str, n: int, scales_key: tuple[float, ...]) -> Wavelet:
+    """One Wavelet object per (length, scales): ssqueezepy caches the sampled filter bank in
+    the object and, on every change of length or scales, drops it with a full gc.collect()
+    (~0.2 s in a big process). Keeping one object per configuration avoids both."""
+    return Wavelet(name)
+
+
+@lru_cache(maxsize=4)
+def _cpsi(name: str) -> float:
+    """ssqueezepy's single-integral admissibility constant (computed once, not per inverse)."""
+    return float(adm_ssq(_wavelet(name)[0]))
+
+
+def icwt_log(wx: np.ndarray, voices: int, *, wavelet: str = WAVELET) -> np.ndarray:
+    """ssqueezepy's single-integral inverse CWT for log-spaced scales and L1 norm
+    (``ssqueezepy.icwt`` with ``one_int=True``): x = 2 ln(2) / (nv Cpsi) * sum_a Re W(a, t).
+    Spelled out so the admissibility integral is not re-evaluated on every call."""
+    return wx.real.sum(axis=0) * (2.0 / _cpsi(wavelet)) * (np.log(2.0) / voices)
 
 
 def scales_for_band(
@@ -84,13 +106,9 @@ def cwt_bandpass(
     scales = scales_for_band(wide, fps, voices=voices, wavelet=wavelet)
     freqs = scale_to_hz(scales, fps, wavelet=wavelet)
     kept = (freqs >= lo_hz * 0.999) & (freqs <= hi_hz * 1.001)
-    wav, _ = _wavelet(wavelet)
+    wav = _bank(wavelet, len(x), tuple(float(a) for a in scales))
     wx, _ = cwt(x, wav, scales=scales, fs=fps)
     wx = np.asarray(wx)
-    if kept.all():
-        filtered = np.asarray(icwt(wx, wav, scales=scales))
-    else:
-        # ssqueezepy's single-integral inverse sums rows over scales; dropping a scale is
-        # zeroing its row (the grid stays log-spaced, which icwt needs).
-        filtered = np.asarray(icwt(wx * kept[:, None], wav, scales=scales))
+    # the single-integral inverse sums rows over scales: dropping a scale drops its row
+    filtered = icwt_log(wx[kept], voices, wavelet=wavelet)
     return WaveletResult(filtered.astype(np.float64), wx, scales, freqs, kept)

@@ -15,7 +15,7 @@ from typing import Annotated, Any
 
 import numpy as np
 from fastapi import FastAPI, HTTPException, Query, WebSocket, WebSocketDisconnect
-from fastapi.responses import FileResponse, JSONResponse, Response
+from fastapi.responses import FileResponse, Response
 from fastapi.staticfiles import StaticFiles
 
 from thermscout.radiometry import ZERO_C_K
@@ -24,7 +24,7 @@ from thermscout.web.auth import AccessMiddleware
 from thermscout.web.clips import ClipCache, ClipError, PathEscape, clip_relative, safe_path
 from thermscout.web.state import Client, ConsoleState, clean_json
 from thermscout.web.view import (
-    ViewCache, box_stats_c, colorize_fast, encode_jpeg, encode_png, frame_header, pack_frame, thumbnail,
+    FrameView, ViewCache, box_stats_c, colorize_fast, encode_jpeg, encode_png, frame_header, pack_frame, thumbnail,
 )
 
 log = logging.getLogger("thermscout.web")
@@ -55,10 +55,12 @@ def create_app(state: ConsoleState, *, token: str | None = None) -> FastAPI:
     # No /docs or /redoc: their pages load scripts from a CDN; the schema is at /openapi.json.
     app = FastAPI(title="thermscout console", version="1", docs_url=None, redoc_url=None, lifespan=lifespan)
 
-    def latest_view(seq: int | None):  # type: ignore[no-untyped-def]
+    def latest_view(seq: int | None) -> FrameView:
         pub = state.frame_by_seq(seq)
         if pub is None:
             raise HTTPException(503, "no frame received yet")
+        if seq is not None and pub.seq != seq:
+            raise HTTPException(404, f"frame {seq} is no longer kept (latest is {pub.seq})")
         return views.get(pub)
 
     @app.get("/", include_in_schema=False)
@@ -198,7 +200,8 @@ def create_app(state: ConsoleState, *, token: str | None = None) -> FastAPI:
     @app.websocket("/ws")
     async def ws(websocket: WebSocket) -> None:
         await websocket.accept()
-        client = Client(palette=state.palette, credits=state.credits)
+        latest = state.latest
+        client = Client(palette=state.palette, credits=state.credits, base_seq=0 if latest is None else latest.seq)
         state.add_client(client)
         try:
             receiver = asyncio.create_task(receive_loop(websocket, client, state))
@@ -316,7 +319,7 @@ def apply_message(msg: dict[str, Any], client: Client, state: ConsoleState) -> N
         if msg.get("palette") not in PALETTES:
             raise ValueError(f"unknown palette {msg.get('palette')!r}")
         client.palette = msg["palette"]
-        client.last_seq = 0  # resend the current frame in the new palette
+        client.resend = True  # the current frame again, in the new palette
     elif kind == "probe":
         x, y = int_or_none(msg.get("x"), "x"), int_or_none(msg.get("y"), "y")
         client.probe_xy = None if x is None or y is None else (x, y)
@@ -373,15 +376,14 @@ async def send_loop(websocket: WebSocket, client: Client, state: ConsoleState, v
             event = client.events.popleft()
             if event.get("type") == "session":
                 session = event["session"]
-                client.last_seq = 0
             await send_json(websocket, event)
         pub = state.latest
         view = None
         if pub is not None and pub.session == session:
-            if pub.seq != client.last_seq and client.credits > 0:
+            if (pub.seq != client.last_seq or client.resend) and client.credits > 0:
                 view = views.get(pub)
-                if client.last_seq:
-                    client.dropped += max(0, pub.seq - client.last_seq - 1)
+                client.dropped += max(0, pub.seq - max(client.last_seq, client.base_seq) - 1)
+                client.resend = False
                 probe = view.probe(client.probe_xy, client.box_xywh)
                 header = frame_header(view, probe=probe, fps_in=state.fps_in)
                 header["dropped"] = client.dropped

@@ -15,7 +15,7 @@ from collections.abc import Callable, Iterable, Iterator
 from typing import Any
 
 from thermscout.errors import FrameError, SourceError
-from thermscout.io import FrameSource, open_source
+from thermscout.io import FrameSource
 from thermscout.types import Frame
 from thermscout.web.server import ConsoleServer
 

@@ -60,7 +60,9 @@ class Client:
     box_xywh: tuple[int, int, int, int] | None = None
     probe_dirty: bool = False
     selected: int | None = None
-    last_seq: int = 0
+    base_seq: int = 0  # the newest frame when the page connected (frames before it are not "dropped")
+    last_seq: int = 0  # the last frame sent
+    resend: bool = False
     victims_version: int = -1
     t_victims: float = 0.0
     t_vitals: float = 0.0

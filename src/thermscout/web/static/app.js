@@ -421,25 +421,35 @@ function renderAlarmLog() {
 const P = { frames: [], fps: 10, i: 0, timer: null };
 async function playClip(alarm) {
   let a = alarm;
-  if (!a.clip_url) {   // the clip is written when the recording after the alarm is complete
-    try { a = (await (await api("/api/alarms")).json()).find((x) => x.id === alarm.id) || alarm; } catch (e) { /* keep */ }
-  }
+  try { a = (await (await api("/api/alarms")).json()).find((x) => x.id === alarm.id) || alarm; } catch (e) { /* keep */ }
   $("player").hidden = false;
   $("player-title").textContent = `Alarm ${a.id} — victim #${a.victim_id}`;
   stopClip();
   P.frames = [];
-  const url = a.clip_url || a.snapshot_url;
-  if (!url) { $("clip-pos").textContent = "clip not ready yet"; return; }
-  const r = await api(url.replace(/^\/clips\//, "/api/clips/"));
-  const buf = await r.arrayBuffer();
+  $("player").dataset.frames = "0";
+  // The clip file appears once the recording after the alarm is complete; until then the
+  // snapshot taken when the alarm was raised is shown.
+  for (const [url, note] of [[a.clip_url, ""], [a.snapshot_url, " (snapshot; the clip is not complete yet)"]]) {
+    if (!url) continue;
+    try {
+      const buf = await (await api(url.replace(/^\/clips\//, "/api/clips/"))).arrayBuffer();
+      await loadClip(buf);
+      $("player-title").textContent += note;
+      return;
+    } catch (e) { /* try the next */ }
+  }
+  $("clip-pos").textContent = "no clip yet";
+}
+async function loadClip(buf) {
   const n = new DataView(buf).getUint32(0, false);
   const head = JSON.parse(new TextDecoder().decode(new Uint8Array(buf, 4, n)));
   let off = 4 + n;
+  const frames = [];
   for (const size of head.sizes) {
-    P.frames.push(await createImageBitmap(new Blob([new Uint8Array(buf, off, size)], { type: "image/jpeg" })));
+    frames.push(await createImageBitmap(new Blob([new Uint8Array(buf, off, size)], { type: "image/jpeg" })));
     off += size;
   }
-  P.fps = head.fps; P.i = 0;
+  P.frames = frames; P.fps = head.fps; P.i = 0;
   const c = $("clip-canvas"); c.width = head.w; c.height = head.h;
   $("clip-seek").max = String(P.frames.length - 1);
   $("player").dataset.frames = String(P.frames.length);
@@ -522,7 +532,8 @@ function plot(c, series, o) {
     g.moveTo(px(o.marker), 4); g.lineTo(px(o.marker), H - B); g.stroke(); g.setLineDash([]);
     g.fillStyle = "#2ee879"; g.fillText(`${(o.marker * 60).toFixed(0)} bpm`, px(o.marker) + 3, 14);
   }
-  series.forEach((s, i) => { g.fillStyle = s.colour; g.fillText(s.label, L + 6 + 60 * i, 16); });
+  let lx = L + 6;
+  for (const s of series) { g.fillStyle = s.colour; g.fillText(s.label, lx, 16); lx += g.measureText(s.label).width + 12; }
 }
 function drawScalogram(c, scal, freqs, span, band) {
   const g = c.getContext("2d"), W = c.width, H = c.height, L = 34, B = 22;
