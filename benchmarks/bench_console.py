@@ -10,7 +10,8 @@ decodes every JPEG (as a page does) and returns one credit per frame:
      delivered fps, ratio to the baseline, cost of publish();
   3. the same with a stalled client connected that never reads: the fast client and the
      publisher must not slow down (latest-frame-wins, nothing is queued for the stalled one).
---browser adds headless Chromium (/usr/bin/chromium) at 30 fps: fps and latency the page shows.
+--browser adds headless Chromium (/usr/bin/chromium) at 30 fps: fps and latency of the console
+page, against a minimal page that only decodes and draws each frame (the browser's baseline).
 """
 
 from __future__ import annotations
@@ -142,30 +143,59 @@ def run_stream(srv: ConsoleServer, frames: list[Frame], fps: float | None, secon
     return result, pub.n / dt, 1e6 * pub.cost_s / max(1, pub.n)
 
 
-def run_browser(srv: ConsoleServer, frames: list[Frame], seconds: float) -> dict[str, float]:
+# The least a page can do per frame (decode the JPEG, draw it, return the credit): the browser
+# baseline the console page is compared with, on the same server, in the same browser.
+MINIMAL_PAGE = """<canvas id=c width=640 height=512></canvas><script>
+window.consoleStats = {framesDrawn: 0, latencies: []};
+const g = document.getElementById('c').getContext('2d');
+const ws = new WebSocket('ws://' + location.host + '/ws'); ws.binaryType = 'arraybuffer';
+ws.onmessage = async (ev) => {
+  if (typeof ev.data === 'string') return;
+  const n = new DataView(ev.data).getUint32(0, false);
+  const h = JSON.parse(new TextDecoder().decode(new Uint8Array(ev.data, 4, n)));
+  const bm = await createImageBitmap(new Blob([new Uint8Array(ev.data, 4 + n)], {type: 'image/jpeg'}));
+  g.drawImage(bm, 0, 0, 640, 512); bm.close();
+  ws.send('{"type":"got"}');
+  const st = window.consoleStats; st.framesDrawn++; st.latencies.push(Date.now() - h.t_pub_ms);
+};
+</script>"""
+
+
+def run_browser(srv: ConsoleServer, frames: list[Frame], seconds: float) -> dict[str, dict[str, float]]:
+    """fps and latency of the console page and of the minimal page, alternating, 2 runs each."""
     from playwright.sync_api import sync_playwright
 
     args = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
             "--disable-background-networking", "--disable-component-update", "--disable-sync"]
     pub = Publisher(srv, frames, 30.0)
     pub.start()
+    results: dict[str, list[tuple[float, list[float]]]] = {"console": [], "minimal": []}
     try:
         with sync_playwright() as p:
             b = p.chromium.launch(executable_path="/usr/bin/chromium", args=args)
-            page = b.new_page(viewport={"width": 1400, "height": 900})
-            page.goto(srv.url)
-            page.wait_for_function("window.consoleStats.framesDrawn > 10", timeout=30_000)
-            page.evaluate("window.consoleStats.latencies = []")
-            n0, t0 = page.evaluate("window.consoleStats.framesDrawn"), time.perf_counter()
-            time.sleep(seconds)
-            n1, t1 = page.evaluate("window.consoleStats.framesDrawn"), time.perf_counter()
-            lat = page.evaluate("window.consoleStats.latencies")
+            for _ in range(2):
+                for kind in ("console", "minimal"):
+                    page = b.new_page(viewport={"width": 1400, "height": 900})
+                    page.goto(srv.url if kind == "console" else srv.base_url + "/api/status")
+                    if kind == "minimal":
+                        page.set_content(MINIMAL_PAGE)
+                    page.wait_for_function("window.consoleStats.framesDrawn > 10", timeout=30_000)
+                    page.evaluate("window.consoleStats.latencies = []")
+                    n0, t0 = page.evaluate("window.consoleStats.framesDrawn"), time.perf_counter()
+                    time.sleep(seconds / 2)
+                    n1, t1 = page.evaluate("window.consoleStats.framesDrawn"), time.perf_counter()
+                    results[kind].append(((n1 - n0) / (t1 - t0), page.evaluate("window.consoleStats.latencies")))
+                    page.close()
             b.close()
     finally:
         pub.stop_event.set()
         pub.join()
-    lat.sort()
-    return {"fps": (n1 - n0) / (t1 - t0), "p50_ms": lat[len(lat) // 2], "p95_ms": lat[int(0.95 * (len(lat) - 1))]}
+    out = {}
+    for kind, runs in results.items():
+        lat = sorted(v for _, ls in runs for v in ls)
+        out[kind] = {"fps": statistics.mean(f for f, _ in runs), "p50_ms": lat[len(lat) // 2],
+                     "p95_ms": lat[int(0.95 * (len(lat) - 1))]}
+    return out
 
 
 def main() -> None:
@@ -195,8 +225,10 @@ def main() -> None:
               f"published {rateslow:5.0f} frames/s (= {rateslow / ratemax:4.2f} x without)   publish() {costslow:5.1f} us")
         if args.browser:
             rb = run_browser(srv, frames, args.seconds)
-            print(f"chromium 30 fps -> page   {rb['fps']:6.1f} fps   latency p50 {rb['p50_ms']:5.1f} ms  "
-                  f"p95 {rb['p95_ms']:5.1f} ms")
+            for kind, r in rb.items():
+                print(f"chromium 30 fps -> {kind:7s} page {r['fps']:5.1f} fps   latency p50 {r['p50_ms']:5.1f} ms  "
+                      f"p95 {r['p95_ms']:5.1f} ms")
+            print(f"console page / minimal page: {rb['console']['fps'] / rb['minimal']['fps']:4.2f} x fps")
 
 
 if __name__ == "__main__":

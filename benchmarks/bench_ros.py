@@ -17,6 +17,7 @@ this process can publish them (victims messages per second that come back).
 from __future__ import annotations
 
 import argparse
+import json
 import os
 import subprocess
 import sys
@@ -142,9 +143,9 @@ def run_peer(cmd: list[str], module, collector: Collector, frames: list, seconds
             "burst_sent_hz": burst / pub_s, "sustained_hz": got / max(t_end - t0, 1e-9),
         }
     finally:
-        proc.terminate()
+        proc.terminate()  # the station finishes cleanly on SIGTERM (report, ros_stream.json)
         try:
-            proc.wait(10)
+            proc.wait(60)
         except subprocess.TimeoutExpired:
             proc.kill()
             proc.wait()
@@ -184,6 +185,8 @@ def main() -> int:
                 res["station"] = run_peer([sys.executable, "-m", "thermscout.cli", "ros",
                                            "station", "--out", str(out), "--fps", "30"],
                                           module, collector, frames, args.seconds, env)
+                stream = json.loads((out / "ros_stream.json").read_text())
+                res["station"]["ms_per_image"] = stream.get("ms_per_image", {})
             rows.append((spec, res))
     print(f"\nROS latency image -> /thermscout/victims at 30 Hz, {args.seconds:g} s per run "
           f"({os.cpu_count()} cores); sustained = victims msgs/s with images sent flat out")
@@ -193,6 +196,10 @@ def main() -> int:
         for name, r in res.items():
             print(f"{spec:>8} {name:>8} {r['received']:>4}/{r['sent']:<5} {r['p50']:8.2f} "
                   f"{r['p95']:8.2f} {r['p99']:8.2f} {r['burst_sent_hz']:8.0f} {r['sustained_hz']:9.1f}")
+        if "station" in res:
+            parts = res["station"]["ms_per_image"]
+            print(f"{spec:>8} station time per image: " + ", ".join(
+                f"{k} {v:.2f} ms" for k, v in parts.items()))
         if "echo" in res and "station" in res:
             p95 = res["station"]["p95"]
             print(f"{spec:>8} station/echo p95 ratio {p95 / res['echo']['p95']:.1f}x; "

@@ -101,6 +101,8 @@ def main() -> None:
         ("crowd-night window, ~5 people", pick_crowd_window(crowd_all, args.frames, 5)),
         ("victim-rubble (demo scene)", rubble),
     ]
+    run_scan(rubble)  # warm-up, untimed: JIT compilation of the wavelet code, imports, caches
+    TRACKED.clear()
     rows = []
     for label, frames in scenes:
         res = {}

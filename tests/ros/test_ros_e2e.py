@@ -14,7 +14,7 @@ import numpy as np
 import pytest
 
 from .scenes import scene_frames
-from .test_ros_station import Inbox, _pump
+from .helpers import Inbox, pump
 
 pytestmark = pytest.mark.usefixtures("ros_master")
 
@@ -84,30 +84,32 @@ def test_station_survives_search_module_restart_and_master_restart(tmp_path, ros
     from thermscout.radiometry import kelvin_to_centikelvin
     from thermscout.ros.master import master_pid
     from thermscout.ros.node import MasterWatch
+    from thermscout.ros.search_module import SearchModule
     from thermscout.ros.station import Station
 
+    frames = scene_frames(10)
     src = tmp_path / "frames"
-    write_frames(src, (kelvin_to_centikelvin(f.data) for f in scene_frames(10)), fps=30.0,
-                 units="centikelvin")
+    write_frames(src, (kelvin_to_centikelvin(f.data) for f in frames), fps=30.0, units="centikelvin")
     module_cmd = _cli("ros", "search-module", str(src), "--wait-subscribers", "60")
     station = Station(tmp_path / "out", fps=30.0)
     watch = MasterWatch(ros_master.uri, period_s=0.2).start()
     try:
-        # 1. a search module publishes and exits
-        first = subprocess.run(module_cmd, env=dict(os.environ), capture_output=True, text=True,
-                               timeout=120)
-        assert first.returncode == 0, first.stderr
-        _pump(station, lambda: station.stats.processed >= 10, timeout_s=60)
+        # 1. a search module (here on this process's node) publishes, then stops
+        module = SearchModule()
+        assert module.wait_for_subscribers(timeout_s=30)
+        module.run(frames, rate_hz=30.0, stamp_from_frames=True)
+        module.close()
+        pump(station, lambda: station.stats.processed >= 10, timeout_s=60)
         # 2. the master restarts; the station's node registers its topics again
         old_pid = master_pid(ros_master.uri)
         ros_master.restart()
         assert master_pid(ros_master.uri) != old_pid
         _wait(lambda: watch.restarts == 1, 20, "re-registration")
-        # 3. a new search module, which only knows the new master, reaches the station
+        # 3. a new search module process, which only knows the new master, reaches the station
         second = subprocess.run(module_cmd, env=dict(os.environ), capture_output=True, text=True,
                                 timeout=120)
         assert second.returncode == 0, second.stderr
-        _pump(station, lambda: station.stats.processed >= 20, timeout_s=60)
+        pump(station, lambda: station.stats.processed >= 20, timeout_s=60)
     finally:
         watch.stop()
         station.close()

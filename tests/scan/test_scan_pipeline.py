@@ -13,7 +13,7 @@ from thermscout.errors import ConfigError, FrameError
 from thermscout.scan import ScanConfig, ScanPipeline
 from thermscout.store import ALARM_KEYS
 from thermscout.synth import decode_rle, generate
-from thermscout.types import Frame, Units
+from thermscout.types import Detections, Frame, Units
 
 # -- matching detections to the synthetic truth ------------------------------------------------
 def coverage(det_xywh, box_xywh, mask=None) -> float:
@@ -283,3 +283,27 @@ def test_dead_body_and_pipe_are_never_alive(rubble_run):
     for ev in rubble_run.events:
         if ev["type"] == "verdict" and ev["victim"]["id"] in not_alive:
             assert ev["victim"]["verdict"] != "alive", ev
+
+
+def test_blobs_hotter_than_a_body_are_not_people(tmp_path):
+    temp = np.full((120, 160), 293.0, np.float32)
+    temp[10:110, 120:130] = 318.0  # a 45 C pipe
+    temp[40:100, 30:60] = 303.0  # a clothed body at 30 C
+    temp[40:50, 40:50] = 307.0  # its face
+    frame = Frame(temp, 0.0, Units.KELVIN, 0)
+    dets = Detections.from_lists([[120, 10, 10, 100], [30, 40, 30, 60]], [1.0, 1.0],
+                                 masks=(np.ones((100, 10), bool), np.ones((60, 30), bool)))
+    with ScanPipeline(tmp_path, fps=30.0, config={"report": False}) as p:
+        kept = p._plausible(frame, dets)
+        assert kept.boxes_xywh.tolist() == [[30, 40, 30, 60]]
+    with ScanPipeline(tmp_path, fps=30.0, config={"report": False, "max_body_median_c": None}) as p:
+        assert len(p._plausible(frame, dets)) == 2
+
+
+def test_no_alarm_for_the_pipe_beside_a_person(tmp_path):
+    scene = generate("vitals-closeup", seed=0, frames=20)
+    with ScanPipeline(tmp_path, fps=scene.fps, config={"clips": False, "report": False}) as p:
+        results = [p.process(f) for f in scene.frames()]
+        alarms = p.store.alarms()
+    truth0 = results[0].frame.meta["truth"]
+    assert alarms and all(label(a["box"], truth0) == "person:1" for a in alarms)

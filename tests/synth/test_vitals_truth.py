@@ -14,6 +14,12 @@ def _roi_series(stack: np.ndarray, box) -> np.ndarray:
     return stack[:, y:y + h, x:x + w].mean(axis=(1, 2)).astype(np.float64)
 
 
+def _inside_box(inner, outer) -> bool:
+    x, y, w, h = inner
+    ox, oy, ow, oh = outer
+    return x >= ox and y >= oy and x + w <= ox + ow and y + h <= oy + oh
+
+
 def _peak_per_min(signal: np.ndarray, fps: float, band_hz: tuple[float, float]) -> float:
     s = signal - np.polyval(np.polyfit(np.arange(len(signal)), signal, 1), np.arange(len(signal)))
     s *= np.hanning(len(s))
@@ -24,17 +30,28 @@ def _peak_per_min(signal: np.ndarray, fps: float, band_hz: tuple[float, float]) 
     return float(f[band][np.argmax(spec[band])] * 60.0)
 
 
+FPS = 15.0
+_CACHE: dict = {}
+
+
+def _scene(scenario: str, seed: int, hr: float | None):
+    """20 s at 15 fps, rendered once per module for the tests that share it."""
+    key = (scenario, seed, hr)
+    if key not in _CACHE:
+        overrides = {} if hr is None else {"heart_rate_bpm": hr}
+        scene = generate(scenario, seed=seed, frames=300, fps=FPS, overrides=overrides)
+        _CACHE[key] = (scene, scene.truth, np.stack(list(scene.scene_k())))
+    return _CACHE[key]
+
+
 @pytest.mark.parametrize(("scenario", "seed", "hr"), [
     ("vitals-closeup", 0, None),
     ("vitals-closeup", 5, 112.0),
     ("victim-rubble", 1, None),
 ])
 def test_spectral_peak_of_the_noiseless_artery_signal_is_the_true_heart_rate(scenario, seed, hr):
-    fps = 15.0
-    overrides = {} if hr is None else {"heart_rate_bpm": hr}
-    scene = generate(scenario, seed=seed, frames=300, fps=fps, overrides=overrides)  # 20 s
-    truth = scene.truth
-    stack = np.stack(list(scene.scene_k()))
+    fps = FPS
+    scene, truth, stack = _scene(scenario, seed, hr)
     subject = next(p for p in truth["frames"][0]["people"] if p["alive"])
     true_bpm = float(np.mean(truth["people"][str(subject["id"])]["heart_rate_bpm"]))
     if hr is not None:
@@ -53,9 +70,7 @@ def test_spectral_peak_of_the_noiseless_artery_signal_is_the_true_heart_rate(sce
 
 
 def test_dead_body_and_pipe_have_no_pulse():
-    scene = generate("victim-rubble", seed=0, frames=150, fps=15.0)
-    truth = scene.truth
-    stack = np.stack(list(scene.scene_k()))
+    _, truth, stack = _scene("victim-rubble", 1, None)
     fr = truth["frames"][0]
     dead = next(p for p in fr["people"] if not p["alive"])
     live = next(p for p in fr["people"] if p["alive"])
@@ -95,10 +110,9 @@ def test_breathing_moves_the_nostrils_at_the_true_rate():
     scene = generate("vitals-closeup", seed=3, frames=300, fps=fps)  # 30 s
     truth = scene.truth
     stack = np.stack(list(scene.scene_k()))
-    face = truth["frames"][0]["people"][0]["parts"]["face"]
-    x, y, w, h = face
-    # the nostrils sit in the lower middle of the face
-    nose = (x + w // 3, y + h // 2, max(w // 3, 2), max(h // 3, 2))
+    subject = truth["frames"][0]["people"][0]
+    nose = subject["breathing"]["nostril"]
+    assert _inside_box(nose, subject["parts"]["face"])
     true_br = float(np.mean(truth["people"]["1"]["breath_rate_bpm"]))
     assert _peak_per_min(_roi_series(stack, nose), fps, (0.1, 0.7)) == pytest.approx(true_br,
                                                                                     abs=1.5)

@@ -123,3 +123,50 @@ def test_crossing_walkers_keep_their_ids():
 def test_bad_options(kw, match):
     with pytest.raises(ConfigError, match=match):
         make_tracker(**kw)
+
+
+def test_a_body_split_in_two_stays_one_victim():
+    tr = make_tracker()
+    whole = (20, 40, 200, 80)
+    for i in range(10):
+        upd = tr.update(dets(whole), t_s=i / FPS)
+    assert list(upd.detections.ids) == [1]
+    # the detector cuts the raised arm off the body: two pieces inside the body's box
+    body, arm = (20, 40, 130, 80), (160, 60, 60, 40)
+    masks = (np.ones((80, 130), bool), np.ones((40, 60), bool))
+    for i in range(10, 20):
+        d = Detections.from_lists([body, arm], [0.9, 0.8], masks=masks)
+        upd = tr.update(d, t_s=i / FPS)
+        assert list(upd.detections.ids) == [1]
+        assert upd.detections.boxes_xywh.tolist() == [[20, 40, 200, 80]]
+        m = upd.detections.masks[0]
+        assert m.shape == (80, 200) and m[:, :130].all() and m[20:60, 140:200].all() and not m[:, 130:140].any()
+    assert len(tr.tracks) == 1
+
+
+def test_a_second_person_next_to_a_victim_is_not_absorbed():
+    tr = make_tracker()
+    for i in range(10):
+        upd = tr.update(dets((20, 40, 60, 120)), t_s=i / FPS)
+    for i in range(10, 20):  # someone walks up beside (outside the victim's box)
+        upd = tr.update(dets((20, 40, 60, 120), (90, 45, 55, 115)), t_s=i / FPS)
+    assert list(upd.detections.ids) == [1, 2]
+
+
+def test_a_limb_cut_off_inside_the_body_box_is_merged_from_the_first_frame():
+    # The detector returns the body and, separately, the raised arm lying inside the body's box.
+    tr = make_tracker()
+    body, arm = (6, 59, 230, 174), (181, 96, 55, 137)
+    masks = (np.ones((174, 230), bool), np.ones((137, 55), bool))
+    for i in range(6):
+        upd = tr.update(Detections.from_lists([body, arm], [0.7, 0.9], masks=masks), t_s=i / FPS)
+    assert upd.detections.boxes_xywh.tolist() == [list(map(float, body))]
+    assert upd.detections.scores.tolist() == [0.9]
+    assert list(upd.detections.ids) == [1]
+
+
+def test_merge_contained_keeps_separate_people():
+    from thermscout.track.tracker import merge_contained
+
+    d = dets((0, 0, 50, 100), (40, 0, 50, 100))  # 20 % of each inside the other
+    assert len(merge_contained(d)) == 2

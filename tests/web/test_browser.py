@@ -232,3 +232,18 @@ def test_pages_survive_a_station_restart_and_watch_together(browser: Any) -> Non
         for page in pages:
             page.close()
         first.stop()
+
+
+def test_page_works_through_a_token(browser: Any) -> None:
+    with ConsoleServer(port=0, token="operator-token-1234") as srv:
+        page = browser.new_page()
+        errors: list[str] = []
+        page.on("pageerror", lambda e: errors.append(str(e)))
+        with Feeder(lambda i: srv.publish_frame(known_frame(i))):
+            page.goto(srv.url)
+            page.wait_for_function("window.consoleStats.framesDrawn >= 5", timeout=30_000)
+            assert page.locator("#palette option").count() == 5  # /api/palettes with the token
+        page.goto(srv.base_url + "/")  # without it: refused
+        assert "missing or wrong token" in page.content()
+        page.close()
+        assert errors == []

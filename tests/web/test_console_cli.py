@@ -18,7 +18,7 @@ import pytest
 def test_console_command_scans_serves_and_guards_an_exposed_address(tmp_path: Path) -> None:
     pytest.importorskip("thermscout.scan")
     out = tmp_path / "out"
-    cmd = [sys.executable, "-m", "thermscout.cli", "console", "--demo", "--frames", "20", "--fps", "10",
+    cmd = [sys.executable, "-m", "thermscout.cli", "console", "--demo", "--frames", "10", "--fps", "10",
            "--speed", "0", "--host", "127.0.0.2", "--port", "0", "--out", str(out), "--no-clips"]
     proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
                             env={**os.environ, "PYTHONUNBUFFERED": "1"})
@@ -39,10 +39,10 @@ def test_console_command_scans_serves_and_guards_an_exposed_address(tmp_path: Pa
                 break
             time.sleep(0.2)
         assert status["status"] == "ended", status
-        assert status["seq"] == 20 and status["size"] == [320, 256]
+        assert status["seq"] == 10 and status["size"] == [320, 256]
         served = httpx.get(base + "/api/victims", headers=auth).json()
         assert served == json.loads((out / "victims.json").read_text())
-        assert served["frames"] == 20
+        assert served["frames"] == 10
         assert httpx.get(base + "/api/frame.png", headers=auth).headers["content-type"] == "image/png"
         proc.send_signal(signal.SIGINT)
         assert proc.wait(timeout=30) == 0

@@ -109,7 +109,7 @@ def test_slow_client_gets_the_newest_frame_not_a_queue(server: ConsoleServer) ->
             seen = []
             with pytest.raises(TimeoutError):
                 while True:
-                    header, _ = await next_frame(ws, timeout=1.0)
+                    header, _ = await next_frame(ws, timeout=1.5)
                     seen.append(header["seq"])
             await ws.send(json.dumps({"type": "got"}))
             header, _ = await next_frame(ws)
@@ -222,3 +222,42 @@ def test_a_new_scan_session_resets_the_page_state(server: ConsoleServer, tmp_pat
         for p in (first, second):
             p.close()
             p.store.close()
+
+
+def test_victims_trend_and_overlay_boxes_from_frame_results(server: ConsoleServer) -> None:
+    """What a scan reports per frame becomes the overlay boxes, the list and the heart-rate trend."""
+    results_mod = pytest.importorskip("thermscout.scan.results")
+    from thermscout.types import Detections
+
+    def result(i: int) -> object:
+        t_s = i / 10.0
+        victim = results_mod.Victim(
+            id=5, verdict="alive", confidence=0.9, bpm=70.0 + t_s, bpm_confidence=0.8,
+            breaths_per_min=14.0, breath_confidence=0.7, first_seen_s=0.0, last_seen_s=t_s,
+            first_frame=0, last_frame=i, box_xywh=(140.0, 90.0, 50.0, 60.0), peak_skin_c=36.0, visible=True,
+        )
+        det = Detections.from_lists([[140, 90, 50, 60], [10, 10, 8, 20]], [0.9, 0.6], [5, -1])
+        return results_mod.FrameResult(known_frame(i, fps=10.0), det, [victim], [], [], "still")
+
+    for i in range(40):
+        server.publish(result(i))
+
+    trend = httpx.get(server.base_url + "/api/victims/5/trend").json()
+    assert trend["t_s"] == pytest.approx([0.5 * k for k in range(8)])  # one point per 0.5 s of stream
+    assert trend["bpm"] == pytest.approx([70.0 + 0.5 * k for k in range(8)])
+    assert httpx.get(server.base_url + "/api/victims").json()["victims"][0]["bpm"] == pytest.approx(73.9)
+    thumb = httpx.get(server.base_url + "/api/victims/5/thumb.jpg")
+    assert thumb.status_code == 200 and cv2.imdecode(np.frombuffer(thumb.content, np.uint8), 1).shape[0] == 96
+
+    async def go() -> tuple[dict, dict]:
+        async with websockets.connect(ws_url(server)) as ws:
+            header, _ = await next_frame(ws)
+            return header, await next_event(ws, "victims")
+
+    header, victims = asyncio.run(go())
+    alive, tentative = header["boxes"]
+    assert (alive["id"], alive["verdict"], alive["bpm"]) == (5, "alive", pytest.approx(73.9))
+    assert (tentative["id"], tentative["verdict"]) == (-1, "tentative")
+    assert header["mode"] == "still"
+    (entry,) = victims["victims"]
+    assert entry["has_thumb"] and [p[1] for p in entry["trend"]] == pytest.approx(trend["bpm"])

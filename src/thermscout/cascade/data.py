@@ -23,20 +23,42 @@ IMAGE_SUFFIXES = (".png", ".jpg", ".jpeg", ".bmp", ".tif", ".tiff", ".pgm")
 
 
 def to_gray8(image: Frame | np.ndarray, *, span_k: tuple[float, float] | None = None) -> np.ndarray:
-    """An 8-bit grey image for the cascade: AGC frames as they are, radiometric frames over
-    ``span_k`` or their robust range (``radiometry.to_display8``), arrays must be uint8."""
+    """An 8-bit grey image for the cascade: AGC frames as they are; radiometric frames linearly
+    over ``span_k`` when given (``radiometry.to_display8``), else plateau-equalised
+    (``equalize8``); arrays must be uint8."""
     if isinstance(image, Frame):
         if image.units is Units.AGC:
             return image.data
-        from thermscout.radiometry import to_display8
+        from thermscout.radiometry import to_display8, to_kelvin
 
-        return to_display8(image, span_k=span_k)
+        if span_k is not None:
+            return to_display8(image, span_k=span_k)
+        return equalize8(to_kelvin(image).data)
     arr = np.asarray(image)
     if arr.ndim == 3:
         arr = cv2.cvtColor(arr, cv2.COLOR_BGR2GRAY)
     if arr.dtype != np.uint8 or arr.ndim != 2:
         raise CascadeError(f"cascade images must be 2-D uint8, got {arr.dtype} {arr.shape}")
     return arr
+
+
+def equalize8(
+    temp_k: np.ndarray, *, n_bins: int = 1024, plateau: float = 0.01, tail: float = 0.5
+) -> np.ndarray:
+    """Plateau histogram equalisation of a temperature image to 8 bit, the usual thermal-camera
+    AGC: grey levels go to the temperatures that occur, each bin of the histogram over the
+    robust range (``tail`` % cut at both ends) capped at ``plateau`` of the pixels so large
+    flat areas do not take the whole range. A person 1 K above a hot room keeps its contrast,
+    which a linear span set by a radiator or lamp flattens below OpenCV's std gate."""
+    t = np.asarray(temp_k, dtype=np.float32)
+    lo, hi = np.percentile(t, [tail, 100.0 - tail])
+    if not hi > lo:
+        hi = lo + 1e-3
+    q = np.clip(((t - lo) * ((n_bins - 1) / (hi - lo))).astype(np.int32), 0, n_bins - 1)
+    hist = np.minimum(np.bincount(q.ravel(), minlength=n_bins), max(1.0, plateau * t.size))
+    lut = np.cumsum(hist)
+    lut = np.rint(255.0 * (lut - lut[0]) / max(lut[-1] - lut[0], 1)).astype(np.uint8)
+    return lut[q]
 
 
 def read_gray(path: str | Path) -> np.ndarray:

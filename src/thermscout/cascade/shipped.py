@@ -51,8 +51,8 @@ class Recipe:
 
 
 RECIPES = {
-    "person": Recipe("person", "person", (12, 20), stages=9, n_neg=5000, max_features=3000,
-                     hit_uav_images=450, synth_frames=120, synth_every=10, min_height=10,
+    "person": Recipe("person", "person", (12, 20), stages=10, n_neg=5000, max_features=5000,
+                     hit_uav_images=600, synth_frames=120, synth_every=10, min_height=10,
                      scenes=SYNTH_SCENES[:4]),
     "head": Recipe("head", "head", (12, 12), stages=10, n_neg=3000, max_features=2000,
                    synth_frames=150, synth_every=5, augment_copies=2, min_height=5),

@@ -96,8 +96,12 @@ class _Stop:
 def run(args: argparse.Namespace) -> int:
     from thermscout.io import open_source
     from thermscout.scan import ScanPipeline
-    from thermscout.web import ConsoleServer
-    from thermscout.web.run import run_console
+
+    try:
+        from thermscout.web import ConsoleServer
+        from thermscout.web.run import run_console
+    except ImportError as err:
+        raise ConfigError(f"the console needs the web extra (pip install 'thermscout[web]'): {err}") from err
 
     if args.speed < 0:
         raise ConfigError(f"--speed must be >= 0, got {args.speed}")

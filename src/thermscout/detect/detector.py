@@ -10,7 +10,7 @@ import numpy as np
 
 from thermscout.detect.difference import DIFF_THRESHOLD, moving_mask
 from thermscout.detect.errors import DetectError
-from thermscout.detect.flow import MU_HARD, MU_SOFT, PAPER_FPS, lucas_kanade, moments_image, refined_moments
+from thermscout.detect.flow import LK_WINDOW, MU_HARD, MU_SOFT, PAPER_FPS, lucas_kanade, moments_image, refined_moments
 from thermscout.detect.fusion import Blob, fuse, split_people
 from thermscout.detect.motion import ModeSwitch, ShiftEstimator, compensate, valid_mask
 from thermscout.detect.static import (
@@ -169,7 +169,7 @@ class Detector:
         valid = None
         if abs(dx) + abs(dy) > 0.05:
             prev = compensate(prev, dx, dy)
-            valid = valid_mask(mimg.shape, dx, dy)
+            valid = valid_mask(mimg.shape, dx, dy, margin=2)
         return moving_mask(prev, mimg, theta=self.diff_threshold, ties=ties, valid=valid)
 
     def _flow(self, mimg: np.ndarray) -> np.ndarray | None:
@@ -180,10 +180,11 @@ class Detector:
             return None
         dx, dy = self.camera_shift or (0.0, 0.0)
         sx, sy = dx * small.shape[1] / w, dy * small.shape[0] / h
-        prev = compensate(prev, sx, sy)
-        u, v = lucas_kanade(prev, small)
-        moments, _angle = moments_image(u, v, px_scale=w / small.shape[1], fps=self.fps)
-        valid = valid_mask(small.shape, sx, sy)
+        # Warp both frames half-way, so bilinear interpolation blurs them alike: a one-sided
+        # warp leaves a residue at sharp hot edges that LK reads as motion.
+        u, v = lucas_kanade(compensate(prev, sx / 2, sy / 2), compensate(small, -sx / 2, -sy / 2))
+        moments, _angle = moments_image(u, v, px_scale=w / small.shape[1])
+        valid = valid_mask(small.shape, sx, sy, margin=LK_WINDOW // 2 + 2)
         refined = refined_moments(moments, mu_soft=self.mu_soft, mu_hard=self.mu_hard, valid=valid)
         if small.shape != mimg.shape:
             refined = cv2.resize(refined, (w, h), interpolation=cv2.INTER_NEAREST)

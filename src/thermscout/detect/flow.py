@@ -8,8 +8,9 @@ gives the normal flow on straight edges and zero in uniform regions, where LK ha
 The paper turns the flow into angle α and magnitude ("moments") images M, then: soft threshold
 μ_s = 10 → M_s, opening → M_o, hard threshold μ_h = 25 → M_h, and keeps the blobs of M_o that
 contain a blob of M_h (M_r).  The paper does not state the unit of M; its histogram lies in
-[0, 64] with mean near 1.  We read M as ``MOMENTS_PER_PX`` × the displacement in pixels over the
-paper's frame interval (1/5 s), so μ_s is 1 px and μ_h 2.5 px per 0.2 s, whatever the frame rate.
+[0, 64] with mean near 1.  We read M as ``MOMENTS_PER_PX`` × the displacement in pixels
+between the two frames: sensor noise gives LK flow of about 0.1 px on textured ground, which is
+the paper's mean of 1; μ_s is then 1 px and μ_h 2.5 px per frame pair.
 """
 
 from __future__ import annotations
@@ -20,13 +21,29 @@ import numpy as np
 # Paper 001 §3.2.2: moments soft and hard thresholds.
 MU_SOFT = 10.0
 MU_HARD = 25.0
-# Our reading of the moments unit (module docstring), and the paper's camera rate (§4: 5 fps).
+# Our reading of the moments unit (module docstring); the paper's camera rate (§4: 5 fps).
 MOMENTS_PER_PX = 10.0
 PAPER_FPS = 5.0
 LK_WINDOW = 7
-# Ridge term, in (grey levels per pixel)²: well below the structure of any edge worth tracking.
-LK_RIDGE = 4.0
+# Ridge term: this many times the variance that sensor noise gives a Scharr gradient (noise
+# measured on the current image), so flat noisy regions get no flow.
+LK_RIDGE_NOISE = 4.0
+LK_RIDGE_MIN = 1.0  # (grey levels per pixel)², against interpolation residue at sharp bars
+# Variance of the 1/32-scaled Scharr derivative of unit white noise: 2·(3² + 10² + 3²)/32².
+SCHARR_NOISE_GAIN = 236.0 / 1024.0
 OPEN_SIZE = 3
+
+
+_NOISE_KERNEL = np.array([[1, -2, 1], [-2, 4, -2], [1, -2, 1]], np.float32)
+
+
+def noise_sigma(img: np.ndarray) -> float:
+    """Sensor noise of one image (Immerkær's Laplacian-difference estimate, robust form).
+
+    The kernel cancels smooth structure; on white noise its response has 6σ spread.
+    """
+    lap = cv2.filter2D(img[::2, ::2] if min(img.shape) > 128 else img, cv2.CV_32F, _NOISE_KERNEL)
+    return 1.4826 * float(np.median(np.abs(lap))) / 6.0
 
 
 def lucas_kanade(
@@ -34,17 +51,20 @@ def lucas_kanade(
     cur: np.ndarray,
     *,
     window: int = LK_WINDOW,
-    ridge: float = LK_RIDGE,
+    ridge: float | None = None,
 ) -> tuple[np.ndarray, np.ndarray]:
     """Dense LK flow (u, v) in pixels from ``prev`` to ``cur`` (float32, same shape).
 
     One Newton step of Lucas & Kanade from zero, no pyramid: reliable up to about a third of
-    ``window`` pixels; larger motions come out smaller but not zero.
+    ``window`` pixels; larger motions come out smaller but not zero.  ``ridge`` (in squared
+    grey levels per pixel, per window mean) defaults to ``LK_RIDGE_NOISE`` × the gradient noise.
     """
     avg = (prev + cur) * np.float32(0.5)
     ix = cv2.Scharr(avg, cv2.CV_32F, 1, 0, scale=1.0 / 32.0)
     iy = cv2.Scharr(avg, cv2.CV_32F, 0, 1, scale=1.0 / 32.0)
     it = cur - prev
+    if ridge is None:
+        ridge = max(LK_RIDGE_MIN, LK_RIDGE_NOISE * SCHARR_NOISE_GAIN * noise_sigma(cur) ** 2)
     k = (window, window)
     sxx = cv2.boxFilter(ix * ix, -1, k)
     syy = cv2.boxFilter(iy * iy, -1, k)
@@ -59,13 +79,13 @@ def lucas_kanade(
     return u, v
 
 
-def moments_image(u: np.ndarray, v: np.ndarray, *, px_scale: float, fps: float) -> tuple[np.ndarray, np.ndarray]:
+def moments_image(u: np.ndarray, v: np.ndarray, *, px_scale: float = 1.0) -> tuple[np.ndarray, np.ndarray]:
     """(M, α): moments and angle (radians) images of paper 001 §3.2.2.
 
     ``px_scale`` converts flow pixels to full-resolution pixels (2 for flow at half size).
     """
     mag, ang = cv2.cartToPolar(u, v)
-    gain = MOMENTS_PER_PX * px_scale * fps / PAPER_FPS
+    gain = MOMENTS_PER_PX * px_scale
     return mag * np.float32(gain), ang
 
 

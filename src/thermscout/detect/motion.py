@@ -94,9 +94,13 @@ def compensate(prev: np.ndarray, dx: float, dy: float) -> np.ndarray:
                           borderMode=cv2.BORDER_REPLICATE)
 
 
-def valid_mask(shape: tuple[int, int], dx: float, dy: float) -> np.ndarray | None:
-    """uint8 mask (255 where both frames saw the scene) after a shift, or None if nothing was lost."""
-    bx, by = int(np.ceil(abs(dx))), int(np.ceil(abs(dy)))
+def valid_mask(shape: tuple[int, int], dx: float, dy: float, *, margin: int = 0) -> np.ndarray | None:
+    """uint8 mask (255 where both frames saw the scene) after a shift, or None if nothing was lost.
+
+    ``margin`` more pixels are dropped on each uncovered side (the reach of a filter window).
+    """
+    bx = int(np.ceil(abs(dx))) + margin if abs(dx) > 1e-3 else 0
+    by = int(np.ceil(abs(dy))) + margin if abs(dy) > 1e-3 else 0
     if bx == 0 and by == 0:
         return None
     h, w = shape

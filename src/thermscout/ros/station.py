@@ -13,6 +13,7 @@ processed, in order, by whoever calls :meth:`Station.run` / :meth:`Station.spin_
 from __future__ import annotations
 
 import collections
+import importlib
 import json
 import logging
 import threading
@@ -119,6 +120,15 @@ class Station:
         self._closed = False
         self._bad = _RateLimitedLog()
         self._last_status = time.monotonic()
+        self._seconds: collections.Counter[str] = collections.Counter()  # per stage, summed
+
+        # Build the pipeline (or at least import what it needs, seconds on a busy machine)
+        # before subscribing, so the first images do not pile up behind it.
+        if fps is not None:
+            self._start_pipeline()
+        else:
+            for name in ("thermscout.detect", "thermscout.vitals", "thermscout.track"):
+                importlib.import_module(name)
 
         self.color_pub = rospy.Publisher(topics.color, Image, queue_size=5)
         self.victims_pub = rospy.Publisher(topics.victims, VictimArray, queue_size=30,
@@ -216,6 +226,7 @@ class Station:
             self._queue = collections.deque(self._queue, maxlen=self._queue_len(self.fps))
 
     def _process(self, msg: Image) -> None:
+        t_start = time.perf_counter()
         stamp_s = msg.header.stamp.to_sec()
         if self._first_stamp_s is None:
             self._first_stamp_s = stamp_s
@@ -231,6 +242,7 @@ class Station:
             self._bad.warn(f"image:{type(err).__name__}", "skipped a malformed image: %s", err)
             return
         moving = self.odom.moving(stamp_s)
+        t_conv = time.perf_counter()
         try:
             result = self.pipeline.process(frame, moving=moving)
         except FrameError as err:  # e.g. the image size changed mid-stream
@@ -241,7 +253,12 @@ class Station:
         if self.stats.processed == 1:
             self._status("running", f"images from {self.topics.image}")
         self.last_mode = result.mode
+        t_pipe = time.perf_counter()
         self._publish(msg, frame, result)
+        t_end = time.perf_counter()
+        self._seconds["convert"] += t_conv - t_start
+        self._seconds["pipeline"] += t_pipe - t_conv
+        self._seconds["publish"] += t_end - t_pipe
 
     def _publish(self, msg: Image, frame: Any, result: Any) -> None:
         header = msg.header
@@ -325,7 +342,9 @@ class Station:
 
     def write_stats(self) -> Path:
         path = self.out_dir / "ros_stream.json"
-        info = {"fps": self.fps, "alarms_published": self.alarms_published, **self.stats.to_dict()}
+        n = max(1, self.stats.processed)
+        info = {"fps": self.fps, "alarms_published": self.alarms_published, **self.stats.to_dict(),
+                "ms_per_image": {k: round(v / n * 1e3, 3) for k, v in self._seconds.items()}}
         path.parent.mkdir(parents=True, exist_ok=True)
         path.write_text(json.dumps(info, indent=2) + "\n")
         return path

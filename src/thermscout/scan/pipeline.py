@@ -19,13 +19,13 @@ import cv2
 import numpy as np
 
 from thermscout.errors import ConfigError, ThermscoutError
-from thermscout.radiometry import ZERO_C_K
+from thermscout.radiometry import ZERO_C_K, to_kelvin
 from thermscout.radiometry.palette import PALETTES, box_stats, render_frame
 from thermscout.report import write_report
 from thermscout.scan.results import Alarm, FrameResult, Summary, Victim
 from thermscout.store import ClipRecorder, EventStore
 from thermscout.track import ALIVE, NO_VITAL_SIGNS, UNDETERMINED, LivenessJudge, Track, Tracker
-from thermscout.types import Frame, Units
+from thermscout.types import Detections, Frame, Units
 
 log = logging.getLogger("thermscout.scan")
 
@@ -54,6 +54,10 @@ class ScanConfig:
     palette: str = "iron"
     counts_every_s: float = 1.0  # bin width of the detection-count series
     save_every_s: float = 5.0  # victims to DB + victims.json this often (stream time)
+    # A body's median surface temperature (skin, clothes, hair) stays below the 37 C core even
+    # with fever; a warm blob whose median is hotter is a pipe, radiator or engine, not a person.
+    # Radiometric frames only; None turns the check off.
+    max_body_median_c: float | None = 39.0
     report: bool = True
     detector: dict[str, Any] = field(default_factory=dict)  # extra Detector keywords
     vitals: dict[str, Any] = field(default_factory=dict)  # extra VitalsMonitor keywords
@@ -202,7 +206,7 @@ class ScanPipeline:
         if self._summary is not None:
             raise ConfigError("the scan is closed")
         cfg = self.config
-        dets = self.detector.update(frame, moving=moving)
+        dets = self._plausible(frame, self.detector.update(frame, moving=moving))
         self._mode_now = str(self.detector.mode_now)
         t = float(frame.t_s)
         if self._t0_s is None:
@@ -286,6 +290,31 @@ class ScanPipeline:
         for ev in events:
             self._emit(ev)
         return result
+
+    def _plausible(self, frame: Frame, dets: Detections) -> Detections:
+        """Drop detections too hot to be a person (see ``ScanConfig.max_body_median_c``)."""
+        limit = self.config.max_body_median_c
+        if limit is None or not len(dets) or frame.units is Units.AGC:
+            return dets
+        temp_k = to_kelvin(frame).data if frame.units is not Units.KELVIN else frame.data
+        keep = np.ones(len(dets), dtype=bool)
+        for i, box in enumerate(dets.boxes_xywh):
+            x, y, w, h = (int(round(v)) for v in box)
+            x0, y0 = max(0, x), max(0, y)
+            crop = temp_k[y0 : y + h, x0 : x + w]
+            if crop.size == 0:
+                continue
+            vals = crop
+            if dets.masks is not None:
+                m = dets.masks[i][y0 - y : y0 - y + crop.shape[0], x0 - x : x0 - x + crop.shape[1]]
+                if m.shape == crop.shape and m.any():
+                    vals = crop[m]
+            median_c = float(np.median(vals)) - ZERO_C_K
+            if median_c > limit:
+                keep[i] = False
+                log.debug("frame %d: dropped a %.1f C blob at %s (hotter than a body)", frame.index,
+                          median_c, [x, y, w, h])
+        return dets if keep.all() else dets[keep]
 
     def _estimate(self, st: _VictimState, frame: Frame, new_alarms: list[Alarm]) -> list[dict[str, Any]]:
         try:

@@ -118,7 +118,7 @@ def rubble(rng: np.random.Generator, temp: np.ndarray, alpha: np.ndarray | None,
     """
     x, y, w, h = region_xywh
     grain = 0.35 * value_noise(rng, temp.shape, 6.0, octaves=2)
-    canvas = np.zeros(temp.shape, np.uint8)
+    H, W = temp.shape
     for _ in range(pieces):
         cx, cy = rng.uniform(x, x + w), rng.uniform(y, y + h)
         r = rng.uniform(*size_px)
@@ -126,15 +126,19 @@ def rubble(rng: np.random.Generator, temp: np.ndarray, alpha: np.ndarray | None,
         ang = np.sort(rng.uniform(0, 2 * np.pi, n))
         rad = r * rng.uniform(0.6, 1.0, n)
         pts = np.stack([cx + rad * np.cos(ang), cy + 0.7 * rad * np.sin(ang)], 1)
-        canvas[:] = 0
-        cv2.fillConvexPoly(canvas, np.round(pts * 16).astype(np.int32), 255, cv2.LINE_AA, 4)
+        t_base = ambient_k + rng.uniform(-spread_k, spread_k)
         x0, y0 = max(int(pts[:, 0].min()) - 1, 0), max(int(pts[:, 1].min()) - 1, 0)
-        x1, y1 = int(pts[:, 0].max()) + 2, int(pts[:, 1].max()) + 2
+        x1, y1 = min(int(pts[:, 0].max()) + 2, W), min(int(pts[:, 1].max()) + 2, H)
+        if x1 <= x0 or y1 <= y0:
+            continue
+        canvas = np.zeros((y1 - y0, x1 - x0), np.uint8)  # drawn locally: pieces are small
+        local = (pts - np.array([x0, y0])) * 16
+        cv2.fillConvexPoly(canvas, np.round(local).astype(np.int32), 255, cv2.LINE_AA, 4)
         sl = np.s_[y0:y1, x0:x1]
-        a = canvas[sl].astype(np.float32) / 255.0
+        a = canvas.astype(np.float32) / 255.0
         # lit from above: the top of a piece a little warmer than its underside
         shade = np.linspace(0.3, -0.3, a.shape[0], dtype=np.float32)[:, None]
-        t_piece = np.float32(ambient_k + rng.uniform(-spread_k, spread_k)) + shade + grain[sl]
+        t_piece = np.float32(t_base) + shade + grain[sl]
         temp[sl] += a * (t_piece - temp[sl])
         if alpha is not None:
             alpha[sl] = np.maximum(alpha[sl], a)

@@ -148,8 +148,6 @@ def _victim_rubble(ctx: Ctx) -> SceneSpec:
                pieces=int(0.012 * w * h), size_px=(0.02 * w, 0.08 * w))
     negs = [env.pipe(bg, ctx.px(-0.05, 0.12), ctx.px(1.05, 0.2), 0.018 * h,
                      float(rng.uniform(318.0, 338.0)), amb)]
-    fg_t = np.zeros(shape, np.float32)
-    fg_a = np.zeros(shape, np.float32)
     # the victim lies head up-right, body down-left under a rubble pile
     victim_d = ctx.pick("distance_m", lambda: rng.uniform(1.2, 1.5))
     ppm = ctx.focal_px / victim_d
@@ -165,7 +163,8 @@ def _victim_rubble(ctx: Ctx) -> SceneSpec:
     victim.vitals = Vitals(
         heart_rate_bpm=float(rng.uniform(62, 98)), breath_rate_bpm=float(rng.uniform(12, 20)),
         pulse_amplitude_k=float(rng.uniform(0.03, 0.08)), chest_excursion_m=0.003)
-    # rubble over everything below a line across the lower chest
+    # a rubble pile over everything below a line across the lower chest, its edge broken by
+    # chunks that reach up onto the chest
     chest_xy = head_xy - 0.24 * height * ppm * up
     normal = np.array([up[1], -up[0]])
     pile = [chest_xy + normal * 2 * w, chest_xy - normal * 2 * w]
@@ -176,17 +175,16 @@ def _victim_rubble(ctx: Ctx) -> SceneSpec:
     rub_a = np.zeros(shape, np.float32)
     env.rubble(rng, rub_t, rub_a, (0, 0, shape[1], shape[0]), amb, pieces=int(0.02 * w * h),
                size_px=(0.03 * w, 0.1 * w))
-    edge = mask.astype(np.float32) / 255.0
-    fg_a = np.maximum(edge, rub_a * edge)
-    fg_t = np.where(edge > 0, rub_t, fg_t).astype(np.float32)
-    layers = [env.Layer(fg_t, fg_a.astype(np.float32), 1.1)]
+    yy, xx = np.mgrid[0:shape[0], 0:shape[1]].astype(np.float32)
+    above = (xx - chest_xy[0]) * up[0] + (yy - chest_xy[1]) * up[1]  # px above the line
+    band = (above < 0.05 * w).astype(np.float32)
+    fg_a = np.maximum(mask.astype(np.float32) / 255.0, rub_a * band)
+    layers = [env.Layer(rub_t, fg_a, 1.1)]
     # the dead body lies on the rubble further back, lower right
     dead_d = float(rng.uniform(3.2, 4.0))
-    dppm = ctx.focal_px / dead_d
     dx, dy = ctx.px(0.98, 0.86)
     dead = person(ctx, 2, "lying", dead_d, [(0.0, dx, dy), (ctx.duration_s + 1, dx, dy)], amb,
                   alive=False, roll_deg=90.0, mirror=False)
-    _ = dppm
     traj = trajectory(rng, ctx.n_frames, ctx.fps, start_xy=(MARGIN_PX, MARGIN_PX))
     sensor = SensorModel(ffc_times_s=(26.0,))
     return SceneSpec(ctx.name, ctx.size, ctx.fps, ctx.n_frames, amb, bg, layers, negs,

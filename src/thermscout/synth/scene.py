@@ -468,7 +468,7 @@ class Scene:
             best: dict[str, tuple[int, list[int]]] = {}
             for key, (sx0, sy0, g, spot_roi) in layer.spot_weights.items():
                 name = key.split("#")[0]
-                if name not in bodies.ARTERIES:
+                if name not in bodies.ARTERIES and name != "nostril":
                     continue
                 roi = np.zeros(layer.alpha.shape, bool)
                 gh, gw = g.shape
@@ -479,7 +479,8 @@ class Scene:
                     rb = bbox_xywh(roi_vis, vx0, vy0)
                     assert rb is not None
                     best[name] = (n, rb)
-            arteries = {k: v[1] for k, v in sorted(best.items())}
+            arteries = {k: v[1] for k, v in sorted(best.items()) if k != "nostril"}
+            breathing = {"nostril": best["nostril"][1]} if "nostril" in best else {}
             people.append({
                 "id": b.id,
                 "box_xywh": box,
@@ -489,6 +490,7 @@ class Scene:
                 "mask": encode_rle(crop),
                 "parts": parts,
                 "arteries": arteries,
+                "breathing": breathing,
                 "heart_rate_bpm": None,
                 "breath_rate_bpm": None,
             })

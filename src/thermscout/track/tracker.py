@@ -69,6 +69,61 @@ def iou_matrix(a_xywh: np.ndarray, b_xywh: np.ndarray) -> np.ndarray:
     return np.where(union > 0, inter / np.maximum(union, 1e-9), 0.0)
 
 
+def _intersection(a: np.ndarray, b: np.ndarray) -> float:
+    w = min(a[0] + a[2], b[0] + b[2]) - max(a[0], b[0])
+    h = min(a[1] + a[3], b[1] + b[3]) - max(a[1], b[1])
+    return float(max(w, 0.0) * max(h, 0.0))
+
+
+def _union_mask(dets: Detections, rows: list[int], x0: float, y0: float, w: float, h: float) -> np.ndarray:
+    """The masks of ``rows`` pasted onto one canvas the size of their union box."""
+    assert dets.masks is not None
+    out = np.zeros((int(round(h)), int(round(w))), dtype=bool)
+    for r in rows:
+        m = dets.masks[r]
+        ox = int(round(dets.boxes_xywh[r, 0] - x0))
+        oy = int(round(dets.boxes_xywh[r, 1] - y0))
+        hh = min(m.shape[0], out.shape[0] - oy)
+        ww = min(m.shape[1], out.shape[1] - ox)
+        if hh > 0 and ww > 0:
+            out[oy : oy + hh, ox : ox + ww] |= m[:hh, :ww]
+    return out
+
+
+def merge_contained(dets: Detections, *, min_inside: float = 0.65) -> Detections:
+    """Merge each detection lying mostly (``min_inside`` of its area) inside a larger one into it.
+
+    Paper 000 §III-B suppresses rectangles "totally or partially within other rectangular areas
+    considering a factor of overlap of 65 %"; for people this joins a limb or a head the detector
+    cut off the body it belongs to. The larger box keeps its extent; masks are united.
+    """
+    n = len(dets)
+    if n < 2:
+        return dets
+    b = dets.boxes_xywh
+    area = b[:, 2] * b[:, 3]
+    owner = np.arange(n)
+    for i in np.argsort(area):  # smallest first
+        for j in np.argsort(-area):
+            if j == i or area[j] <= area[i] or owner[j] != j:
+                continue
+            if area[i] > 0 and _intersection(b[i], b[j]) / area[i] >= min_inside:
+                owner[i] = j
+                break
+    if (owner == np.arange(n)).all():
+        return dets
+    keep = [i for i in range(n) if owner[i] == i]
+    boxes, scores, masks = [], [], []
+    for k in keep:
+        rows = [k] + [i for i in range(n) if owner[i] == k and i != k]
+        x0, y0, w, h = b[k]
+        boxes.append([x0, y0, w, h])
+        scores.append(float(dets.scores[rows].max()))
+        if dets.masks is not None:
+            masks.append(_union_mask(dets, rows, x0, y0, w, h))
+    return Detections.from_lists(boxes, scores, dets.ids[keep], tuple(masks) if dets.masks is not None else None)
+
+
 def _centres(xywh: np.ndarray) -> np.ndarray:
     return xywh[:, :2] + 0.5 * xywh[:, 2:4]
 
@@ -93,6 +148,9 @@ class Tracker:
         max_speed_px_s: float = 200.0,
         velocity_smoothing: float = 0.3,
         max_size_ratio: float = 2.0,
+        fragment_cover: float = 0.8,
+        split_area_frac: float = 0.85,
+        merge_inside: float | None = 0.65,
     ) -> None:
         if max_age_s <= 0:
             raise ConfigError(f"max_age_s must be positive, got {max_age_s}")
@@ -110,6 +168,9 @@ class Tracker:
         self.max_speed_px_s = max_speed_px_s
         self.velocity_smoothing = velocity_smoothing
         self.max_size_ratio = max_size_ratio
+        self.fragment_cover = fragment_cover
+        self.split_area_frac = split_area_frac
+        self.merge_inside = merge_inside
         self.tracks: list[Track] = []
         self.offset_px = np.zeros(2)  # accumulated camera shift: image = scene + offset
         self._next_key = 1
@@ -169,9 +230,12 @@ class Tracker:
             if np.isfinite(shift).all():
                 self.offset_px += shift
         self._last_t_s = t_s
+        if self.merge_inside is not None:
+            detections = merge_contained(detections, min_inside=self.merge_inside)
         n_det = len(detections)
         det_abs = self.to_scene(detections.boxes_xywh) if n_det else np.zeros((0, 4))
         matches: dict[int, int] = {}  # track position -> detection row
+        pred = np.zeros((0, 4))
         if self.tracks and n_det:
             pred = np.stack([self._predicted_abs(tr, t_s) for tr in self.tracks])
             unseen = np.array([t_s - tr.last_seen_s for tr in self.tracks])
@@ -181,6 +245,10 @@ class Tracker:
                 big = 1e6
                 rows, cols = linear_sum_assignment(np.where(finite, cost, big))
                 matches = {int(r): int(c) for r, c in zip(rows, cols) if finite[r, c]}
+
+        if matches and len(matches) < n_det:
+            detections, det_abs, matches = self._absorb_fragments(detections, det_abs, matches, pred)
+            n_det = len(detections)
 
         confirmed_now: list[Track] = []
         for pos, tr in enumerate(self.tracks):
@@ -235,6 +303,49 @@ class Tracker:
                 ids[tr.det_index] = tr.victim_id
         out = Detections(detections.boxes_xywh, detections.scores, ids, detections.masks)
         return TrackUpdate(out, list(self.tracks), confirmed_now, ended)
+
+    def _absorb_fragments(
+        self, dets: Detections, det_abs: np.ndarray, matches: dict[int, int], pred: np.ndarray
+    ) -> tuple[Detections, np.ndarray, dict[int, int]]:
+        """Join the pieces of a body the detector split (a colder gap, an arm over rubble).
+
+        An unmatched detection lying mostly inside the predicted box of a track whose matched
+        detection shrank (below ``split_area_frac`` of that box) is a fragment of the same body:
+        it is merged into the track's detection (union box, union mask) instead of starting a
+        new track.
+        """
+        area = det_abs[:, 2] * det_abs[:, 3]
+        groups: dict[int, list[int]] = {row: [row] for row in matches.values()}
+        for row in range(len(dets)):
+            if row in groups or area[row] <= 0:
+                continue
+            best, best_cover = None, self.fragment_cover
+            for pos, main in matches.items():
+                prev = pred[pos]
+                if area[main] >= self.split_area_frac * prev[2] * prev[3]:
+                    continue
+                cover = _intersection(det_abs[row], prev) / area[row]
+                if cover >= best_cover:
+                    best, best_cover = main, cover
+            if best is not None:
+                groups[best].append(row)
+        if all(len(g) == 1 for g in groups.values()):
+            return dets, det_abs, matches
+        absorbed = {r for g in groups.values() for r in g[1:]}
+        order = [r for r in range(len(dets)) if r not in absorbed]
+        boxes, scores, masks = [], [], []
+        for r in order:
+            rows = groups.get(r, [r])
+            b = dets.boxes_xywh[rows]
+            x0, y0 = b[:, 0].min(), b[:, 1].min()
+            x1, y1 = (b[:, 0] + b[:, 2]).max(), (b[:, 1] + b[:, 3]).max()
+            boxes.append([x0, y0, x1 - x0, y1 - y0])
+            scores.append(float(dets.scores[rows].max()))
+            if dets.masks is not None:
+                masks.append(_union_mask(dets, rows, x0, y0, x1 - x0, y1 - y0))
+        merged = Detections.from_lists(boxes, scores, dets.ids[order], tuple(masks) if dets.masks is not None else None)
+        new_index = {r: i for i, r in enumerate(order)}
+        return merged, self.to_scene(merged.boxes_xywh), {p: new_index[r] for p, r in matches.items()}
 
     def box_in_image(self, track: Track) -> np.ndarray:
         """The track's box in the current image (predicted while it is unseen)."""

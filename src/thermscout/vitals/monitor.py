@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import logging
 from collections import deque
 from dataclasses import dataclass
 
@@ -22,11 +23,14 @@ from thermscout.vitals.signal import PatchFollower, equalize, is_frozen, working
 from thermscout.vitals.spectrum import snr_gate_db
 from thermscout.vitals.wavelet import cwt_bandpass
 
+log = logging.getLogger(__name__)
+
 GRID_MAX = 48  # cells per side of the watched region (bounds memory and the per-second FFT)
 ROI_GRID_MAX = 32  # pixels per side sampled from a given ROI (larger ROIs are area-averaged)
-# A cell whose mean gradient exceeds this is on an edge: 0.05 px of vibration there moves its
-# value by > 15 mK, a third of a typical pulse.
-EDGE_K_PER_PX = 0.3
+# A cell whose mean gradient exceeds this is on an edge: 0.2 px of breathing motion or
+# vibration there moves its value by > 20 mK, half a typical pulse, with harmonics in band.
+EDGE_K_PER_PX = 0.1
+MASK_ERODE_PX = 2  # cells read for a pulse lie this far inside the person's silhouette
 PART_MARGIN_PX = 10  # slack around located parts, for the locator's errors
 FOLLOW_MARGIN_PX = 10
 AGC_UNIT_K = 0.1  # kelvin per 8-bit level assumed for edge tests on AGC input (~25 K span)  # context around the ROI / head and neck the follower registers
@@ -103,6 +107,12 @@ class VitalsMonitor:
         self.equalize = bool(equalize)
         self.follow = bool(follow)
         self.part_locator = part_locator
+        top = 0.45 * self.fps * 60.0  # keep the band below Nyquist on slow cameras
+        if band_bpm[1] > top:
+            log.warning("%.1f fps: heart-rate band capped at %.0f bpm", self.fps, top)
+            band_bpm = (band_bpm[0], top)
+        if band_bpm[0] >= band_bpm[1]:
+            raise ConfigError(f"{self.fps:g} fps is too slow for a {band_bpm[0]:g} bpm band floor")
         self.band_bpm = band_bpm
         self.breath_band = breath_band_per_min
         self.selection_margin_db = float(selection_margin_db)
@@ -186,6 +196,8 @@ class VitalsMonitor:
         ox1, oy1 = min(bx + m.shape[1], x + w), min(by + m.shape[0], y + h)
         if ox1 > ox0 and oy1 > oy0:
             person[oy0 - y : oy1 - y, ox0 - x : ox1 - x] = m[oy0 - by : oy1 - by, ox0 - bx : ox1 - bx]
+        # keep clear of the silhouette, where breathing and vibration move the edge
+        person = cv2.erode(person, np.ones((2 * MASK_ERODE_PX + 1,) * 2, np.uint8))
         cover = cv2.resize(person, (gw, gh), interpolation=cv2.INTER_AREA).reshape(-1)
         unit = self._unit_k
         return (cover < 0.5) | (grad * unit > EDGE_K_PER_PX)
@@ -261,27 +273,29 @@ class VitalsMonitor:
         if self.fixed_roi is not None:
             _, p = cell_spectra(xh, self.fps, band_hz)
             hr_sig, margin, roi = inverse_variance_signal(xh, p), 0.0, self._roi_now()
-            _, pb = cell_spectra(x, self.fps, br_hz)
-            br_sig = inverse_variance_signal(x, pb)
+            _, pb = cell_spectra(xh, self.fps, br_hz)
+            br_sig = inverse_variance_signal(xh, pb)
         else:
             busy = np.zeros(xh.shape[1], bool)
             bad = busy | self._exclude if self._exclude is not None else busy
             choice, hr_sig = choose_cells(xh, self.fps, band_hz, self._grid, exclude=bad)
             margin, roi = self.selection_margin_db, self._cells_roi(choice.index)
             score_map = choice.score_map
-            _, br_sig = choose_cells(x, self.fps, br_hz, self._grid)
+            _, br_sig = choose_cells(xh, self.fps, br_hz, self._grid)
         bins = (band_hz[1] - band_hz[0]) * m / self.fps
         hr = heart_rate(hr_sig, self.fps, band_bpm=self.band_bpm, method=self.method,
                         min_snr_db=snr_gate_db(bins) + margin)
-        if n >= BREATH_MIN_DURATION_S * self.fps:
-            # breath shows as nostril temperature or as the chest/head rising (the follower)
-            sh = fill_gaps(np.asarray(self._shifts, dtype=np.float64))
+        if m >= BREATH_MIN_DURATION_S * self.fps:
+            # breath shows as nostril temperature or as the chest/head rising (the follower);
+            # the same 2^k window as the pulse, so the wavelet filter banks are reused
+            sh = fill_gaps(np.asarray(self._shifts, dtype=np.float64))[-m:]
             cands = [br_sig] + ([sh[:, 0], sh[:, 1]] if self._follower is not None else [])
             br = best_breathing_rate(cands, self.fps, band_per_min=self.breath_band,
                                      method=self.method, extra_gate_db=1.0 + margin)
         else:
             br = RateEstimate(None, 0.0, -np.inf,
-                              f"collecting: {n / self.fps:.1f} s of {BREATH_MIN_DURATION_S:g} s", n)
+                              f"collecting: {m / self.fps:.1f} s of {BREATH_MIN_DURATION_S:g} s"
+                              " (in a 2^k window)", n)
         self.last_heart, self.last_breath = hr, br
         self._reading = VitalsReading(
             hr.rate_per_min, hr.confidence, hr.reason, br.rate_per_min, br.confidence, br.reason,

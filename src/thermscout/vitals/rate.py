@@ -89,6 +89,9 @@ def estimate_rate(
         raise VitalsConfigError(f"method must be one of {sorted(METHODS)}, got {method!r}")
     if not fps > 0:
         raise VitalsConfigError(f"fps must be > 0, got {fps}")
+    if band_per_min[1] / 60.0 >= fps / 2.0:
+        raise VitalsConfigError(
+            f"band top {band_per_min[1]:g}/min is not below Nyquist ({fps * 30.0:g}/min at {fps:g} fps)")
     x = np.asarray(signal, dtype=np.float64).reshape(-1)
     if pow2 and len(x) > 0:
         x = x[-pow2_length(len(x)):]

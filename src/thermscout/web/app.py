@@ -12,10 +12,11 @@ from collections.abc import AsyncIterator
 from enum import Enum
 from pathlib import Path
 from typing import Annotated, Any
+from urllib.parse import quote
 
 import numpy as np
 from fastapi import FastAPI, HTTPException, Query, WebSocket, WebSocketDisconnect
-from fastapi.responses import FileResponse, Response
+from fastapi.responses import FileResponse, HTMLResponse, Response
 from fastapi.staticfiles import StaticFiles
 
 from thermscout.radiometry import ZERO_C_K
@@ -63,9 +64,13 @@ def create_app(state: ConsoleState, *, token: str | None = None) -> FastAPI:
             raise HTTPException(404, f"frame {seq} is no longer kept (latest is {pub.seq})")
         return views.get(pub)
 
-    @app.get("/", include_in_schema=False)
-    def index() -> FileResponse:
-        return FileResponse(STATIC_DIR / "index.html", headers={"Cache-Control": "no-store"})
+    page = (STATIC_DIR / "index.html").read_text(encoding="utf-8")
+    if token is not None:  # every request carries the token, the page's own scripts included
+        page = page.replace('.css"', f'.css?token={quote(token)}"').replace('.js"', f'.js?token={quote(token)}"')
+
+    @app.get("/", include_in_schema=False, response_class=HTMLResponse)
+    def index() -> HTMLResponse:
+        return HTMLResponse(page, headers={"Cache-Control": "no-store"})
 
     @app.get("/api/status")
     def status() -> dict[str, Any]:

@@ -10,6 +10,7 @@ import threading
 from pathlib import Path
 from typing import Any
 
+from thermscout.radiometry.palette import PALETTES
 from thermscout.types import Frame
 from thermscout.web.app import create_app
 from thermscout.web.errors import ConsoleConfigError, ConsoleError
@@ -47,8 +48,6 @@ class ConsoleServer:
             raise ConsoleConfigError("host must not be empty")
         if token is not None and len(token) < 8:
             raise ConsoleConfigError("a token must have at least 8 characters")
-        from thermscout.radiometry.palette import PALETTES
-
         if palette not in PALETTES:
             raise ConsoleConfigError(f"unknown palette {palette!r}; choose from {', '.join(PALETTES)}")
         self.host = host

@@ -134,7 +134,6 @@ class ConsoleState:
         self._victims: dict[int, VictimTrack] = {}
         self._victims_json: dict[str, Any] | None = None
         self._t_victims_json = 0.0
-        self._alarms: dict[int, dict[str, Any]] = {}
         self._clients: set[Client] = set()
         self._loop: asyncio.AbstractEventLoop | None = None
         self._wake_pending = False
@@ -154,18 +153,19 @@ class ConsoleState:
             for victim in getattr(result, "victims", ()) or ():
                 self._track_victim(clean_json(victim.to_dict()), pub)
             for alarm in getattr(result, "new_alarms", ()) or ():
-                entry = clean_json(alarm.to_dict())
-                self._alarms[int(entry["id"])] = entry
-                events.append({"type": "alarm", "alarm": entry})
-            # victims.json is small; refresh it here (4 Hz) so the server thread never reads
-            # pipeline state while process() is changing it.
-            if pipeline is not None and (events or now - self._t_victims_json >= self._victims_every_s):
-                self._refresh_victims_json(now)
-            if pipeline is not None and self._vitals_wanted:
-                self._refresh_vitals(pub)
+                events.append({"type": "alarm", "alarm": clean_json(alarm.to_dict())})
+            refresh_victims = pipeline is not None and (
+                bool(events) or now - self._t_victims_json >= self._victims_every_s)
+            wanted = dict(self._vitals_wanted) if pipeline is not None else {}
             if self.status != "running":
                 self.status, self.detail = "running", ""
                 events.append(self.status_event())
+        # The pipeline is read here, in the thread that runs it, so the server thread never
+        # sees its state half-changed; the lock is not held meanwhile.
+        if refresh_victims:
+            self._refresh_victims_json(pipeline, now)
+        if wanted:
+            self._refresh_vitals(pipeline, pub, wanted)
         self._wake(events)
         return pub.seq
 
@@ -187,16 +187,17 @@ class ConsoleState:
             raise ConfigError(f"status must be one of {STATUSES}, got {status!r}")
         with self._lock:
             self.status, self.detail = status, str(detail)
-            if self.pipeline is not None and status == "ended":
-                self._refresh_victims_json(time.time())
             event = self.status_event()
+            pipeline = self.pipeline
+        if pipeline is not None and status == "ended":
+            self._refresh_victims_json(pipeline, time.time())
         self._wake([event])
 
     def refresh_victims(self) -> None:
         """Re-read ``victims_json()`` now (call from the pipeline thread, e.g. after ``close()``)."""
-        with self._lock:
-            if self.pipeline is not None:
-                self._refresh_victims_json(time.time())
+        pipeline = self.pipeline
+        if pipeline is not None:
+            self._refresh_victims_json(pipeline, time.time())
         self._wake([])
 
     def _store(self, frame: Frame, result: Any | None, now: float) -> Published:
@@ -216,8 +217,8 @@ class ConsoleState:
         self.pipeline = pipeline
         self.session += 1
         self._victims.clear()
-        self._alarms.clear()
         self._vitals.clear()
+        self._vitals_wanted.clear()
         self._victims_json = None
         self.victims_version += 1
         self._recent.clear()
@@ -245,34 +246,38 @@ class ConsoleState:
             track.trend.append((t_s, float(bpm)))
         self.victims_version += 1
 
-    def _refresh_vitals(self, pub: Published) -> None:
-        """Ask the pipeline for the debug arrays of victims a page is looking at (figures 7-9).
-
-        Runs in the pipeline thread, so the vital-sign monitor is never read while it changes.
-        """
+    def _refresh_vitals(self, pipeline: Any, pub: Published, wanted: dict[int, float]) -> None:
+        """Ask the pipeline for the debug arrays of victims a page is looking at (figures 7-9)."""
         now = time.monotonic()
-        for vid, t_asked in list(self._vitals_wanted.items()):
+        for vid, t_asked in wanted.items():
             if now - t_asked > self._vitals_interest_s:
-                del self._vitals_wanted[vid]
+                with self._lock:
+                    self._vitals_wanted.pop(vid, None)
                 continue
             got = self._vitals.get(vid)
             if got is not None and now - got[0] < self._vitals_every_s:
                 continue
             try:
-                debug = self.pipeline.vitals_debug(vid)
+                debug = pipeline.vitals_debug(vid)
             except Exception as err:  # a pipeline bug must not stop the stream
                 log.warning("vitals_debug(%d) failed: %s", vid, err)
                 debug = None
             if debug:
-                self._vitals[vid] = (now, float(pub.frame.t_s), debug)
+                with self._lock:
+                    if self.pipeline is pipeline:
+                        self._vitals[vid] = (now, float(pub.frame.t_s), debug)
 
-    def _refresh_victims_json(self, now: float) -> None:
+    def _refresh_victims_json(self, pipeline: Any, now: float) -> None:
         try:
-            self._victims_json = clean_json(self.pipeline.victims_json())
+            data = clean_json(pipeline.victims_json())
         except Exception as err:  # a pipeline bug must not stop the stream; show it in the log
             log.warning("victims_json() failed: %s", err)
-        self._t_victims_json = now
-        self.victims_version += 1
+            return
+        with self._lock:
+            if self.pipeline is pipeline:
+                self._victims_json = data
+                self._t_victims_json = now
+                self.victims_version += 1
 
     # -- reading side (server thread) -------------------------------------------------------
 
@@ -331,15 +336,8 @@ class ConsoleState:
         with self._lock:
             return self._victims.get(victim_id)
 
-    def alarm(self, alarm_id: int) -> dict[str, Any] | None:
-        with self._lock:
-            return self._alarms.get(alarm_id)
-
     def note_ack(self, alarm_id: int, acked_at: Any) -> None:
-        with self._lock:
-            entry = self._alarms.get(alarm_id)
-            if entry is not None:
-                entry["acked_at"] = acked_at
+        """Tell every open page that an alarm was acknowledged."""
         self._wake([{"type": "ack", "id": alarm_id, "acked_at": acked_at}])
 
     def status_event(self) -> dict[str, Any]:

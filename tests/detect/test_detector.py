@@ -1,0 +1,176 @@
+"""The Detector end to end on crafted scenes, in every unit, and its error branches."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from thermscout.detect import DetectError, Detector, KOfN
+from thermscout.errors import ConfigError, FrameError
+from thermscout.radiometry import kelvin_to_counts
+from thermscout.types import Detections, Frame, PlanckCalib, Units
+
+
+def _run(det: Detector, frames):
+    out = []
+    for f in frames:
+        out.append((det.update(f), det.motion_frac.copy(), det.mode_now, det.camera_shift))
+    return out
+
+
+def _as_counts(frames):
+    calib = PlanckCalib()
+    return [Frame(kelvin_to_counts(f.data, calib), f.t_s, Units.COUNTS, f.index, calib) for f in frames]
+
+
+@pytest.mark.parametrize("units", ["kelvin", "counts", "agc"])
+@pytest.mark.parametrize("mode", ["still", "auto", "single"])
+def test_walking_person_found_in_every_unit(make_scene, to_agc, iou, units, mode):
+    frames, boxes = make_scene(12, pipe=False)
+    frames = {"kelvin": frames, "counts": _as_counts(frames), "agc": to_agc(frames)}[units]
+    det = Detector(mode=mode)
+    for (dets, motion, _, _), box in list(zip(_run(det, frames), boxes))[2:]:
+        assert len(dets) == 1, dets.boxes_xywh
+        assert iou(dets.boxes_xywh[0], box) > 0.7
+        assert 0.5 <= dets.scores[0] <= 1.0
+        assert dets.masks[0].shape == (int(dets.boxes_xywh[0][3]), int(dets.boxes_xywh[0][2]))
+        if mode != "single":
+            assert motion[0] > 0.05  # differencing saw it move
+
+
+def test_still_warm_pipe_is_not_a_moving_object(make_scene):
+    frames, boxes = make_scene(12)
+    det = Detector(mode="still", min_score=0.0)
+    dets, motion, _, _ = _run(det, frames)[-1]
+    x, y, w, h = boxes[-1]
+    person = np.array([abs(b[0] - x) < 5 and abs(b[1] - y) < 5 for b in dets.boxes_xywh])
+    pipe = np.array([b[2] > 100 for b in dets.boxes_xywh])
+    assert person.sum() == 1 and pipe.sum() == 1
+    assert motion[pipe][0] == 0.0 and motion[person][0] > 0.05
+    assert dets.scores[person][0] > dets.scores[pipe][0]  # motion raises the person's score
+
+
+def test_camera_pan_alone_yields_no_motion(make_scene):
+    frames, _ = make_scene(12, pan_px=(3.0, 1.0), person_v_px=None)
+    for mode in ("moving", "auto"):
+        det = Detector(mode=mode, min_score=0.0)
+        runs = _run(det, frames)
+        for dets, motion, mode_now, shift in runs[3:]:
+            assert mode_now == "moving"
+            assert shift == (pytest.approx(3.0, abs=0.15), pytest.approx(1.0, abs=0.15))
+            assert (motion == 0).all()  # the pipe is found, but as a still object
+            assert len(dets) == 1 and dets.boxes_xywh[0][2] > 100
+
+
+def test_moving_camera_flow_sees_the_walking_person(make_scene, iou):
+    frames, boxes = make_scene(12, pan_px=(3.0, 1.0), person_v_px=(4.0, 0.0), pipe=False)
+    det = Detector(mode="moving")
+    for (dets, motion, _, _), box in list(zip(_run(det, frames), boxes))[2:]:
+        assert len(dets) == 1 and iou(dets.boxes_xywh[0], box) > 0.7
+        assert motion[0] > 0.02
+
+
+def test_motionless_victim_is_kept_unless_paper_fusion(make_scene):
+    # the victim lies still in the world, so it moves with the panning scene
+    frames, boxes = make_scene(10, pan_px=(2.0, 0.0), person_v_px=(2.0, 0.0), pipe=False)
+    soft = _run(Detector(mode="moving"), frames)[-1][0]
+    paper = _run(Detector(mode="moving", paper_fusion=True), frames)[-1][0]
+    assert len(soft) == 1 and soft.scores[0] >= 0.5  # found on heat alone
+    assert len(paper) == 0  # eq. (7) AND drops a person who does not move
+
+
+def test_auto_mode_follows_the_camera(make_scene):
+    still, _ = make_scene(8, person_v_px=None)
+    moving, _ = make_scene(8, pan_px=(2.0, 0.0), person_v_px=None, seed=1)
+    det = Detector(mode="auto")
+    modes = [r[2] for r in _run(det, still)]
+    assert set(modes) == {"still"}
+    det.reset()
+    assert [r[2] for r in _run(det, moving)][-1] == "moving"
+    det.update(moving[-1], moving=False)  # odometry says stopped
+    assert det.mode_now == "still"
+
+
+def test_verifier_is_applied_last(make_scene):
+    frames, _ = make_scene(3, pipe=False)
+    seen = []
+
+    def reject_all(frame: Frame, dets: Detections) -> Detections:
+        seen.append(len(dets))
+        return dets[np.zeros(len(dets), bool)]
+
+    det = Detector(mode="single", verifier=reject_all)
+    assert all(len(det.update(f)) == 0 for f in frames)
+    assert seen == [1, 1, 1]
+
+
+def test_wrong_dtype_is_a_clear_error():
+    with pytest.raises(DetectError, match="must be uint8 .AGC. or float32"):
+        Detector().update(np.zeros((64, 64), np.int32))
+
+
+def test_nan_is_a_clear_error(make_scene):
+    frames, _ = make_scene(1)
+    data = frames[0].data
+    data[10, 10] = np.nan  # written after the Frame checked it
+    with pytest.raises(FrameError, match="NaN"):
+        Detector().update(frames[0])
+
+
+def test_counts_without_calib_is_a_clear_error():
+    with pytest.raises(DetectError, match="needs Planck constants"):
+        Detector().update(Frame(np.full((64, 64), 7000, np.uint16), 0.0, Units.COUNTS))
+
+
+def test_changing_frame_size_is_a_clear_error(make_scene):
+    a, _ = make_scene(1)
+    b, _ = make_scene(1, size=(160, 128))
+    det = Detector(mode="still")
+    det.update(a[0])
+    with pytest.raises(DetectError, match="stream started at 320x256"):
+        det.update(b[0])
+    single = Detector(mode="single")  # unrelated images may differ in size
+    single.update(a[0])
+    single.update(b[0])
+
+
+def test_changing_units_is_a_clear_error(make_scene, to_agc):
+    a, _ = make_scene(1)
+    det = Detector()
+    det.update(a[0])
+    with pytest.raises(DetectError, match="stream started in kelvin"):
+        det.update(to_agc(a)[0])
+
+
+@pytest.mark.parametrize(
+    ("kwargs", "match"),
+    [
+        ({"mode": "sideways"}, "mode must be one of"),
+        ({"fps": 0.0}, "fps must be positive"),
+        ({"min_score": 2.0}, "min_score must be in"),
+        ({"flow_scale": 0.0}, "flow_scale must be in"),
+        ({"background_frac": 3.0}, "background_frac must be in"),
+        ({"verifier": 5}, "verifier must be callable"),
+    ],
+)
+def test_bad_options_are_config_errors(kwargs, match):
+    with pytest.raises(ConfigError, match=match):
+        Detector(**kwargs)
+
+
+def test_verifier_must_return_detections(make_scene):
+    frames, _ = make_scene(1)
+    with pytest.raises(ConfigError, match="verifier returned list"):
+        Detector(verifier=lambda f, d: []).update(frames[0])
+
+
+def test_k_of_n_alarm():
+    alarm = KOfN(3, 5)
+    hits = [1, 0, 1, 0, 0, 1, 1, 0, 1, 0, 0, 0]
+    assert [alarm.update(bool(h)) for h in hits] == [
+        False, False, False, False, False, False, True, False, True, True, False, False
+    ]
+    alarm.reset()
+    assert alarm.hits == 0 and not alarm.update(True)
+    with pytest.raises(ConfigError, match="1 <= k <= n"):
+        KOfN(4, 3)

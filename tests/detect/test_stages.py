@@ -1,0 +1,143 @@
+"""Each stage against a crafted scene with a known answer."""
+
+from __future__ import annotations
+
+import cv2
+import numpy as np
+import pytest
+
+from thermscout.detect.difference import moving_mask
+from thermscout.detect.flow import lucas_kanade, moments_image, refined_moments
+from thermscout.detect.motion import ModeSwitch, ShiftEstimator, compensate
+from thermscout.detect.static import (
+    kelvin_threshold,
+    min_area_px,
+    paper_threshold,
+    static_blobs,
+    tie_kernel,
+)
+from thermscout.detect.working import KELVIN_GAIN
+
+
+def _textured(seed: int = 1, shape=(256, 320)) -> np.ndarray:
+    rng = np.random.default_rng(seed)
+    img = cv2.GaussianBlur(rng.normal(0, 1, shape).astype(np.float32), (0, 0), 2) * 150 + 100
+    return img.astype(np.float32)
+
+
+def test_paper_threshold_follows_eq_1_to_5():
+    img = np.full((100, 120), 50.0, np.float32)
+    img[40:60, 50:60] = 150.0  # warm person (3× the mean: not incandescent)
+    img[5:8, 5:8] = 255.0  # incandescent: > 3·(5/4)·mean (eq. 2)
+    img[0:3, 100:103] = 0.0
+    mask, contrast, hot = paper_threshold(img * 0.3)  # a dark frame: normalisation rescales it
+    assert hot[5:8, 5:8].all() and hot.sum() == 9
+    assert (mask[40:60, 50:60] == 255).all()
+    assert mask[5:8, 5:8].max() == 0  # replaced by the mean, eq. (3)
+    assert (mask > 0).sum() == 200
+    assert contrast[50, 55] > 1.0 > contrast[20, 20]
+
+
+def test_kelvin_threshold_finds_warm_and_ignores_hot_spots(make_scene):
+    frames, boxes = make_scene(1, pipe=False)
+    t = frames[0].data.copy()
+    t[10:16, 10:16] = 400.0  # a lamp, far above skin temperature
+    mask, _, hot = kelvin_threshold(t)
+    assert hot[10:16, 10:16].all()
+    x, y, w, h = boxes[0]
+    inside = mask[y:y + h, x:x + w] > 0
+    assert inside.mean() > 0.7
+    outside = mask.copy()
+    outside[y:y + h, x:x + w] = 0
+    outside[4:22, 4:22] = 0
+    assert (outside > 0).sum() < 20
+
+
+def test_hot_spot_halo_is_not_a_blob(make_scene):
+    frames, _ = make_scene(1, pipe=False, person_v_px=None)
+    t = frames[0].data.copy()
+    yy, xx = np.mgrid[0:256, 0:320]
+    r = np.hypot(xx - 200, yy - 60)
+    t += (400.0 - 293.0) * np.exp(-(r / 6.0) ** 2)  # a lamp blurred by the optics
+    mask, contrast, hot = kelvin_threshold(t)
+    assert (mask[40:80, 180:220] > 0).any()  # the glow passes the threshold ...
+    st = static_blobs(mask, contrast, hot, min_area=min_area_px(t.shape), ties=tie_kernel(t.shape))
+    assert not st.keep.any()  # ... but is recognised as the lamp's halo
+
+
+def test_ties_join_a_split_head():
+    mask = np.zeros((256, 320), np.uint8)
+    mask[100:110, 50:60] = 255  # head
+    mask[112:160, 45:65] = 255  # body, 2 px gap (a cold collar)
+    contrast = np.ones(mask.shape, np.float32) * 2
+    hot = np.zeros(mask.shape, bool)
+    with_ties = static_blobs(mask.copy(), contrast, hot, min_area=10, ties=tie_kernel(mask.shape))
+    without = static_blobs(mask.copy(), contrast, hot, min_area=10, ties=None)
+    assert with_ties.keep.sum() == 1 and without.keep.sum() == 2
+
+
+def test_subtraction_keeps_the_new_position_not_the_ghost():
+    prev = np.full((100, 100), 50.0, np.float32)
+    cur = prev.copy()
+    prev[40:60, 20:30] = 150.0  # person was here
+    cur[40:60, 60:70] = 150.0  # and is here now
+    m = moving_mask(prev, cur)
+    assert (m[40:60, 60:70] == 255).all()
+    assert m[40:60, 20:30].max() == 0
+    assert (m > 0).sum() == 200
+
+
+def test_subtraction_ignores_flat_field_step_and_sub_pixel_shake():
+    img = _textured()
+    shaken = compensate(img, 0.3, -0.2) + np.float32(30.0)  # shake plus an FFC offset step
+    assert np.abs(shaken - img).max() > 20  # the plain difference would fire
+    assert moving_mask(img, shaken).sum() == 0
+
+
+def test_lucas_kanade_recovers_a_known_shift():
+    rng = np.random.default_rng(3)
+    img = _textured()
+    moved = compensate(img, 0.6, -0.4) + rng.normal(0, 0.5, img.shape).astype(np.float32)
+    u, v = lucas_kanade(img, moved)
+    inner = (slice(20, -20), slice(20, -20))
+    assert np.median(u[inner]) == pytest.approx(0.6, abs=0.05)
+    assert np.median(v[inner]) == pytest.approx(-0.4, abs=0.05)
+
+
+def test_warm_blob_moving_by_known_flow(make_scene):
+    frames, boxes = make_scene(2, person_v_px=(2.0, 1.0), pipe=False)
+    a, b = (f.data * np.float32(KELVIN_GAIN) for f in frames)
+    u, v = lucas_kanade(a, b)
+    mom, _ = moments_image(u, v)
+    x, y, w, h = boxes[1]
+    body = np.zeros(a.shape, bool)
+    body[y:y + h, x:x + w] = True
+    edge = body & (mom > 10)
+    # LK sees the blob's motion at its edges, in the direction it moved (2, 1)
+    assert edge.sum() > 20
+    ang = np.degrees(np.arctan2(np.median(v[edge]), np.median(u[edge])))
+    assert 0 < ang < 60
+    refined = refined_moments(mom)
+    x0, y0, w0, h0 = boxes[0]
+    both = body.copy()
+    both[y0:y0 + h0, x0:x0 + w0] = True
+    near = cv2.dilate(both.view(np.uint8), np.ones((9, 9), np.uint8)) > 0  # the LK window's reach
+    assert refined[body].any() and not refined[~near].any()
+
+
+def test_shift_estimator_ignores_the_person(make_scene):
+    frames, _ = make_scene(2, pan_px=(2.5, -1.0), person_v_px=(6.0, 0.0), pipe=False)
+    est = ShiftEstimator()
+    # the warm candidates are painted over, as the detector does
+    a = est.prepare(frames[0].data, kelvin_threshold(frames[0].data)[0])
+    b = est.prepare(frames[1].data, kelvin_threshold(frames[1].data)[0])
+    dx, dy, _ = est.shift(a, b)
+    assert (dx, dy) == (pytest.approx(2.5, abs=0.1), pytest.approx(-1.0, abs=0.1))
+
+
+def test_mode_switch_hysteresis():
+    sw = ModeSwitch()
+    assert [sw.update(s) for s in (0.0, 0.8, 0.1, 0.8, 0.8)] == ["still"] * 4 + ["moving"]
+    assert [sw.update(s) for s in (0.3, 0.1, 0.1, 0.1, 0.1)] == ["moving"] * 4 + ["moving"]
+    assert sw.update(0.1) == "still"
+    assert sw.update(0.0, moving=True) == "moving"  # odometry wins
