@@ -72,27 +72,43 @@ def scene_frames(size: tuple[int, int], n: int) -> list:
 
 
 class Collector:
+    """Keeps (image stamp, arrival) of every victims message, both on this process's ROS clock."""
+
     def __init__(self) -> None:
         import rospy
 
         from thermscout.ros.msgs import VictimArray
 
         self.lock = threading.Lock()
-        self.lat_ms: list[float] = []
-        self.sub = rospy.Subscriber("/thermscout/victims", VictimArray, self._on, queue_size=1000,
+        self.rows: list[tuple[float, float]] = []
+        self.sub = rospy.Subscriber("/thermscout/victims", VictimArray, self._on, queue_size=5000,
                                     tcp_nodelay=True)
 
     def _on(self, msg) -> None:  # type: ignore[no-untyped-def]
         import rospy
 
-        dt = (rospy.Time.now() - msg.header.stamp).to_sec() * 1e3
+        now = rospy.Time.now().to_sec()
         with self.lock:
-            self.lat_ms.append(dt)
+            self.rows.append((msg.header.stamp.to_sec(), now))
 
-    def take(self) -> list[float]:
+    def count(self) -> int:
         with self.lock:
-            out, self.lat_ms = self.lat_ms, []
-        return out
+            return len(self.rows)
+
+    def between(self, t0: float, t1: float) -> np.ndarray:
+        """(stamp, arrival) rows of images stamped in [t0, t1]."""
+        with self.lock:
+            rows = [r for r in self.rows if t0 <= r[0] <= t1]
+        return np.asarray(rows, dtype=np.float64).reshape(-1, 2)
+
+    def settle(self, *, quiet_s: float = 2.0, timeout_s: float = 120.0) -> None:
+        """Wait until no victims message came for ``quiet_s`` (the peer's backlog is done)."""
+        last, since, start = -1, time.monotonic(), time.monotonic()
+        while time.monotonic() - since < quiet_s and time.monotonic() - start < timeout_s:
+            time.sleep(0.1)
+            n = self.count()
+            if n != last:
+                last, since = n, time.monotonic()
 
 
 def run_peer(cmd: list[str], module, collector: Collector, frames: list, seconds: float,  # type: ignore[no-untyped-def]
@@ -102,50 +118,42 @@ def run_peer(cmd: list[str], module, collector: Collector, frames: list, seconds
     proc = subprocess.Popen(cmd, env=env, stdin=subprocess.DEVNULL, stdout=subprocess.DEVNULL,
                             stderr=subprocess.DEVNULL)
     try:
-        if not module.wait_for_subscribers(timeout_s=60):
+        if not module.wait_for_subscribers(timeout_s=120):
             raise RuntimeError(f"peer never subscribed: {' '.join(cmd)}")
-        deadline = time.monotonic() + 60
-        while collector.sub.get_num_connections() == 0 and time.monotonic() < deadline:
-            time.sleep(0.05)
-        # warm-up: a second of images, results discarded
-        n_warm = 30
-        module.run(frames[:n_warm], rate_hz=30.0)
-        time.sleep(1.0)
-        collector.take()
+        # warm-up: images at 5 Hz until results come back (connections made, pipeline warm)
+        n0, deadline, i = collector.count(), time.monotonic() + 120, 0
+        while collector.count() < n0 + 10 and time.monotonic() < deadline:
+            module.publish(frames[i % len(frames)], stamp=rospy.Time.now())
+            i += 1
+            time.sleep(0.2)
+        collector.settle()
+        # latency at 30 Hz
         n = int(seconds * 30)
-        seq = [frames[i % len(frames)] for i in range(n)]
-        module.run(seq, rate_hz=30.0)
-        time.sleep(1.0)
-        lat = np.asarray(collector.take())
-        # sustained: as fast as we can publish for `seconds`
-        t0 = time.monotonic()
-        burst = 0
-        while time.monotonic() - t0 < seconds:
+        t0 = rospy.Time.now().to_sec()
+        module.run([frames[k % len(frames)] for k in range(n)], rate_hz=30.0)
+        t1 = rospy.Time.now().to_sec()
+        collector.settle()
+        rows = collector.between(t0, t1)
+        lat = (rows[:, 1] - rows[:, 0]) * 1e3
+        # sustained: images as fast as this process can publish them, for `seconds`
+        b0 = rospy.Time.now().to_sec()
+        burst, w0 = 0, time.monotonic()
+        while time.monotonic() - w0 < seconds:
             module.publish(frames[burst % len(frames)], stamp=rospy.Time.now())
             burst += 1
             time.sleep(0.001)
-        pub_s = time.monotonic() - t0
-        got = 0
-        last_n, quiet_since = -1, time.monotonic()
-        while time.monotonic() - quiet_since < 1.5:  # wait for the backlog to settle
-            time.sleep(0.1)
-            with collector.lock:
-                cur = len(collector.lat_ms)
-            if cur != last_n:
-                last_n, quiet_since = cur, time.monotonic()
-        t_end = time.monotonic() - 1.5
-        got = len(collector.take())
-        return {
-            "sent": n, "received": int(lat.size),
-            "p50": float(np.percentile(lat, 50)) if lat.size else float("nan"),
-            "p95": float(np.percentile(lat, 95)) if lat.size else float("nan"),
-            "p99": float(np.percentile(lat, 99)) if lat.size else float("nan"),
-            "burst_sent_hz": burst / pub_s, "sustained_hz": got / max(t_end - t0, 1e-9),
-        }
+        b1 = rospy.Time.now().to_sec()
+        collector.settle()
+        got = collector.between(b0, b1)
+        span_s = float(got[:, 1].max() - got[:, 1].min()) if len(got) > 1 else float("nan")
+        pct = (lambda q: float(np.percentile(lat, q))) if lat.size else (lambda q: float("nan"))
+        return {"sent": n, "received": int(lat.size), "p50": pct(50), "p95": pct(95),
+                "p99": pct(99), "burst_sent_hz": burst / (b1 - b0),
+                "sustained_hz": (len(got) - 1) / span_s if len(got) > 1 else 0.0}
     finally:
         proc.terminate()  # the station finishes cleanly on SIGTERM (report, ros_stream.json)
         try:
-            proc.wait(60)
+            proc.wait(120)
         except subprocess.TimeoutExpired:
             proc.kill()
             proc.wait()

@@ -63,7 +63,8 @@ def test_camera_pan_alone_yields_no_motion(make_scene):
 
 
 def test_moving_camera_flow_sees_the_walking_person(make_scene, iou):
-    frames, boxes = make_scene(12, pan_px=(3.0, 1.0), person_v_px=(4.0, 0.0), pipe=False)
+    # 4 px/frame relative to the panning scene: above μ_h = 25 (2.5 px)
+    frames, boxes = make_scene(12, pan_px=(3.0, 1.0), person_v_px=(7.0, 1.0), pipe=False)
     det = Detector(mode="moving")
     for (dets, motion, _, _), box in list(zip(_run(det, frames), boxes))[2:]:
         assert len(dets) == 1 and iou(dets.boxes_xywh[0], box) > 0.7

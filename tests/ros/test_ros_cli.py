@@ -26,8 +26,7 @@ def _run(code: str) -> subprocess.CompletedProcess[str]:
 
 def test_ros_commands_fail_in_one_line_without_ros(tmp_path) -> None:
     for cmd in (["ros", "station", "--out", str(tmp_path / "o")],
-                ["ros", "search-module", "synth:victim-rubble"],
-                ["ros", "demo", "--out", str(tmp_path / "d")]):
+                ["ros", "search-module", "synth:victim-rubble"]):
         p = _run(f"import sys\nfrom thermscout.cli import main\nsys.exit(main({cmd!r}))")
         assert p.returncode == 2, p.stderr
         lines = p.stderr.strip().splitlines()
@@ -39,6 +38,7 @@ def test_rest_of_thermscout_never_imports_rospy() -> None:
         import sys
         import thermscout.cli, thermscout.io, thermscout.radiometry, thermscout.ros
         import thermscout.ros.fields, thermscout.ros.motion, thermscout.ros.master
+        import thermscout.ros.offline, thermscout.ros.mcap_out  # `thermscout ros bag` needs no ROS
         thermscout.cli.build_parser()
         assert thermscout.ros.missing_ros() is not None
         bad = sorted(m for m in sys.modules if m.split(".")[0] in ("rospy", "genpy", "rosgraph"))

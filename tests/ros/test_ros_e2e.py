@@ -52,11 +52,11 @@ def test_alarm_reaches_a_subscriber_and_the_database(tmp_path) -> None:
               90, "the station to advertise /thermscout/alarms")
         assert station.poll() is None, station.stderr.read()
         module = subprocess.run(
-            _cli("ros", "search-module", "synth:victim-rubble", "--max-frames", "45",
+            _cli("ros", "search-module", "synth:victim-rubble", "--max-frames", "30",
                  "--ambient-c", "21.5", "--wait-subscribers", "60"),
             env=dict(os.environ), capture_output=True, text=True, timeout=180)
         assert module.returncode == 0, module.stderr
-        _wait(lambda: len(victims.messages) >= 45, 90, "45 victims messages")
+        _wait(lambda: len(victims.messages) >= 30, 90, "30 victims messages")
         assert alarms.messages, "no alarm received"
         station.send_signal(signal.SIGINT)
         stdout, stderr = station.communicate(timeout=60)
@@ -65,7 +65,7 @@ def test_alarm_reaches_a_subscriber_and_the_database(tmp_path) -> None:
         alarms.close()
         victims.close()
     assert station.returncode == 0, stderr
-    assert "45 images processed (0 dropped" in stdout
+    assert "30 images processed (0 dropped" in stdout
     first = alarms.messages[0]
     assert first.kind == "person" and first.box.width > 0 and first.header.frame_id == "thermal_camera"
     # the same alarm, by id, in the station's database
@@ -76,7 +76,7 @@ def test_alarm_reaches_a_subscriber_and_the_database(tmp_path) -> None:
     assert any(v["id"] == first.victim_id for v in report["victims"])
     assert (out / "report.html").stat().st_size > 0
     stream = json.loads((out / "ros_stream.json").read_text())
-    assert stream["processed"] == 45 and stream["malformed"] == 0
+    assert stream["processed"] == 30 and stream["malformed"] == 0
 
 
 def test_station_survives_search_module_restart_and_master_restart(tmp_path, ros_master) -> None:

@@ -44,3 +44,25 @@ def test_ensure_master_starts_one_when_asked(tmp_path) -> None:
 def test_cannot_start_a_master_on_another_machine() -> None:
     with pytest.raises(MasterError, match="only start a master on this machine"):
         ensure_master("http://192.0.2.1:11311", start=True)
+
+
+def test_a_hosted_master_that_dies_is_started_again(tmp_path, ros_master) -> None:
+    import os
+    import signal
+    import time
+
+    from thermscout.ros.node import MasterWatch
+
+    hosted = Master(ros_home=tmp_path).start()
+    watch = MasterWatch(hosted.uri, period_s=0.1, hosted=hosted).start()
+    try:
+        first = hosted.pid
+        os.kill(first, signal.SIGKILL)
+        deadline = time.monotonic() + 20
+        while watch.restarts == 0:
+            assert time.monotonic() < deadline, "the master was not restarted"
+            time.sleep(0.05)
+        assert hosted.pid != first and master_pid(hosted.uri) == hosted.pid
+    finally:
+        watch.stop()
+        hosted.stop()

@@ -152,16 +152,22 @@ def test_report_is_self_contained(rubble_run):
 def test_alarm_clip_and_snapshot_are_written(rubble_run):
     p = rubble_run.pipeline
     cfg = p.config
+    total = len(rubble_run.results)
+    by_clip: dict[str, list[int]] = {}
     for a in p.store.alarms(p.session_id):
         assert (rubble_run.out / a["snapshot"]).is_file()
-        clip = rubble_run.out / a["clip"]
-        assert clip.is_file(), a
-        cap = cv2.VideoCapture(str(clip))
+        by_clip.setdefault(a["clip"], []).append(a["frame"])
+    assert by_clip
+    for clip, alarm_frames in by_clip.items():
+        assert (rubble_run.out / clip).is_file(), clip
+        cap = cv2.VideoCapture(str(rubble_run.out / clip))
         n = int(cap.get(cv2.CAP_PROP_FRAME_COUNT))
         cap.release()
-        pre = min(a["frame"], round(cfg.clip_pre_s * p.fps))
-        post = min(len(rubble_run.results) - a["frame"], round(cfg.clip_post_s * p.fps))
-        assert n == pre + post
+        # pre-buffer before the first alarm of the clip, post-buffer after its last one
+        first, last = min(alarm_frames), max(alarm_frames)
+        pre = min(first, round(cfg.clip_pre_s * p.fps))
+        end = min(total, last + round(cfg.clip_post_s * p.fps))
+        assert n == pre + end - first
     assert not list((rubble_run.out / "clips").glob("*.part.avi"))
 
 

@@ -78,3 +78,18 @@ def test_bad_options(tmp_path):
         ClipRecorder(tmp_path, fps=0, render=render)
     with pytest.raises(ConfigError, match="pre_s"):
         ClipRecorder(tmp_path, fps=FPS, render=render, pre_s=-1)
+
+
+def test_alarms_close_together_share_one_clip(tmp_path):
+    rec = ClipRecorder(tmp_path, fps=FPS, render=render, pre_s=0.5, post_s=1.0, max_clip_s=2.5)
+    names = []
+    for i in range(40):
+        if i in (10, 15, 22, 30):
+            names.append(rec.start(rec.joinable() or f"clip{i}"))
+        rec.push(i)
+    rec.close()
+    # 10 and 15 share a clip (15 extends it); 22 would push it past 2.5 s, so it opens its own,
+    # which 30 extends
+    assert names == ["clip10.avi", "clip10.avi", "clip22.avi", "clip22.avi"]
+    assert read_levels(tmp_path / "clip10.avi") == list(range(5, 25))
+    assert read_levels(tmp_path / "clip22.avi") == list(range(17, 40))

@@ -67,6 +67,22 @@ def test_load_truth_refuses_other_json(tmp_path):
         load_truth(tmp_path / "missing.json")
 
 
+def test_cli_set_overrides(tmp_path, capsys):
+    out = tmp_path / "dead"
+    assert main(["synth", "vitals-closeup", "--out", str(out), "--frames", "3",
+                 "--set", "alive=false", "--set", "netd_k=0.07", "--set", "ffc_times_s="]) == 0
+    truth = load_truth(out)
+    assert truth["people"]["1"]["alive"] is False and truth["netd_k"] == 0.07
+    assert truth["ffc_frames"] == []
+    assert main(["synth", "vitals-closeup", "--out", str(tmp_path / "x"), "--frames", "3",
+                 "--set", "pose=lying", "--set", "heart_rate_bpm=120"]) == 0
+    truth = load_truth(tmp_path / "x")
+    assert truth["people"]["1"]["pose"] == "supine"
+    assert np.mean(truth["people"]["1"]["heart_rate_bpm"]) == pytest.approx(120, abs=4)
+    assert main(["synth", "warm-room", "--out", str(tmp_path / "y"), "--set", "pose=lying"]) == 2
+    assert "takes no override pose" in capsys.readouterr().err
+
+
 def test_write_scene_refuses_a_folder_with_frames(tmp_path):
     scene = generate("warm-room", frames=2, size=(64, 48))
     write_scene(scene, tmp_path)

@@ -140,3 +140,14 @@ def test_phase_integrates_the_instantaneous_rate():
     rate = 60 + 20 * np.sin(2 * np.pi * t / 60)  # mean 60 bpm over a full cycle
     ph = phase_from_rate(rate, t)
     assert ph[-1] - ph[0] == pytest.approx(60.0, abs=0.05)
+
+
+def test_breathing_moves_the_buried_victims_chest():
+    """Sub-pixel chest motion: the chest box's mean follows the breath (its edges move)."""
+    _, truth, stack = _scene("victim-rubble", 1, None)
+    victim = next(p for p in truth["frames"][0]["people"] if p["alive"])
+    sig = _roi_series(stack, victim["parts"]["chest"])
+    true_br = float(np.mean(truth["people"][str(victim["id"])]["breath_rate_bpm"]))
+    assert _peak_per_min(sig, FPS, (0.1, 0.7)) == pytest.approx(true_br, abs=1.5)
+    # a 3 mm excursion at 1.2-1.5 m is under a pixel: the box mean moves by millikelvin
+    assert 0.001 < sig.std() < 0.1

@@ -19,7 +19,8 @@ def _size(text: str) -> tuple[int, int]:
     return w, h
 
 
-def register(subparsers: argparse._SubParsersAction, source_parent: argparse.ArgumentParser) -> None:
+def register(subparsers: argparse._SubParsersAction,
+             source_parent: argparse.ArgumentParser) -> None:
     from thermscout.synth import OUTPUT_UNITS
 
     p = subparsers.add_parser(
@@ -39,7 +40,29 @@ def register(subparsers: argparse._SubParsersAction, source_parent: argparse.Arg
     p.add_argument("--units", choices=[u for u in OUTPUT_UNITS], default="centikelvin",
                    help="output: 16-bit centikelvin (default), 14-bit counts, 8-bit agc, "
                    "or float kelvin (TIFF)")
+    p.add_argument("--set", action="append", default=[], metavar="KEY=VALUE", type=_override,
+                   help="fix a parameter (repeatable): heart_rate_bpm, breath_rate_bpm, "
+                   "pulse_amplitude_k, alive, netd_k, ffc_times_s (comma list), and where the "
+                   "preset allows ambient_k, distance_m, pose")
     p.set_defaults(func=run)
+
+
+def _override(text: str) -> tuple[str, object]:
+    key, sep, value = text.partition("=")
+    if not sep or not key:
+        raise argparse.ArgumentTypeError(f"--set wants KEY=VALUE, got {text!r}")
+    low = value.strip().lower()
+    if key == "ffc_times_s":
+        try:
+            return key, tuple(float(v) for v in value.split(",") if v.strip())
+        except ValueError as err:
+            raise argparse.ArgumentTypeError(f"ffc_times_s wants seconds, got {value!r}") from err
+    if low in ("true", "false"):
+        return key, low == "true"
+    try:
+        return key, float(value)
+    except ValueError:
+        return key, value
 
 
 def run(args: argparse.Namespace) -> int:
@@ -57,7 +80,7 @@ def run(args: argparse.Namespace) -> int:
     if not args.out:
         raise ConfigError("--out DIR is required")
     scene = generate(args.scenario, seed=args.seed, frames=args.frames, fps=args.fps,
-                     size=args.size, units=args.units)
+                     size=args.size, units=args.units, overrides=dict(args.set) or None)
     t0 = time.perf_counter()
     out = write_scene(scene, args.out)
     truth = scene.truth

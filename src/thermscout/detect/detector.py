@@ -139,8 +139,12 @@ class Detector:
             motion = self._subtraction(mimg, ties)
             if motion is None:
                 blobs = fuse(st, None, kind="static", min_score=self.min_score)
+            elif not self.paper_fusion and self.min_score >= 0.5:
+                # Spots without heat score below 0.5 and the union only trims shapes: the
+                # subtraction result is needed as evidence only (a ROC sweep keeps the rest).
+                blobs = fuse(st, motion, kind="evidence", min_score=self.min_score)
             else:
-                dl = cv2.connectedComponentsWithStats(motion, connectivity=8, ltype=cv2.CV_32S)
+                dl = cv2.connectedComponentsWithStatsWithAlgorithm(motion, 8, cv2.CV_32S, cv2.CCL_BBDT)
                 blobs = fuse(st, motion, kind="subtraction", paper=self.paper_fusion,
                              min_score=self.min_score, motion_labels=(dl[0], dl[1], dl[2]))
         self._remember(mimg)
@@ -183,7 +187,7 @@ class Detector:
         # Warp both frames half-way, so bilinear interpolation blurs them alike: a one-sided
         # warp leaves a residue at sharp hot edges that LK reads as motion.
         u, v = lucas_kanade(compensate(prev, sx / 2, sy / 2), compensate(small, -sx / 2, -sy / 2))
-        moments, _angle = moments_image(u, v, px_scale=w / small.shape[1])
+        moments, _ = moments_image(u, v, px_scale=w / small.shape[1], angle=False)
         valid = valid_mask(small.shape, sx, sy, margin=LK_WINDOW // 2 + 2)
         refined = refined_moments(moments, mu_soft=self.mu_soft, mu_hard=self.mu_hard, valid=valid)
         if small.shape != mimg.shape:

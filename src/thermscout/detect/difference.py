@@ -36,7 +36,7 @@ def moving_mask(
     """
     diff = cv2.subtract(cur, prev)  # eq. (6), signed: the ghost side is negative
     # A change of the whole image (flat-field correction, gain or offset drift) is no motion.
-    offset = float(np.median(diff[::4, ::4]))
+    offset = float(np.median(diff[::8, ::8]))
     if abs(offset) > 0.5:
         diff -= np.float32(offset)
     if jitter_px > 0:

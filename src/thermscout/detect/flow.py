@@ -79,14 +79,20 @@ def lucas_kanade(
     return u, v
 
 
-def moments_image(u: np.ndarray, v: np.ndarray, *, px_scale: float = 1.0) -> tuple[np.ndarray, np.ndarray]:
+def moments_image(
+    u: np.ndarray, v: np.ndarray, *, px_scale: float = 1.0, angle: bool = True
+) -> tuple[np.ndarray, np.ndarray | None]:
     """(M, α): moments and angle (radians) images of paper 001 §3.2.2.
 
     ``px_scale`` converts flow pixels to full-resolution pixels (2 for flow at half size).
+    The paper finds angles of little use for people (limbs move every way); ``angle=False``
+    skips them (α is None).
     """
+    gain = np.float32(MOMENTS_PER_PX * px_scale)
+    if not angle:
+        return cv2.magnitude(u, v) * gain, None
     mag, ang = cv2.cartToPolar(u, v)
-    gain = MOMENTS_PER_PX * px_scale
-    return mag * np.float32(gain), ang
+    return mag * gain, ang
 
 
 def refined_moments(
@@ -106,8 +112,6 @@ def refined_moments(
     n, labels = cv2.connectedComponents(soft, connectivity=8, ltype=cv2.CV_32S)
     if n <= 1:
         return soft
-    hard = moments > mu_hard
-    has_hard = np.zeros(n, dtype=bool)
-    has_hard[np.unique(labels[hard])] = True
+    has_hard = np.bincount(labels[moments > mu_hard], minlength=n) > 0
     has_hard[0] = False
     return np.where(has_hard[labels], np.uint8(255), np.uint8(0))

@@ -94,7 +94,8 @@ def fuse(
 ) -> list[Blob]:
     """Blobs of one frame with scores.
 
-    ``motion`` (uint8 0/255) is I_θ (``kind="subtraction"``) or M_r (``kind="flow"``), or None
+    ``motion`` (uint8 0/255) is I_θ (``kind="subtraction"``, or ``"evidence"`` to use it only
+    to score the static blobs) or M_r (``kind="flow"``), or None
     (static only).  ``motion_labels`` = ``cv2.connectedComponentsWithStats`` of I_θ (n, labels,
     stats), needed for subtraction.
     """

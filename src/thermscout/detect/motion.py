@@ -47,7 +47,7 @@ class ShiftEstimator:
             ex = cv2.dilate(ex, np.ones((5, 5), np.uint8)) > 0
             if (~ex).any():
                 small = small.copy()
-                small[ex] = float(np.median(small[~ex][::4]))
+                small[ex] = float(np.median(small[~ex][::7]))
         if self._window is None or self._window.shape != small.shape:
             self._window = cv2.createHanningWindow((small.shape[1], small.shape[0]), cv2.CV_32F)
         return small
@@ -62,7 +62,7 @@ class ShiftEstimator:
         return dx * f, dy * f, float(response)
 
 
-def refine_shift(prev: np.ndarray, cur: np.ndarray, dx: float, dy: float, *, steps: int = 2) -> tuple[float, float]:
+def refine_shift(prev: np.ndarray, cur: np.ndarray, dx: float, dy: float, *, steps: int = 1) -> tuple[float, float]:
     """Lucas–Kanade steps on one global translation, starting from (dx, dy)."""
     h, w = prev.shape
     margin = int(np.ceil(max(abs(dx), abs(dy)))) + 2

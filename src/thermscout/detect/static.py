@@ -117,21 +117,21 @@ def _robust_level(sample: np.ndarray) -> tuple[float, float]:
     return med, mad
 
 
-def local_background(img: np.ndarray, weight: np.ndarray, level: float, frac: float) -> np.ndarray:
-    """Normalised box mean of ``img`` over pixels with ``weight`` 1, on a window of ``frac`` × the
-    shorter side, computed at reduced size; falls back to ``level`` where no pixel counts."""
+def local_background(img: np.ndarray, level: float, band: float, frac: float) -> np.ndarray:
+    """Local background of ``img``: a box mean over the pixels within ``band`` of ``level``
+    (the background-like ones), on a window of ``frac`` × the shorter side, computed at about
+    64 px on the short side; ``level`` where no pixel counts."""
     h, w = img.shape
     f = max(1, min(h, w) // 64)
     size = (max(1, w // f), max(1, h // f))
-    wt = weight.astype(np.float32)
-    num = cv2.resize(img * wt, size, interpolation=cv2.INTER_AREA)
-    den = cv2.resize(wt, size, interpolation=cv2.INTER_AREA)
+    small = cv2.resize(img, size, interpolation=cv2.INTER_AREA)
+    wt = (np.abs(small - np.float32(level)) < np.float32(band)).astype(np.float32)
     k = max(3, int(round(min(size) * frac)) | 1)
-    num = cv2.boxFilter(num, -1, (k, k), borderType=cv2.BORDER_REFLECT)
-    den = cv2.boxFilter(den, -1, (k, k), borderType=cv2.BORDER_REFLECT)
+    num = cv2.boxFilter(small * wt, -1, (k, k), borderType=cv2.BORDER_REFLECT)
+    den = cv2.boxFilter(wt, -1, (k, k), borderType=cv2.BORDER_REFLECT)
     eps = np.float32(0.02)
-    small = (num + eps * np.float32(level)) / (den + eps)
-    return cv2.resize(small, (w, h), interpolation=cv2.INTER_LINEAR)
+    out = (num + eps * np.float32(level)) / (den + eps)
+    return cv2.resize(out, (w, h), interpolation=cv2.INTER_LINEAR)
 
 
 def kelvin_threshold(
@@ -152,29 +152,32 @@ def kelvin_threshold(
     room hotter than clothed people (``min_person_k`` ≤ T), cooler.  The contrast image is
     |T − background| in units of that threshold, so 1 at the threshold.
     """
-    hot = temp_k > max_person_k
-    sample = temp_k[::4, ::4]
+    hot = temp_k > np.float32(max_person_k)
+    step = max(1, min(temp_k.shape) // 32)
+    sample = temp_k[::step, ::step]
     sample = sample[sample <= max_person_k]
     if sample.size < 16:
-        sample = temp_k[::4, ::4].ravel()
+        sample = temp_k[::step, ::step].ravel()
     level, spread = _robust_level(sample)
     t = temp_k
-    if hot.any():
+    any_hot = bool(hot.any())
+    if any_hot:
         t = temp_k.copy()
         t[hot] = level  # eq. (3), kelvin form: incandescent pixels take the background level
-    like = np.abs(t - np.float32(level)) < np.float32(3.0 * spread + 0.5)
+    band = 3.0 * spread + 0.5
     if background_frac is not None:
-        base = local_background(t, like, level, background_frac)
-        resid = t - base
+        resid = t - local_background(t, level, band, background_frac)
     else:
         resid = t - np.float32(level)
-    r = resid[::4, ::4][like[::4, ::4]]
+    rs = resid[::step, ::step]
+    r = rs[np.abs(t[::step, ::step] - np.float32(level)) < np.float32(band)]
     r_spread = 1.4826 * float(np.median(np.abs(r - np.median(r)))) if r.size >= 16 else spread
     contrast_k = max(min_contrast_k, contrast_sigmas * r_spread)
     rel = resid * np.float32(1.0 / contrast_k)
-    warm = rel > 1.0
-    cold = (rel < -1.0) & (t >= np.float32(min_person_k))
-    mask = np.where(warm | cold, np.uint8(255), np.uint8(0))
+    mask = cv2.threshold(rel, 1.0, 255, cv2.THRESH_BINARY)[1].astype(np.uint8)
+    if level + band > min_person_k:  # a room warm enough for people to look cool in it
+        cold = (rel < -1.0) & (t >= np.float32(min_person_k))
+        mask[cold] = 255
     return mask, np.abs(rel), hot
 
 
@@ -190,13 +193,13 @@ def static_blobs(
     """Blobs of a threshold mask (paper's B_r): ties, halos of hot spots removed, B_min."""
     if ties is not None:
         mask = cv2.morphologyEx(mask, cv2.MORPH_CLOSE, ties)
-    n, labels, stats, _ = cv2.connectedComponentsWithStats(mask, connectivity=8, ltype=cv2.CV_32S)
+    n, labels, stats, _ = cv2.connectedComponentsWithStatsWithAlgorithm(mask, 8, cv2.CV_32S, cv2.CCL_BBDT)
     area = stats[:, cv2.CC_STAT_AREA].astype(np.float64)
     sums = np.bincount(labels.ravel(), weights=contrast.ravel(), minlength=n)
     excess = sums / np.maximum(area, 1.0) - 1.0
     keep = area >= min_area
     keep[0] = False
-    if hot.any() and n > 1:
+    if n > 1 and hot.any():
         # The optics blur an incandescent spot into a glow that passes through the person range:
         # a blob lying mostly within the glow's reach is that halo.
         k = 2 * max(1, int(round(min(mask.shape) * halo_frac))) + 1

@@ -200,9 +200,9 @@ def load_pred(path: str | Path, *, frame_files: list[str] | None = None) -> dict
             raise SourceError(f"{path}: not a thermscout detect JSON ({err})") from err
         return out
     rows = _mot_rows(path)
-    for f in np.unique(rows[:, 0]).astype(int):
+    for f in (int(v) for v in np.unique(rows[:, 0])):
         r = rows[rows[:, 0] == f]
-        key = f
+        key: Key = f
         if frame_files is not None:
             if not 1 <= f <= len(frame_files):
                 raise SourceError(f"{path}: frame {f} is beyond the {len(frame_files)} frame files")

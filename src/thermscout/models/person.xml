@@ -19,2540 +19,2831 @@
       <featSize>1</featSize>
       <mode>BASIC</mode>
     </featureParams>
-    <stageNum>9</stageNum>
+    <stageNum>10</stageNum>
     <stages>
       <!-- stage 0 -->
       <_>
-        <maxWeakCount>17</maxWeakCount>
-        <stageThreshold>-1.63236892</stageThreshold>
+        <maxWeakCount>14</maxWeakCount>
+        <stageThreshold>-1.44411147</stageThreshold>
         <weakClassifiers>
           <_>
-            <internalNodes>0 -1 31 0.221019581</internalNodes>
-            <leafValues>-0.680950701 0.806468606</leafValues>
+            <internalNodes>0 -1 34 0.266946197</internalNodes>
+            <leafValues>-0.648804605 0.850277662</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 267 -0.0799317956</internalNodes>
-            <leafValues>0.528703988 -0.319004089</leafValues>
+            <internalNodes>0 -1 210 -0.0235416573</internalNodes>
+            <leafValues>0.51611203 -0.330610901</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 330 -0.0405957811</internalNodes>
-            <leafValues>0.713376641 -0.112092048</leafValues>
+            <internalNodes>0 -1 165 0.257044643</internalNodes>
+            <leafValues>-0.244705021 0.549628079</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 282 0.0696879402</internalNodes>
-            <leafValues>-0.232655331 0.524727106</leafValues>
+            <internalNodes>0 -1 230 -0.225911424</internalNodes>
+            <leafValues>0.825094759 -0.101167306</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 224 -0.0176453013</internalNodes>
-            <leafValues>0.581571519 -0.131639495</leafValues>
+            <internalNodes>0 -1 334 -0.0514976978</internalNodes>
+            <leafValues>0.541710198 -0.204106793</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 62 0.0640837029</internalNodes>
-            <leafValues>-0.157356173 0.727186084</leafValues>
+            <internalNodes>0 -1 306 -0.0223639458</internalNodes>
+            <leafValues>0.564608395 -0.108269691</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 213 -0.00740280421</internalNodes>
-            <leafValues>0.45385471 -0.115304068</leafValues>
+            <internalNodes>0 -1 278 -0.0160243437</internalNodes>
+            <leafValues>0.522666752 -0.115808517</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 127 0.0818026811</internalNodes>
-            <leafValues>-0.16294308 0.396351546</leafValues>
+            <internalNodes>0 -1 92 0.0647941455</internalNodes>
+            <leafValues>-0.20196861 0.468787044</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 155 0.143119261</internalNodes>
-            <leafValues>-0.109501489 0.514946282</leafValues>
+            <internalNodes>0 -1 240 0.0461313315</internalNodes>
+            <leafValues>-0.084294714 0.646419525</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 106 -0.0297601968</internalNodes>
-            <leafValues>0.447880268 -0.125357389</leafValues>
+            <internalNodes>0 -1 143 -0.0431640744</internalNodes>
+            <leafValues>0.580266058 -0.104071617</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 245 0.131722659</internalNodes>
-            <leafValues>-0.116502121 0.511047602</leafValues>
+            <internalNodes>0 -1 182 0.0529139191</internalNodes>
+            <leafValues>-0.143068999 0.516238451</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 286 -0.015822947</internalNodes>
-            <leafValues>0.409416884 -0.0982640833</leafValues>
+            <internalNodes>0 -1 130 -0.049295973</internalNodes>
+            <leafValues>0.533541322 -0.0706329346</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 101 0.0449913405</internalNodes>
-            <leafValues>-0.190026715 0.318358541</leafValues>
+            <internalNodes>0 -1 78 0.105688415</internalNodes>
+            <leafValues>-0.228833944 0.32491684</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 208 -0.0471693613</internalNodes>
-            <leafValues>0.416664809 -0.1040034</leafValues>
-          </_>
-          <_>
-            <internalNodes>0 -1 104 0.0637492388</internalNodes>
-            <leafValues>-0.113692485 0.513262093</leafValues>
-          </_>
-          <_>
-            <internalNodes>0 -1 68 -0.0569766052</internalNodes>
-            <leafValues>0.744699836 -0.0526548401</leafValues>
-          </_>
-          <_>
-            <internalNodes>0 -1 132 0.00211425289</internalNodes>
-            <leafValues>0.160525054 -0.343524367</leafValues>
+            <internalNodes>0 -1 176 -0.132872134</internalNodes>
+            <leafValues>0.567031085 -0.0822742358</leafValues>
           </_>
         </weakClassifiers>
       </_>
       <!-- stage 1 -->
       <_>
-        <maxWeakCount>30</maxWeakCount>
-        <stageThreshold>-1.59845912</stageThreshold>
+        <maxWeakCount>20</maxWeakCount>
+        <stageThreshold>-1.43253851</stageThreshold>
         <weakClassifiers>
           <_>
-            <internalNodes>0 -1 31 0.311035037</internalNodes>
-            <leafValues>-0.570590317 0.727087319</leafValues>
+            <internalNodes>0 -1 34 0.358227462</internalNodes>
+            <leafValues>-0.539880395 0.842754483</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 267 -0.0905215964</internalNodes>
-            <leafValues>0.493973732 -0.309805185</leafValues>
+            <internalNodes>0 -1 247 -0.0780043676</internalNodes>
+            <leafValues>0.45738855 -0.292096913</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 245 0.0981863737</internalNodes>
-            <leafValues>-0.173601672 0.423998356</leafValues>
+            <internalNodes>0 -1 259 0.0658973902</internalNodes>
+            <leafValues>-0.165360123 0.500902414</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 155 0.120920844</internalNodes>
-            <leafValues>-0.133391857 0.418283999</leafValues>
+            <internalNodes>0 -1 354 -0.0396341532</internalNodes>
+            <leafValues>0.397723049 -0.234452158</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 330 -0.0589157455</internalNodes>
-            <leafValues>0.773649156 -0.0836614594</leafValues>
+            <internalNodes>0 -1 254 0.0331003517</internalNodes>
+            <leafValues>-0.172232181 0.412772924</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 59 0.297994822</internalNodes>
-            <leafValues>-0.123712242 0.685306311</leafValues>
+            <internalNodes>0 -1 179 0.219620585</internalNodes>
+            <leafValues>-0.10201849 0.633508801</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 224 -0.019327987</internalNodes>
-            <leafValues>0.4132002 -0.0911470503</leafValues>
+            <internalNodes>0 -1 101 0.118072972</internalNodes>
+            <leafValues>-0.173376992 0.441850156</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 87 -0.23990117</internalNodes>
-            <leafValues>-0.443386793 0.111048825</leafValues>
+            <internalNodes>0 -1 56 -0.0448038168</internalNodes>
+            <leafValues>0.633704007 -0.083931677</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 80 -0.00660711341</internalNodes>
-            <leafValues>-0.384751111 0.098278679</leafValues>
+            <internalNodes>0 -1 38 0.0363847017</internalNodes>
+            <leafValues>-0.16036123 0.382378131</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 287 -0.0110993795</internalNodes>
-            <leafValues>0.295570195 -0.113380037</leafValues>
+            <internalNodes>0 -1 83 -0.0465121791</internalNodes>
+            <leafValues>0.382735878 -0.116817132</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 284 0.0341136232</internalNodes>
-            <leafValues>-0.161960363 0.309860319</leafValues>
+            <internalNodes>0 -1 231 -0.0488544367</internalNodes>
+            <leafValues>0.532700539 -0.0788339823</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 393 -0.0322958939</internalNodes>
-            <leafValues>0.270554781 -0.17951484</leafValues>
+            <internalNodes>0 -1 239 0.0675134957</internalNodes>
+            <leafValues>-0.0685157254 0.555950284</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 430 -0.0498955995</internalNodes>
-            <leafValues>-0.662685335 0.0670362711</leafValues>
+            <internalNodes>0 -1 123 0.0525879897</internalNodes>
+            <leafValues>-0.174955353 0.364570796</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 163 -0.0497214831</internalNodes>
-            <leafValues>0.432698876 -0.091697298</leafValues>
+            <internalNodes>0 -1 236 0.0563794337</internalNodes>
+            <leafValues>-0.0920795053 0.449910998</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 304 0.0390547626</internalNodes>
-            <leafValues>-0.0570429787 0.5279423</leafValues>
+            <internalNodes>0 -1 307 -0.133411214</internalNodes>
+            <leafValues>0.731749415 -0.0469119363</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 324 -0.00874942355</internalNodes>
-            <leafValues>0.298432916 -0.148736998</leafValues>
+            <internalNodes>0 -1 184 -0.0797996148</internalNodes>
+            <leafValues>0.66701299 -0.046918761</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 105 -0.0630877092</internalNodes>
-            <leafValues>0.466361821 -0.074037075</leafValues>
+            <internalNodes>0 -1 221 0.0513764061</internalNodes>
+            <leafValues>-0.218562141 0.290669799</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 157 0.0163178388</internalNodes>
-            <leafValues>-0.151432499 0.300986439</leafValues>
+            <internalNodes>0 -1 5 0.0131497746</internalNodes>
+            <leafValues>0.116012879 -0.379177839</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 93 -0.0494531728</internalNodes>
-            <leafValues>0.325869918 -0.106305428</leafValues>
+            <internalNodes>0 -1 5 -0.0122202262</internalNodes>
+            <leafValues>-0.379215658 0.102207199</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 220 -0.0228990261</internalNodes>
-            <leafValues>0.288637549 -0.103976786</leafValues>
-          </_>
-          <_>
-            <internalNodes>0 -1 270 -0.00769835198</internalNodes>
-            <leafValues>0.219287455 -0.204027787</leafValues>
-          </_>
-          <_>
-            <internalNodes>0 -1 372 0.00686868001</internalNodes>
-            <leafValues>-0.063502118 0.393679798</leafValues>
-          </_>
-          <_>
-            <internalNodes>0 -1 180 -0.0750913769</internalNodes>
-            <leafValues>0.32625562 -0.0905709714</leafValues>
-          </_>
-          <_>
-            <internalNodes>0 -1 180 0.0269008484</internalNodes>
-            <leafValues>-0.121368594 0.244199023</leafValues>
-          </_>
-          <_>
-            <internalNodes>0 -1 136 -0.0079637561</internalNodes>
-            <leafValues>-0.533604681 0.0633101538</leafValues>
-          </_>
-          <_>
-            <internalNodes>0 -1 294 0.0685475394</internalNodes>
-            <leafValues>-0.101450123 0.31889385</leafValues>
-          </_>
-          <_>
-            <internalNodes>0 -1 134 0.031570863</internalNodes>
-            <leafValues>0.0907744616 -0.318003625</leafValues>
-          </_>
-          <_>
-            <internalNodes>0 -1 36 0.0458126068</internalNodes>
-            <leafValues>-0.138418302 0.235658735</leafValues>
-          </_>
-          <_>
-            <internalNodes>0 -1 30 -0.0531604625</internalNodes>
-            <leafValues>0.280781239 -0.127523273</leafValues>
-          </_>
-          <_>
-            <internalNodes>0 -1 31 0.311035037</internalNodes>
-            <leafValues>0.0928433165 -0.188717425</leafValues>
+            <internalNodes>0 -1 167 -0.0618546009</internalNodes>
+            <leafValues>0.384126514 -0.0770782828</leafValues>
           </_>
         </weakClassifiers>
       </_>
       <!-- stage 2 -->
       <_>
-        <maxWeakCount>45</maxWeakCount>
-        <stageThreshold>-1.47400439</stageThreshold>
+        <maxWeakCount>34</maxWeakCount>
+        <stageThreshold>-1.48806298</stageThreshold>
         <weakClassifiers>
           <_>
-            <internalNodes>0 -1 31 0.370540261</internalNodes>
-            <leafValues>-0.490448117 0.708583653</leafValues>
+            <internalNodes>0 -1 34 0.383457035</internalNodes>
+            <leafValues>-0.501579165 0.793893516</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 267 -0.0775862336</internalNodes>
-            <leafValues>0.384910315 -0.329162538</leafValues>
+            <internalNodes>0 -1 118 0.129417747</internalNodes>
+            <leafValues>-0.282436073 0.45307219</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 47 0.141917333</internalNodes>
-            <leafValues>-0.111765712 0.67433852</leafValues>
+            <internalNodes>0 -1 279 0.0403411053</internalNodes>
+            <leafValues>-0.216991603 0.367588282</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 195 0.289885879</internalNodes>
-            <leafValues>-0.0797332972 0.663455606</leafValues>
+            <internalNodes>0 -1 53 0.0132290414</internalNodes>
+            <leafValues>-0.240096852 0.315244079</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 215 0.0243080277</internalNodes>
-            <leafValues>-0.132925108 0.459935755</leafValues>
+            <internalNodes>0 -1 230 -0.262791038</internalNodes>
+            <leafValues>0.71018219 -0.073020488</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 394 -0.0495614558</internalNodes>
-            <leafValues>0.392524064 -0.103600793</leafValues>
+            <internalNodes>0 -1 344 -0.0200093593</internalNodes>
+            <leafValues>0.374572247 -0.211000979</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 155 -0.0978124589</internalNodes>
-            <leafValues>0.425738722 -0.100548267</leafValues>
+            <internalNodes>0 -1 189 -0.0480342098</internalNodes>
+            <leafValues>0.418482006 -0.094587639</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 58 0.0919997171</internalNodes>
-            <leafValues>-0.190754727 0.349559158</leafValues>
+            <internalNodes>0 -1 241 -0.0743816942</internalNodes>
+            <leafValues>0.537659943 -0.0864863545</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 158 -0.0443752743</internalNodes>
-            <leafValues>0.50683403 -0.0793069303</leafValues>
+            <internalNodes>0 -1 30 0.0281008612</internalNodes>
+            <leafValues>0.092705071 -0.503733397</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 250 0.0316422619</internalNodes>
-            <leafValues>-0.120233253 0.397288352</leafValues>
+            <internalNodes>0 -1 228 0.0083157029</internalNodes>
+            <leafValues>-0.178877339 0.280240536</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 289 -0.0156726819</internalNodes>
-            <leafValues>0.351041555 -0.132138312</leafValues>
+            <internalNodes>0 -1 134 0.120951869</internalNodes>
+            <leafValues>-0.097013697 0.339933068</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 92 -0.0740928277</internalNodes>
-            <leafValues>0.415667206 -0.0766169727</leafValues>
+            <internalNodes>0 -1 148 -0.0720125809</internalNodes>
+            <leafValues>0.591493547 -0.052677568</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 338 0.0226350129</internalNodes>
-            <leafValues>-0.0758120567 0.374940276</leafValues>
+            <internalNodes>0 -1 151 -0.0641334429</internalNodes>
+            <leafValues>0.21621871 -0.231843248</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 254 0.00411171978</internalNodes>
-            <leafValues>-0.164366528 0.230365261</leafValues>
+            <internalNodes>0 -1 137 -0.069277674</internalNodes>
+            <leafValues>0.41786918 -0.054736279</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 356 0.0346937254</internalNodes>
-            <leafValues>-0.12047831 0.256529719</leafValues>
+            <internalNodes>0 -1 40 0.0691534206</internalNodes>
+            <leafValues>-0.0972890481 0.538455546</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 261 -0.0740059987</internalNodes>
-            <leafValues>0.425948232 -0.0590776876</leafValues>
+            <internalNodes>0 -1 234 -0.0545332916</internalNodes>
+            <leafValues>0.426455796 -0.0600054264</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 370 -0.0198880788</internalNodes>
-            <leafValues>0.239280641 -0.234280705</leafValues>
+            <internalNodes>0 -1 188 0.0344994105</internalNodes>
+            <leafValues>-0.122278489 0.261957794</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 83 0.00935491268</internalNodes>
-            <leafValues>0.0984824225 -0.350181907</leafValues>
+            <internalNodes>0 -1 104 0.0628565922</internalNodes>
+            <leafValues>-0.19057259 0.254912704</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 430 -0.0353790708</internalNodes>
-            <leafValues>-0.455435365 0.0644900203</leafValues>
+            <internalNodes>0 -1 218 0.00322516379</internalNodes>
+            <leafValues>0.0946616679 -0.378344595</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 205 -0.144781515</internalNodes>
-            <leafValues>0.400535762 -0.0698210821</leafValues>
+            <internalNodes>0 -1 192 -0.0621877387</internalNodes>
+            <leafValues>0.369973093 -0.0669812113</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 219 -0.0250027403</internalNodes>
-            <leafValues>0.255095333 -0.110432878</leafValues>
+            <internalNodes>0 -1 65 0.0036752997</internalNodes>
+            <leafValues>0.0683378354 -0.40117237</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 279 -0.00177528022</internalNodes>
-            <leafValues>0.176091567 -0.171209618</leafValues>
+            <internalNodes>0 -1 73 0.019304432</internalNodes>
+            <leafValues>0.0519945361 -0.495562404</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 331 0.0537202805</internalNodes>
-            <leafValues>-0.0678091124 0.375607073</leafValues>
+            <internalNodes>0 -1 31 0.0539199524</internalNodes>
+            <leafValues>-0.134015366 0.252149552</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 80 -0.00965873618</internalNodes>
-            <leafValues>-0.378608674 0.0722841993</leafValues>
+            <internalNodes>0 -1 33 -0.0654818639</internalNodes>
+            <leafValues>0.338281214 -0.0696247891</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 60 -0.01170325</internalNodes>
-            <leafValues>-0.364440918 0.0770442337</leafValues>
+            <internalNodes>0 -1 22 -0.0740687102</internalNodes>
+            <leafValues>0.308568567 -0.102836281</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 24 -0.0197364409</internalNodes>
-            <leafValues>-0.334839076 0.0723634586</leafValues>
+            <internalNodes>0 -1 388 0.00173307117</internalNodes>
+            <leafValues>0.0626636222 -0.449336976</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 281 0.0133884382</internalNodes>
-            <leafValues>0.0558799841 -0.409460694</leafValues>
+            <internalNodes>0 -1 333 0.0220404118</internalNodes>
+            <leafValues>-0.0760457069 0.278355747</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 337 -0.0463433936</internalNodes>
-            <leafValues>0.272295028 -0.104125045</leafValues>
+            <internalNodes>0 -1 28 -0.0102915606</internalNodes>
+            <leafValues>-0.330614001 0.0784413144</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 333 0.0123859346</internalNodes>
-            <leafValues>-0.103059709 0.231107414</leafValues>
+            <internalNodes>0 -1 383 -0.00802806672</internalNodes>
+            <leafValues>-0.666536927 0.0335502177</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 44 0.0498008355</internalNodes>
-            <leafValues>-0.0884621367 0.295782626</leafValues>
+            <internalNodes>0 -1 266 -0.0465270355</internalNodes>
+            <leafValues>0.254056752 -0.0798051134</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 112 -0.0245942697</internalNodes>
-            <leafValues>0.319788575 -0.0559843034</leafValues>
+            <internalNodes>0 -1 262 0.0682195425</internalNodes>
+            <leafValues>-0.114330083 0.237769336</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 1 -0.0118923578</internalNodes>
-            <leafValues>-0.290899903 0.0854446366</leafValues>
+            <internalNodes>0 -1 34 0.383457035</internalNodes>
+            <leafValues>0.043793533 -0.127540186</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 348 0.00370047055</internalNodes>
-            <leafValues>0.0600117818 -0.367794365</leafValues>
+            <internalNodes>0 -1 102 0.0204220545</internalNodes>
+            <leafValues>-0.106162928 0.233617201</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 419 -0.00650418317</internalNodes>
-            <leafValues>-0.308820695 0.0711450726</leafValues>
-          </_>
-          <_>
-            <internalNodes>0 -1 40 -0.595044136</internalNodes>
-            <leafValues>-0.811131001 0.0249063186</leafValues>
-          </_>
-          <_>
-            <internalNodes>0 -1 272 -0.00331491535</internalNodes>
-            <leafValues>0.239221781 -0.101359501</leafValues>
-          </_>
-          <_>
-            <internalNodes>0 -1 358 -0.0246935934</internalNodes>
-            <leafValues>0.215585664 -0.141430154</leafValues>
-          </_>
-          <_>
-            <internalNodes>0 -1 31 0.370540261</internalNodes>
-            <leafValues>0.073794812 -0.184466749</leafValues>
-          </_>
-          <_>
-            <internalNodes>0 -1 202 0.0121390894</internalNodes>
-            <leafValues>-0.128206894 0.268176705</leafValues>
-          </_>
-          <_>
-            <internalNodes>0 -1 31 0.370540261</internalNodes>
-            <leafValues>0.0527478829 -0.131321251</leafValues>
-          </_>
-          <_>
-            <internalNodes>0 -1 426 0.00569921359</internalNodes>
-            <leafValues>0.0399885587 -0.54115653</leafValues>
-          </_>
-          <_>
-            <internalNodes>0 -1 424 0.0085716825</internalNodes>
-            <leafValues>0.0188580882 -0.878635645</leafValues>
-          </_>
-          <_>
-            <internalNodes>0 -1 378 0.0106915524</internalNodes>
-            <leafValues>0.0530679375 -0.353767693</leafValues>
-          </_>
-          <_>
-            <internalNodes>0 -1 319 0.0023464195</internalNodes>
-            <leafValues>-0.070918344 0.27769509</leafValues>
-          </_>
-          <_>
-            <internalNodes>0 -1 181 -0.102848351</internalNodes>
-            <leafValues>0.254975498 -0.0693045482</leafValues>
+            <internalNodes>0 -1 163 0.0537289232</internalNodes>
+            <leafValues>-0.108106486 0.302884996</leafValues>
           </_>
         </weakClassifiers>
       </_>
       <!-- stage 3 -->
       <_>
-        <maxWeakCount>58</maxWeakCount>
-        <stageThreshold>-1.48950863</stageThreshold>
+        <maxWeakCount>54</maxWeakCount>
+        <stageThreshold>-1.43710077</stageThreshold>
         <weakClassifiers>
           <_>
-            <internalNodes>0 -1 31 0.479119241</internalNodes>
-            <leafValues>-0.35174194 0.750549018</leafValues>
+            <internalNodes>0 -1 34 0.452117264</internalNodes>
+            <leafValues>-0.407170147 0.799640536</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 182 0.228892341</internalNodes>
-            <leafValues>-0.277028412 0.441901058</leafValues>
+            <internalNodes>0 -1 225 0.0865412578</internalNodes>
+            <leafValues>-0.246103883 0.456484675</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 278 -0.0161884893</internalNodes>
-            <leafValues>0.339982837 -0.203037083</leafValues>
+            <internalNodes>0 -1 54 0.0480752252</internalNodes>
+            <leafValues>-0.290138662 0.267941028</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 185 0.631093323</internalNodes>
-            <leafValues>-0.0744283497 0.55666256</leafValues>
+            <internalNodes>0 -1 230 -0.199030936</internalNodes>
+            <leafValues>0.516576052 -0.0679011047</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 207 -0.0449531525</internalNodes>
-            <leafValues>0.381368816 -0.0799243078</leafValues>
+            <internalNodes>0 -1 249 -0.0900354609</internalNodes>
+            <leafValues>0.255117565 -0.286200762</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 366 -0.0442793891</internalNodes>
-            <leafValues>0.311193705 -0.195743024</leafValues>
+            <internalNodes>0 -1 239 -0.0396824293</internalNodes>
+            <leafValues>0.367673725 -0.0794765651</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 364 0.00492842216</internalNodes>
-            <leafValues>-0.0796874091 0.34766975</leafValues>
+            <internalNodes>0 -1 305 -0.0918336883</internalNodes>
+            <leafValues>0.256186634 -0.222873122</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 108 0.0627578422</internalNodes>
-            <leafValues>-0.196386084 0.272768259</leafValues>
+            <internalNodes>0 -1 173 -0.0626299828</internalNodes>
+            <leafValues>0.330278009 -0.0962564349</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 199 -0.0568365082</internalNodes>
-            <leafValues>0.33972463 -0.0814913288</leafValues>
+            <internalNodes>0 -1 271 -0.0446703583</internalNodes>
+            <leafValues>0.372998863 -0.075406529</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 178 -0.0129108792</internalNodes>
-            <leafValues>-0.415466577 0.0749264583</leafValues>
+            <internalNodes>0 -1 5 0.010578068</internalNodes>
+            <leafValues>0.109002434 -0.335782349</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 285 0.0114744529</internalNodes>
-            <leafValues>-0.161854893 0.23584418</leafValues>
+            <internalNodes>0 -1 171 0.0635972098</internalNodes>
+            <leafValues>-0.090414688 0.456002861</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 165 -0.0334086195</internalNodes>
-            <leafValues>0.406252831 -0.0567596182</leafValues>
+            <internalNodes>0 -1 38 0.050630331</internalNodes>
+            <leafValues>-0.113109782 0.32075128</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 18 -0.13836807</internalNodes>
-            <leafValues>0.332144588 -0.0694006979</leafValues>
+            <internalNodes>0 -1 148 -0.0774923339</internalNodes>
+            <leafValues>0.51598984 -0.0357229225</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 188 0.0658251047</internalNodes>
-            <leafValues>-0.132610947 0.245884076</leafValues>
+            <internalNodes>0 -1 280 0.0591991879</internalNodes>
+            <leafValues>-0.0462173931 0.426511168</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 154 0.0517704226</internalNodes>
-            <leafValues>-0.106411874 0.221315831</leafValues>
+            <internalNodes>0 -1 315 -0.00634417916</internalNodes>
+            <leafValues>0.236518174 -0.158837304</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 434 0.0210931432</internalNodes>
-            <leafValues>0.0742943063 -0.365747184</leafValues>
+            <internalNodes>0 -1 159 -0.0347432494</internalNodes>
+            <leafValues>-0.414345831 0.089590624</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 196 0.0154503183</internalNodes>
-            <leafValues>-0.096995078 0.318039477</leafValues>
+            <internalNodes>0 -1 244 -0.0644808412</internalNodes>
+            <leafValues>0.278982699 -0.0687189698</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 89 0.0162476953</internalNodes>
-            <leafValues>0.0699672475 -0.435725302</leafValues>
+            <internalNodes>0 -1 281 0.0897629037</internalNodes>
+            <leafValues>-0.101995677 0.227760017</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 1 -0.0204630885</internalNodes>
-            <leafValues>-0.418720126 0.0561868884</leafValues>
+            <internalNodes>0 -1 355 -0.0498287678</internalNodes>
+            <leafValues>0.208049655 -0.132127866</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 235 -0.00826311763</internalNodes>
-            <leafValues>-0.554437935 0.0383840278</leafValues>
+            <internalNodes>0 -1 284 -0.0168653335</internalNodes>
+            <leafValues>0.293970853 -0.0799245089</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 432 0.00692172255</internalNodes>
-            <leafValues>0.0786918998 -0.273828864</leafValues>
+            <internalNodes>0 -1 385 -0.00776170474</internalNodes>
+            <leafValues>-0.632439077 0.0381238125</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 31 0.479119241</internalNodes>
-            <leafValues>0.0326715745 -0.138262913</leafValues>
+            <internalNodes>0 -1 270 0.0167821404</internalNodes>
+            <leafValues>-0.0535122193 0.41370669</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 43 -0.0270255134</internalNodes>
-            <leafValues>-0.628332794 0.0316158794</leafValues>
+            <internalNodes>0 -1 219 0.0458248854</internalNodes>
+            <leafValues>-0.130700782 0.218468219</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 316 -0.00555333775</internalNodes>
-            <leafValues>-0.49312228 0.0371517055</leafValues>
+            <internalNodes>0 -1 34 0.452117264</internalNodes>
+            <leafValues>0.0443339683 -0.167916864</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 67 0.0945507884</internalNodes>
-            <leafValues>0.0312683731 -0.541557133</leafValues>
+            <internalNodes>0 -1 231 -0.0375784859</internalNodes>
+            <leafValues>0.295316488 -0.0629396886</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 93 0.0803329349</internalNodes>
-            <leafValues>-0.0909290761 0.246933922</leafValues>
+            <internalNodes>0 -1 368 -0.00289401738</internalNodes>
+            <leafValues>-0.334824443 0.0637623966</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 252 0.0174983367</internalNodes>
-            <leafValues>-0.0952827036 0.30613929</leafValues>
+            <internalNodes>0 -1 162 0.146117508</internalNodes>
+            <leafValues>-0.113503776 0.278370261</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 159 -0.0555707142</internalNodes>
-            <leafValues>0.406439543 -0.03872554</leafValues>
+            <internalNodes>0 -1 142 -0.0151757309</internalNodes>
+            <leafValues>0.279800415 -0.0641595051</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 180 -0.0535508245</internalNodes>
-            <leafValues>0.225016594 -0.0923779309</leafValues>
+            <internalNodes>0 -1 250 -0.0960934758</internalNodes>
+            <leafValues>0.251684874 -0.0660738051</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 228 0.0350221246</internalNodes>
-            <leafValues>-0.111139432 0.238394156</leafValues>
+            <internalNodes>0 -1 120 0.0421823598</internalNodes>
+            <leafValues>-0.107713006 0.295297384</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 228 -0.0122741563</internalNodes>
-            <leafValues>0.247326553 -0.0857688189</leafValues>
+            <internalNodes>0 -1 121 -0.160598278</internalNodes>
+            <leafValues>0.303077906 -0.0523255095</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 0 -0.0039906078</internalNodes>
-            <leafValues>-0.505244017 0.036151316</leafValues>
+            <internalNodes>0 -1 88 0.0717458352</internalNodes>
+            <leafValues>-0.0972369313 0.192777485</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 138 0.0749343112</internalNodes>
-            <leafValues>-0.0673100948 0.250651658</leafValues>
+            <internalNodes>0 -1 66 0.00298270746</internalNodes>
+            <leafValues>0.0947013944 -0.24827382</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 396 0.0226830728</internalNodes>
-            <leafValues>-0.0797428712 0.216749772</leafValues>
+            <internalNodes>0 -1 60 -0.00952036772</internalNodes>
+            <leafValues>-0.430898428 0.0417267457</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 407 0.00550720701</internalNodes>
-            <leafValues>-0.0474048853 0.302066535</leafValues>
+            <internalNodes>0 -1 1 0.00298018637</internalNodes>
+            <leafValues>0.0652202964 -0.261354238</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 312 -0.0117410431</internalNodes>
-            <leafValues>0.122932263 -0.153946608</leafValues>
+            <internalNodes>0 -1 123 -0.0545246117</internalNodes>
+            <leafValues>0.277847737 -0.0448287949</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 110 -0.300147772</internalNodes>
-            <leafValues>0.512640238 -0.0301348735</leafValues>
+            <internalNodes>0 -1 86 0.0749024376</internalNodes>
+            <leafValues>-0.0942546576 0.229183942</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 15 0.224308476</internalNodes>
-            <leafValues>-0.182005763 0.146938398</leafValues>
+            <internalNodes>0 -1 49 -0.0145179974</internalNodes>
+            <leafValues>0.218934804 -0.0967480242</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 264 0.00209118729</internalNodes>
-            <leafValues>-0.0770564005 0.240404129</leafValues>
+            <internalNodes>0 -1 298 -0.0101325242</internalNodes>
+            <leafValues>-0.646180928 0.0280130226</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 264 -0.00320487004</internalNodes>
-            <leafValues>0.325114459 -0.0559136495</leafValues>
+            <internalNodes>0 -1 224 0.0105141327</internalNodes>
+            <leafValues>-0.0576019473 0.348514318</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 316 0.00458514597</internalNodes>
-            <leafValues>0.0493751839 -0.413219571</leafValues>
+            <internalNodes>0 -1 398 -0.00587902125</internalNodes>
+            <leafValues>-0.680258811 0.0264576767</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 321 -0.0378569774</internalNodes>
-            <leafValues>0.534068286 -0.0364679284</leafValues>
+            <internalNodes>0 -1 251 0.00280978251</internalNodes>
+            <leafValues>-0.0519133285 0.275938302</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 146 -0.0460235886</internalNodes>
-            <leafValues>0.253873616 -0.0492339507</leafValues>
+            <internalNodes>0 -1 321 -0.0461947322</internalNodes>
+            <leafValues>0.228378832 -0.0762517303</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 427 0.00249835523</internalNodes>
-            <leafValues>0.0334205776 -0.451469332</leafValues>
+            <internalNodes>0 -1 103 -0.0297969747</internalNodes>
+            <leafValues>0.274134994 -0.0433471128</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 354 0.00495549105</internalNodes>
-            <leafValues>-0.0718976483 0.187949359</leafValues>
+            <internalNodes>0 -1 100 -0.0213181786</internalNodes>
+            <leafValues>0.149740711 -0.0978074521</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 339 -0.0040226453</internalNodes>
-            <leafValues>0.141517699 -0.150135636</leafValues>
+            <internalNodes>0 -1 7 -0.0142189665</internalNodes>
+            <leafValues>-0.21643813 0.0749009997</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 371 0.00729170255</internalNodes>
-            <leafValues>-0.0551061146 0.287362158</leafValues>
+            <internalNodes>0 -1 300 -0.0276068319</internalNodes>
+            <leafValues>0.17544663 -0.145502299</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 263 0.149552494</internalNodes>
-            <leafValues>-0.0488929451 0.28276518</leafValues>
+            <internalNodes>0 -1 34 0.452117264</internalNodes>
+            <leafValues>0.0236730371 -0.098193951</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 436 -0.0277228132</internalNodes>
-            <leafValues>-0.532309473 0.0279220864</leafValues>
+            <internalNodes>0 -1 190 0.0572663099</internalNodes>
+            <leafValues>-0.0268272031 0.50629586</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 142 0.00650820462</internalNodes>
-            <leafValues>0.0164055061 -0.781802475</leafValues>
+            <internalNodes>0 -1 153 -0.0113237789</internalNodes>
+            <leafValues>0.192423657 -0.119165793</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 376 -0.0100159012</internalNodes>
-            <leafValues>-0.426678956 0.0286625866</leafValues>
+            <internalNodes>0 -1 216 -0.00526006892</internalNodes>
+            <leafValues>-0.439589381 0.0417856388</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 139 -0.00235823332</internalNodes>
-            <leafValues>0.133966714 -0.101967163</leafValues>
+            <internalNodes>0 -1 48 -0.0054627778</internalNodes>
+            <leafValues>-0.352537572 0.0506159812</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 120 -0.00445748586</internalNodes>
-            <leafValues>-0.534647584 0.0262797028</leafValues>
+            <internalNodes>0 -1 379 0.00414717989</internalNodes>
+            <leafValues>0.0455534495 -0.3375175</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 151 0.0500264615</internalNodes>
-            <leafValues>-0.117825836 0.126053974</leafValues>
-          </_>
-          <_>
-            <internalNodes>0 -1 213 -0.0067079193</internalNodes>
-            <leafValues>0.175903931 -0.0554954149</leafValues>
-          </_>
-          <_>
-            <internalNodes>0 -1 236 0.0019399923</internalNodes>
-            <leafValues>-0.160439804 0.110182054</leafValues>
-          </_>
-          <_>
-            <internalNodes>0 -1 288 0.0184786189</internalNodes>
-            <leafValues>-0.0604611672 0.163064405</leafValues>
-          </_>
-          <_>
-            <internalNodes>0 -1 227 0.00302694575</internalNodes>
-            <leafValues>-0.0950702354 0.169012144</leafValues>
+            <internalNodes>0 -1 381 -0.0029002456</internalNodes>
+            <leafValues>-0.201837286 0.0756870732</leafValues>
           </_>
         </weakClassifiers>
       </_>
       <!-- stage 4 -->
       <_>
-        <maxWeakCount>72</maxWeakCount>
-        <stageThreshold>-1.39892614</stageThreshold>
+        <maxWeakCount>67</maxWeakCount>
+        <stageThreshold>-1.4653281</stageThreshold>
         <weakClassifiers>
           <_>
-            <internalNodes>0 -1 48 0.380106747</internalNodes>
-            <leafValues>-0.466876805 0.484203339</leafValues>
+            <internalNodes>0 -1 34 0.49386397</internalNodes>
+            <leafValues>-0.351521313 0.814279199</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 182 0.186083227</internalNodes>
-            <leafValues>-0.352305651 0.327081263</leafValues>
+            <internalNodes>0 -1 14 0.249756888</internalNodes>
+            <leafValues>-0.350403696 0.308793366</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 284 0.0572255887</internalNodes>
-            <leafValues>-0.146205872 0.345628858</leafValues>
+            <internalNodes>0 -1 118 0.190884262</internalNodes>
+            <leafValues>-0.197224826 0.355388224</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 128 -0.0560589135</internalNodes>
-            <leafValues>0.21292457 -0.271517396</leafValues>
+            <internalNodes>0 -1 196 0.112071998</internalNodes>
+            <leafValues>-0.154906675 0.303196073</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 217 0.124614537</internalNodes>
-            <leafValues>-0.0582752675 0.501255691</leafValues>
+            <internalNodes>0 -1 226 0.565606952</internalNodes>
+            <leafValues>-0.0628733486 0.612271309</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 62 0.0757496357</internalNodes>
-            <leafValues>-0.115891874 0.49462086</leafValues>
+            <internalNodes>0 -1 186 -0.0657958984</internalNodes>
+            <leafValues>0.433297187 -0.0571179688</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 340 0.0197355226</internalNodes>
-            <leafValues>-0.103922345 0.25281477</leafValues>
+            <internalNodes>0 -1 72 -0.0171077233</internalNodes>
+            <leafValues>-0.383721948 0.102251552</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 420 -0.00480321888</internalNodes>
-            <leafValues>-0.381938905 0.0876769423</leafValues>
+            <internalNodes>0 -1 338 -0.00729040662</internalNodes>
+            <leafValues>0.243477941 -0.144301146</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 12 0.0128417173</internalNodes>
-            <leafValues>0.0844699517 -0.350782961</leafValues>
+            <internalNodes>0 -1 195 0.0838443413</internalNodes>
+            <leafValues>-0.0577061661 0.399210542</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 80 0.0106679071</internalNodes>
-            <leafValues>0.0723444 -0.333641052</leafValues>
+            <internalNodes>0 -1 0 0.00222159293</internalNodes>
+            <leafValues>0.0829670131 -0.390952468</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 85 -0.315788299</internalNodes>
-            <leafValues>-0.574422061 0.0401268005</leafValues>
+            <internalNodes>0 -1 138 -0.0438446589</internalNodes>
+            <leafValues>0.29729414 -0.0689691603</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 84 -0.0128830913</internalNodes>
-            <leafValues>-0.340287477 0.0727354437</leafValues>
+            <internalNodes>0 -1 205 -0.0651702881</internalNodes>
+            <leafValues>0.216798365 -0.152069449</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 190 0.0383918472</internalNodes>
-            <leafValues>-0.0691598356 0.392813385</leafValues>
+            <internalNodes>0 -1 259 0.0845998004</internalNodes>
+            <leafValues>-0.0850399137 0.346186668</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 102 -0.0855989233</internalNodes>
-            <leafValues>0.397381455 -0.0435068421</leafValues>
+            <internalNodes>0 -1 394 0.0387447923</internalNodes>
+            <leafValues>0.076069653 -0.405086815</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 293 0.0292000938</internalNodes>
-            <leafValues>-0.106577501 0.231161177</leafValues>
+            <internalNodes>0 -1 327 0.059733443</internalNodes>
+            <leafValues>-0.110625438 0.175001696</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 61 0.0166756324</internalNodes>
-            <leafValues>-0.17879428 0.163442969</leafValues>
+            <internalNodes>0 -1 311 0.0127097126</internalNodes>
+            <leafValues>-0.0489023738 0.322820455</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 84 0.0102593806</internalNodes>
-            <leafValues>0.073050797 -0.305377364</leafValues>
+            <internalNodes>0 -1 161 0.0497919247</internalNodes>
+            <leafValues>-0.188094571 0.196690753</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 201 0.00236635283</internalNodes>
-            <leafValues>-0.109601818 0.237883657</leafValues>
+            <internalNodes>0 -1 84 -0.122601815</internalNodes>
+            <leafValues>0.439179271 -0.0463849604</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 363 0.0242155027</internalNodes>
-            <leafValues>-0.0751657039 0.30104813</leafValues>
+            <internalNodes>0 -1 75 0.00850202888</internalNodes>
+            <leafValues>0.0790231079 -0.306008935</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 307 0.0328556858</internalNodes>
-            <leafValues>-0.0451684147 0.335952371</leafValues>
+            <internalNodes>0 -1 93 0.089318268</internalNodes>
+            <leafValues>-0.127612501 0.292883098</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 297 -0.0186733343</internalNodes>
-            <leafValues>0.238691285 -0.0716577396</leafValues>
+            <internalNodes>0 -1 269 -0.0310235769</internalNodes>
+            <leafValues>0.421941966 -0.041698657</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 210 -0.0324047618</internalNodes>
-            <leafValues>0.268632561 -0.0623492934</leafValues>
+            <internalNodes>0 -1 268 0.109690383</internalNodes>
+            <leafValues>-0.077132687 0.346910417</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 387 -0.0169278029</internalNodes>
-            <leafValues>0.208441302 -0.135715455</leafValues>
+            <internalNodes>0 -1 187 0.144670784</internalNodes>
+            <leafValues>-0.0443607494 0.393023938</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 296 -0.0181122944</internalNodes>
-            <leafValues>0.248647898 -0.0639523044</leafValues>
+            <internalNodes>0 -1 291 -0.0210016258</internalNodes>
+            <leafValues>0.1960648 -0.145004615</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 418 0.00352060935</internalNodes>
-            <leafValues>0.0559243858 -0.365666598</leafValues>
+            <internalNodes>0 -1 207 -0.0345142856</internalNodes>
+            <leafValues>0.329106182 -0.0473546572</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 160 -0.1337412</internalNodes>
-            <leafValues>0.639228344 -0.0265082046</leafValues>
+            <internalNodes>0 -1 189 -0.0629487187</internalNodes>
+            <leafValues>0.283931047 -0.0520587005</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 56 0.0164570268</internalNodes>
-            <leafValues>-0.0605023131 0.213091955</leafValues>
+            <internalNodes>0 -1 304 -0.0294087455</internalNodes>
+            <leafValues>0.207193017 -0.118479691</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 70 0.00422548875</internalNodes>
-            <leafValues>0.0786105245 -0.219692767</leafValues>
+            <internalNodes>0 -1 197 -0.0736083314</internalNodes>
+            <leafValues>0.226876035 -0.0823127404</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 55 -0.00608844636</internalNodes>
-            <leafValues>-0.471383929 0.0302981287</leafValues>
+            <internalNodes>0 -1 380 0.00409854203</internalNodes>
+            <leafValues>0.0656517074 -0.31322208</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 178 -0.00913736504</internalNodes>
-            <leafValues>-0.282600671 0.0528079085</leafValues>
+            <internalNodes>0 -1 36 -0.00443690689</internalNodes>
+            <leafValues>-0.625008166 0.0275500081</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 347 -0.00109551242</internalNodes>
-            <leafValues>0.158311456 -0.096252203</leafValues>
+            <internalNodes>0 -1 376 0.00386384549</internalNodes>
+            <leafValues>0.0617998019 -0.291403204</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 344 0.00163310824</internalNodes>
-            <leafValues>-0.0587642193 0.217518598</leafValues>
+            <internalNodes>0 -1 353 0.0503873825</internalNodes>
+            <leafValues>-0.0563695803 0.276583284</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 46 -0.0905590057</internalNodes>
-            <leafValues>0.208316848 -0.104714438</leafValues>
+            <internalNodes>0 -1 358 0.0323695652</internalNodes>
+            <leafValues>-0.0372548737 0.366187423</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 96 -0.0376399085</internalNodes>
-            <leafValues>0.227060065 -0.0613995306</leafValues>
+            <internalNodes>0 -1 77 -0.369245946</internalNodes>
+            <leafValues>-0.493098021 0.0377735496</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 283 0.01075227</internalNodes>
-            <leafValues>0.0259505045 -0.543996155</leafValues>
+            <internalNodes>0 -1 386 -0.0307178348</internalNodes>
+            <leafValues>-0.585597336 0.0267487708</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 191 -0.00650695944</internalNodes>
-            <leafValues>0.202092677 -0.07012894</leafValues>
+            <internalNodes>0 -1 147 0.0548150614</internalNodes>
+            <leafValues>-0.101923645 0.212933391</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 23 -0.0464601889</internalNodes>
-            <leafValues>-0.75255549 0.0214069244</leafValues>
+            <internalNodes>0 -1 114 0.00700203096</internalNodes>
+            <leafValues>0.0477454402 -0.428052038</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 328 -0.285743266</internalNodes>
-            <leafValues>-0.343587995 0.0383577049</leafValues>
+            <internalNodes>0 -1 256 0.00534775155</internalNodes>
+            <leafValues>0.065185219 -0.264533192</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 315 0.00781777035</internalNodes>
-            <leafValues>0.0608038306 -0.244297221</leafValues>
+            <internalNodes>0 -1 36 0.00821456499</internalNodes>
+            <leafValues>0.0174583215 -0.876140237</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 346 0.0168702528</internalNodes>
-            <leafValues>-0.0893445611 0.205979288</leafValues>
+            <internalNodes>0 -1 50 0.0313358679</internalNodes>
+            <leafValues>-0.0571640879 0.185027346</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 266 -0.0888148472</internalNodes>
-            <leafValues>0.284270495 -0.0526451282</leafValues>
+            <internalNodes>0 -1 102 -0.0300777331</internalNodes>
+            <leafValues>0.264383554 -0.0466983207</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 287 0.0116630299</internalNodes>
-            <leafValues>-0.089393504 0.189302787</leafValues>
+            <internalNodes>0 -1 70 0.00139862229</internalNodes>
+            <leafValues>0.0807137787 -0.199935704</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 391 -0.00950636715</internalNodes>
-            <leafValues>-0.466637731 0.0317519829</leafValues>
+            <internalNodes>0 -1 79 0.0831600651</internalNodes>
+            <leafValues>-0.177075326 0.0984700695</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 90 0.052592922</internalNodes>
-            <leafValues>-0.0526298806 0.238263085</leafValues>
+            <internalNodes>0 -1 128 -0.213791341</internalNodes>
+            <leafValues>0.31619978 -0.0480483025</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 180 -0.118100494</internalNodes>
-            <leafValues>0.294661552 -0.0436793268</leafValues>
+            <internalNodes>0 -1 362 -0.00253751804</internalNodes>
+            <leafValues>0.202599496 -0.0955841467</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 4 0.00741359824</internalNodes>
-            <leafValues>0.0332359448 -0.467579573</leafValues>
+            <internalNodes>0 -1 32 -0.0587647632</internalNodes>
+            <leafValues>0.231498688 -0.0448912084</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 385 -0.0120306797</internalNodes>
-            <leafValues>-0.630580485 0.0193480328</leafValues>
+            <internalNodes>0 -1 116 0.0416684225</internalNodes>
+            <leafValues>-0.144227192 0.193067506</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 224 -0.0423544981</internalNodes>
-            <leafValues>0.359295934 -0.0306910928</leafValues>
+            <internalNodes>0 -1 239 0.0673149973</internalNodes>
+            <leafValues>-0.0539124273 0.300209522</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 295 0.00443753181</internalNodes>
-            <leafValues>-0.149102181 0.1184076</leafValues>
+            <internalNodes>0 -1 0 -0.00260037975</internalNodes>
+            <leafValues>-0.313794643 0.0501783453</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 424 -0.00711870193</internalNodes>
-            <leafValues>-0.719315767 0.0191306584</leafValues>
+            <internalNodes>0 -1 363 -0.00771375</internalNodes>
+            <leafValues>-0.508116484 0.0263310969</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 373 0.00935447402</internalNodes>
-            <leafValues>-0.0487962663 0.203998387</leafValues>
+            <internalNodes>0 -1 261 -0.023228338</internalNodes>
+            <leafValues>0.206905872 -0.0766124576</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 411 -0.00699230423</internalNodes>
-            <leafValues>0.155555934 -0.107042834</leafValues>
+            <internalNodes>0 -1 173 -0.124227241</internalNodes>
+            <leafValues>0.288401574 -0.0424089618</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 329 -0.00327439979</internalNodes>
-            <leafValues>0.118120469 -0.144977465</leafValues>
+            <internalNodes>0 -1 139 -0.00467437366</internalNodes>
+            <leafValues>0.276661843 -0.0412310734</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 362 -0.0686949193</internalNodes>
-            <leafValues>0.285283059 -0.0582376346</leafValues>
+            <internalNodes>0 -1 61 0.00336309848</internalNodes>
+            <leafValues>-0.164709449 0.115094863</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 238 0.0716952756</internalNodes>
-            <leafValues>-0.0214966908 0.445365429</leafValues>
+            <internalNodes>0 -1 237 0.0154074365</internalNodes>
+            <leafValues>-0.131356001 0.164705634</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 40 -0.613249898</internalNodes>
-            <leafValues>-0.744219184 0.0171002392</leafValues>
+            <internalNodes>0 -1 183 -0.0701286718</internalNodes>
+            <leafValues>0.231234923 -0.0450318307</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 65 0.0192909129</internalNodes>
-            <leafValues>0.0194340572 -0.513094008</leafValues>
+            <internalNodes>0 -1 220 0.0331993587</internalNodes>
+            <leafValues>-0.0622594506 0.269230485</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 412 -0.0281306431</internalNodes>
-            <leafValues>-0.592981517 0.0155180609</leafValues>
+            <internalNodes>0 -1 272 0.0503788553</internalNodes>
+            <leafValues>-0.0528594404 0.258903295</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 83 0.0231325347</internalNodes>
-            <leafValues>0.0316026062 -0.348651201</leafValues>
+            <internalNodes>0 -1 382 0.00829177722</internalNodes>
+            <leafValues>0.0288106203 -0.512545705</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 81 0.0205906201</internalNodes>
-            <leafValues>-0.151307583 0.130810097</leafValues>
+            <internalNodes>0 -1 382 -0.00992175285</internalNodes>
+            <leafValues>-0.647690296 0.0201325342</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 152 -0.00645559281</internalNodes>
-            <leafValues>0.208258793 -0.0503401272</leafValues>
+            <internalNodes>0 -1 181 -0.00526361074</internalNodes>
+            <leafValues>0.146178856 -0.076250039</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 413 -0.00865731761</internalNodes>
-            <leafValues>-0.370054573 0.0297324117</leafValues>
+            <internalNodes>0 -1 204 0.0163551047</internalNodes>
+            <leafValues>-0.112583399 0.161567539</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 430 -0.0908107832</internalNodes>
-            <leafValues>-0.824080527 0.0121676167</leafValues>
+            <internalNodes>0 -1 335 0.0165987723</internalNodes>
+            <leafValues>-0.0403173305 0.302697986</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 350 -0.000603279623</internalNodes>
-            <leafValues>0.130745158 -0.082260929</leafValues>
+            <internalNodes>0 -1 299 -0.302209437</internalNodes>
+            <leafValues>-0.734608293 0.0143715004</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 404 -0.00257731252</internalNodes>
-            <leafValues>-0.251457781 0.0531156994</leafValues>
+            <internalNodes>0 -1 63 -0.00739295036</internalNodes>
+            <leafValues>-0.547532141 0.0210117511</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 71 -0.00446002837</internalNodes>
-            <leafValues>-0.383222491 0.0292100944</leafValues>
+            <internalNodes>0 -1 295 -0.025423523</internalNodes>
+            <leafValues>0.198833421 -0.0590792969</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 301 0.0376499929</internalNodes>
-            <leafValues>-0.0439674184 0.204092681</leafValues>
-          </_>
-          <_>
-            <internalNodes>0 -1 109 0.02906847</internalNodes>
-            <leafValues>-0.025311362 0.378796548</leafValues>
-          </_>
-          <_>
-            <internalNodes>0 -1 22 0.358391166</internalNodes>
-            <leafValues>0.0204938967 -0.553213716</leafValues>
-          </_>
-          <_>
-            <internalNodes>0 -1 5 0.0205413029</internalNodes>
-            <leafValues>0.0312099997 -0.341264039</leafValues>
-          </_>
-          <_>
-            <internalNodes>0 -1 57 0.157324329</internalNodes>
-            <leafValues>0.0145172942 -0.511888981</leafValues>
-          </_>
-          <_>
-            <internalNodes>0 -1 93 0.089478299</internalNodes>
-            <leafValues>-0.0660788119 0.198883608</leafValues>
+            <internalNodes>0 -1 312 -0.0399981141</internalNodes>
+            <leafValues>0.185597166 -0.055955898</leafValues>
           </_>
         </weakClassifiers>
       </_>
       <!-- stage 5 -->
       <_>
-        <maxWeakCount>96</maxWeakCount>
-        <stageThreshold>-1.36486709</stageThreshold>
+        <maxWeakCount>100</maxWeakCount>
+        <stageThreshold>-1.41260886</stageThreshold>
         <weakClassifiers>
           <_>
-            <internalNodes>0 -1 48 0.487927347</internalNodes>
-            <leafValues>-0.369716138 0.580182254</leafValues>
+            <internalNodes>0 -1 34 0.436844856</internalNodes>
+            <leafValues>-0.389376432 0.586829722</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 211 -0.170932606</internalNodes>
-            <leafValues>0.381833553 -0.239667282</leafValues>
+            <internalNodes>0 -1 118 0.1397219</internalNodes>
+            <leafValues>-0.290086031 0.32365483</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 250 0.0363498367</internalNodes>
-            <leafValues>-0.153158531 0.427683383</leafValues>
+            <internalNodes>0 -1 314 -0.0221744888</internalNodes>
+            <leafValues>0.293881625 -0.195241198</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 195 0.330614954</internalNodes>
-            <leafValues>-0.0606620274 0.522739112</leafValues>
+            <internalNodes>0 -1 200 0.122904196</internalNodes>
+            <leafValues>-0.0472517982 0.486149073</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 32 0.875477374</internalNodes>
-            <leafValues>-0.0601434074 0.856331766</leafValues>
+            <internalNodes>0 -1 24 0.751425683</internalNodes>
+            <leafValues>-0.0686769485 0.759411275</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 265 0.141928479</internalNodes>
-            <leafValues>-0.0272378623 0.598106325</leafValues>
+            <internalNodes>0 -1 238 0.131100357</internalNodes>
+            <leafValues>-0.0632968619 0.292147279</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 396 0.0319142938</internalNodes>
-            <leafValues>-0.089005731 0.283724129</leafValues>
+            <internalNodes>0 -1 115 0.00703177229</internalNodes>
+            <leafValues>0.0669825748 -0.398606747</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 84 -0.00707086874</internalNodes>
-            <leafValues>-0.29043296 0.102790192</leafValues>
+            <internalNodes>0 -1 394 0.0365770757</internalNodes>
+            <leafValues>0.0660153553 -0.409736514</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 84 0.00678923912</internalNodes>
-            <leafValues>0.0856194869 -0.298086941</leafValues>
+            <internalNodes>0 -1 71 0.013170341</internalNodes>
+            <leafValues>0.0521060154 -0.471148312</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 41 -0.0123468852</internalNodes>
-            <leafValues>-0.318509698 0.0756703392</leafValues>
+            <internalNodes>0 -1 140 0.0121777542</internalNodes>
+            <leafValues>-0.152477354 0.229138836</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 72 -0.0191708226</internalNodes>
-            <leafValues>-0.293362856 0.0784244016</leafValues>
+            <internalNodes>0 -1 302 0.062407013</internalNodes>
+            <leafValues>-0.0610575937 0.359151542</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 278 -0.0241583083</internalNodes>
-            <leafValues>0.248522118 -0.108716637</leafValues>
+            <internalNodes>0 -1 5 -0.00979427248</internalNodes>
+            <leafValues>-0.293774664 0.0858601555</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 228 -0.0239638481</internalNodes>
-            <leafValues>0.263138235 -0.0618245751</leafValues>
+            <internalNodes>0 -1 168 0.265985817</internalNodes>
+            <leafValues>-0.0574970394 0.419338048</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 403 0.00401296373</internalNodes>
-            <leafValues>0.0861285478 -0.262028337</leafValues>
+            <internalNodes>0 -1 141 -0.0138222286</internalNodes>
+            <leafValues>0.354480267 -0.0463589616</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 299 0.129107431</internalNodes>
-            <leafValues>-0.0469306409 0.347585946</leafValues>
+            <internalNodes>0 -1 301 0.00652232207</internalNodes>
+            <leafValues>-0.0884933695 0.252326488</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 190 0.0667352378</internalNodes>
-            <leafValues>-0.0321907811 0.597920895</leafValues>
+            <internalNodes>0 -1 389 0.00300830533</internalNodes>
+            <leafValues>0.0697697923 -0.314049423</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 200 0.0442489386</internalNodes>
-            <leafValues>-0.0729387254 0.247903109</leafValues>
+            <internalNodes>0 -1 331 -0.0622918196</internalNodes>
+            <leafValues>0.329586446 -0.0408318453</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 187 -0.0747177824</internalNodes>
-            <leafValues>0.235306814 -0.0727076903</leafValues>
+            <internalNodes>0 -1 159 0.0300339554</internalNodes>
+            <leafValues>0.0590571873 -0.334024459</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 437 -0.00804440584</internalNodes>
-            <leafValues>-0.216896176 0.0916143507</leafValues>
+            <internalNodes>0 -1 85 0.00538976816</internalNodes>
+            <leafValues>0.0225499943 -0.720144272</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 430 -0.0454759039</internalNodes>
-            <leafValues>-0.457864463 0.0392289087</leafValues>
+            <internalNodes>0 -1 95 0.0202470906</internalNodes>
+            <leafValues>0.0468144789 -0.304211378</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 235 0.00977494475</internalNodes>
-            <leafValues>0.0334995016 -0.50643146</leafValues>
+            <internalNodes>0 -1 19 0.177438244</internalNodes>
+            <leafValues>-0.197476462 0.128228292</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 164 0.00698525039</internalNodes>
-            <leafValues>-0.152270079 0.141683847</leafValues>
+            <internalNodes>0 -1 34 0.436844856</internalNodes>
+            <leafValues>0.0470151566 -0.125771478</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 167 -0.0124100866</internalNodes>
-            <leafValues>0.211247057 -0.0641297251</leafValues>
+            <internalNodes>0 -1 282 0.00545238657</internalNodes>
+            <leafValues>-0.044364959 0.358499855</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 249 0.00522287097</internalNodes>
-            <leafValues>-0.125335887 0.152964145</leafValues>
+            <internalNodes>0 -1 383 0.00548536656</internalNodes>
+            <leafValues>0.0408034176 -0.407829642</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 24 -0.0470500067</internalNodes>
-            <leafValues>-0.587766349 0.0282524787</leafValues>
+            <internalNodes>0 -1 252 -0.0261557121</internalNodes>
+            <leafValues>0.255037934 -0.0393614247</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 198 -0.101713471</internalNodes>
-            <leafValues>0.414054364 -0.0304809231</leafValues>
+            <internalNodes>0 -1 74 0.0347241908</internalNodes>
+            <leafValues>-0.117519937 0.209521204</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 382 -0.00800128374</internalNodes>
-            <leafValues>-0.420079947 0.0357917659</leafValues>
+            <internalNodes>0 -1 83 -0.0493677221</internalNodes>
+            <leafValues>0.233908236 -0.0685948357</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 353 0.0597363524</internalNodes>
-            <leafValues>-0.0486968122 0.278048187</leafValues>
+            <internalNodes>0 -1 356 -0.0170844793</internalNodes>
+            <leafValues>0.181601256 -0.124319009</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 131 -0.0222628862</internalNodes>
-            <leafValues>-0.600365102 0.0248738807</leafValues>
+            <internalNodes>0 -1 357 0.00465668878</internalNodes>
+            <leafValues>-0.05527585 0.227199793</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 320 -0.0134117603</internalNodes>
-            <leafValues>0.178406581 -0.0859343186</leafValues>
+            <internalNodes>0 -1 184 -0.0739841163</internalNodes>
+            <leafValues>0.354405433 -0.0313789994</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 287 -0.013403588</internalNodes>
-            <leafValues>0.183538765 -0.0714888722</leafValues>
+            <internalNodes>0 -1 323 0.0254367366</internalNodes>
+            <leafValues>-0.0983122587 0.190627903</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 195 -0.260673791</internalNodes>
-            <leafValues>0.399497896 -0.0320920497</leafValues>
+            <internalNodes>0 -1 352 0.0289457906</internalNodes>
+            <leafValues>-0.067426376 0.18895711</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 49 0.180878282</internalNodes>
-            <leafValues>-0.186635017 0.112137027</leafValues>
+            <internalNodes>0 -1 254 0.060604997</internalNodes>
+            <leafValues>-0.0537705012 0.24335894</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 48 0.487927347</internalNodes>
-            <leafValues>0.0498937741 -0.122789271</leafValues>
+            <internalNodes>0 -1 116 0.0828777477</internalNodes>
+            <leafValues>-0.0987061784 0.234107018</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 372 0.00497547071</internalNodes>
-            <leafValues>-0.0409657136 0.211096421</leafValues>
+            <internalNodes>0 -1 18 0.0670961663</internalNodes>
+            <leafValues>-0.0570701361 0.200686857</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 410 -0.0127664087</internalNodes>
-            <leafValues>-0.621059299 0.0244370308</leafValues>
+            <internalNodes>0 -1 2 -0.0235181022</internalNodes>
+            <leafValues>-0.341845095 0.0417896658</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 257 0.0952761844</internalNodes>
-            <leafValues>-0.13394773 0.11810603</leafValues>
+            <internalNodes>0 -1 285 0.0103230206</internalNodes>
+            <leafValues>-0.0867844 0.146129608</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 95 0.0782079101</internalNodes>
-            <leafValues>-0.106214061 0.17302157</leafValues>
+            <internalNodes>0 -1 336 -0.00706136739</internalNodes>
+            <leafValues>0.181755915 -0.053791225</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 180 0.0489343256</internalNodes>
-            <leafValues>-0.0652281791 0.180012017</leafValues>
+            <internalNodes>0 -1 214 0.000921960454</internalNodes>
+            <leafValues>-0.102112934 0.133573875</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 226 -0.0158676691</internalNodes>
-            <leafValues>0.238443375 -0.054035224</leafValues>
+            <internalNodes>0 -1 209 -0.0284552835</internalNodes>
+            <leafValues>0.222604379 -0.0414137393</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 415 0.0113516524</internalNodes>
-            <leafValues>0.0206155647 -0.643101156</leafValues>
+            <internalNodes>0 -1 378 -0.00365291326</internalNodes>
+            <leafValues>-0.303194821 0.0492730215</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 26 -0.115735151</internalNodes>
-            <leafValues>0.248793855 -0.0344562344</leafValues>
+            <internalNodes>0 -1 63 0.00835301261</internalNodes>
+            <leafValues>0.0234521888 -0.598192275</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 53 -0.00139188324</internalNodes>
-            <leafValues>0.161636591 -0.093743965</leafValues>
+            <internalNodes>0 -1 202 0.0534381717</internalNodes>
+            <leafValues>-0.117426693 0.163914636</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 3 -0.006326403</internalNodes>
-            <leafValues>-0.249934703 0.0510487035</leafValues>
+            <internalNodes>0 -1 265 0.0324548297</internalNodes>
+            <leafValues>-0.0453368165 0.178331241</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 342 -0.00999789033</internalNodes>
-            <leafValues>0.204099059 -0.0648019537</leafValues>
+            <internalNodes>0 -1 126 0.0217616595</internalNodes>
+            <leafValues>-0.0995433405 0.124091685</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 343 0.0126421209</internalNodes>
-            <leafValues>-0.0721077323 0.15119946</leafValues>
+            <internalNodes>0 -1 330 -0.00269268476</internalNodes>
+            <leafValues>0.203230843 -0.10097599</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 427 -0.0019790309</internalNodes>
-            <leafValues>-0.335741252 0.0410383567</leafValues>
+            <internalNodes>0 -1 317 -0.102129161</internalNodes>
+            <leafValues>-0.812158465 0.0143307224</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 318 -0.0736767426</internalNodes>
-            <leafValues>0.192060187 -0.0993340015</leafValues>
+            <internalNodes>0 -1 263 0.00925432425</internalNodes>
+            <leafValues>-0.0470913425 0.286165476</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 388 0.0290552117</internalNodes>
-            <leafValues>-0.0343153998 0.30380103</leafValues>
+            <internalNodes>0 -1 113 -0.00507287309</internalNodes>
+            <leafValues>-0.564207494 0.0220865309</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 7 0.00610752171</internalNodes>
-            <leafValues>0.0343010202 -0.361954093</leafValues>
+            <internalNodes>0 -1 377 0.00175037771</internalNodes>
+            <leafValues>0.0705819726 -0.135211438</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 243 0.66174525</internalNodes>
-            <leafValues>0.023585638 -0.342502028</leafValues>
+            <internalNodes>0 -1 218 0.00318006007</internalNodes>
+            <leafValues>0.0531860553 -0.222376838</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 314 0.0104718292</internalNodes>
-            <leafValues>0.0181289744 -0.610863924</leafValues>
+            <internalNodes>0 -1 64 -0.0331102274</internalNodes>
+            <leafValues>-0.798144579 0.0130373714</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 212 -0.00176857109</internalNodes>
-            <leafValues>0.176698416 -0.0581431873</leafValues>
+            <internalNodes>0 -1 194 -0.0126209958</internalNodes>
+            <leafValues>0.194469437 -0.0454995185</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 212 0.00110239792</internalNodes>
-            <leafValues>-0.0711999983 0.15507251</leafValues>
+            <internalNodes>0 -1 372 -0.00685518468</internalNodes>
+            <leafValues>0.128021032 -0.111921914</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 145 -0.0064760833</internalNodes>
-            <leafValues>-0.67490232 0.0169499069</leafValues>
+            <internalNodes>0 -1 365 -0.0859734565</internalNodes>
+            <leafValues>-0.486050904 0.0255549829</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 130 -0.00430625957</internalNodes>
-            <leafValues>-0.57597369 0.01586527</leafValues>
+            <internalNodes>0 -1 383 -0.00818642974</internalNodes>
+            <leafValues>-0.553223789 0.0177896339</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 316 -0.0101077929</internalNodes>
-            <leafValues>-0.619815826 0.015540191</leafValues>
+            <internalNodes>0 -1 97 -0.025049543</internalNodes>
+            <leafValues>0.18008548 -0.048513256</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 280 -0.0011590895</internalNodes>
-            <leafValues>0.162442997 -0.0670539066</leafValues>
+            <internalNodes>0 -1 27 -0.0264835786</internalNodes>
+            <leafValues>-0.47231701 0.0232276544</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 136 -0.00358954095</internalNodes>
-            <leafValues>-0.238227502 0.0542757697</leafValues>
+            <internalNodes>0 -1 212 -0.0867554918</internalNodes>
+            <leafValues>-0.433774829 0.0235189646</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 94 0.021007143</internalNodes>
-            <leafValues>0.0270977188 -0.366615504</leafValues>
+            <internalNodes>0 -1 96 0.0342701748</internalNodes>
+            <leafValues>-0.123238511 0.132373855</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 91 -0.438917726</internalNodes>
-            <leafValues>-0.754226983 0.0115293711</leafValues>
+            <internalNodes>0 -1 59 0.00683192536</internalNodes>
+            <leafValues>-0.063562572 0.164281562</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 162 -0.10153354</internalNodes>
-            <leafValues>0.540904701 -0.0169901997</leafValues>
+            <internalNodes>0 -1 319 0.0335235186</internalNodes>
+            <leafValues>-0.112839036 0.107835762</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 35 -0.0443769805</internalNodes>
-            <leafValues>0.173811138 -0.0590909533</leafValues>
+            <internalNodes>0 -1 131 -0.070393987</internalNodes>
+            <leafValues>0.341194183 -0.0269515198</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 173 -0.0184505582</internalNodes>
-            <leafValues>0.122002237 -0.105578244</leafValues>
+            <internalNodes>0 -1 87 -0.0277942736</internalNodes>
+            <leafValues>0.188643157 -0.0408008657</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 210 -0.0330713913</internalNodes>
-            <leafValues>0.190198466 -0.045670189</leafValues>
+            <internalNodes>0 -1 198 0.00647540903</internalNodes>
+            <leafValues>-0.127424613 0.123353966</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 308 -0.00814203825</internalNodes>
-            <leafValues>0.249207631 -0.0333363749</leafValues>
+            <internalNodes>0 -1 34 0.436844856</internalNodes>
+            <leafValues>0.0222433712 -0.0631217137</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 290 0.129155129</internalNodes>
-            <leafValues>-0.0127208903 0.592470288</leafValues>
+            <internalNodes>0 -1 329 0.0434592962</internalNodes>
+            <leafValues>-0.0776516125 0.112699352</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 397 -0.0025105949</internalNodes>
-            <leafValues>0.163957357 -0.0790809765</leafValues>
+            <internalNodes>0 -1 293 0.0149770537</internalNodes>
+            <leafValues>-0.106891222 0.13310352</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 284 0.0992991552</internalNodes>
-            <leafValues>-0.0379200615 0.235729486</leafValues>
+            <internalNodes>0 -1 255 -0.0563218109</internalNodes>
+            <leafValues>0.294627368 -0.0303337406</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 360 -0.0576902255</internalNodes>
-            <leafValues>0.177774519 -0.064111352</leafValues>
+            <internalNodes>0 -1 185 0.0399391279</internalNodes>
+            <leafValues>-0.0469607413 0.182687432</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 233 0.00138701941</internalNodes>
-            <leafValues>-0.0805572271 0.1530938</leafValues>
+            <internalNodes>0 -1 271 -0.0974310711</internalNodes>
+            <leafValues>0.357592613 -0.0230893008</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 30 0.0401981771</internalNodes>
-            <leafValues>-0.056745559 0.152415395</leafValues>
+            <internalNodes>0 -1 219 0.0545987859</internalNodes>
+            <leafValues>-0.0871961415 0.164919838</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 10 -0.00761111965</internalNodes>
-            <leafValues>-0.285824537 0.0365134403</leafValues>
+            <internalNodes>0 -1 43 -0.0175428279</internalNodes>
+            <leafValues>-0.452642977 0.0233702101</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 107 -0.082782574</internalNodes>
-            <leafValues>0.227615461 -0.0351687446</leafValues>
+            <internalNodes>0 -1 183 -0.0559439212</internalNodes>
+            <leafValues>0.154302076 -0.0372810252</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 70 0.00974743254</internalNodes>
-            <leafValues>0.0497544594 -0.202952385</leafValues>
+            <internalNodes>0 -1 341 0.0101004001</internalNodes>
+            <leafValues>0.0239759013 -0.432980299</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 146 0.0470425747</internalNodes>
-            <leafValues>-0.0949057713 0.134859711</leafValues>
+            <internalNodes>0 -1 117 -0.0269978568</internalNodes>
+            <leafValues>-0.541964054 0.0171963461</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 48 0.487927347</internalNodes>
-            <leafValues>0.0313975215 -0.0831066594</leafValues>
+            <internalNodes>0 -1 109 0.0262440108</internalNodes>
+            <leafValues>-0.0244693439 0.335510969</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 123 -0.0688911974</internalNodes>
-            <leafValues>0.318803877 -0.0245017204</leafValues>
+            <internalNodes>0 -1 211 -0.0235591829</internalNodes>
+            <leafValues>-0.738625288 0.0148479352</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 166 0.0170229133</internalNodes>
-            <leafValues>-0.0395992249 0.204184592</leafValues>
+            <internalNodes>0 -1 234 -0.10514801</internalNodes>
+            <leafValues>0.37952283 -0.0215841196</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 242 -0.088558346</internalNodes>
-            <leafValues>0.599368334 -0.0127329901</leafValues>
+            <internalNodes>0 -1 324 0.203256965</internalNodes>
+            <leafValues>0.0200432893 -0.548436821</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 388 -0.0410567857</internalNodes>
-            <leafValues>0.17722781 -0.0627259687</leafValues>
+            <internalNodes>0 -1 175 -0.0832868442</internalNodes>
+            <leafValues>0.305128843 -0.0300231706</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 327 -0.0485015102</internalNodes>
-            <leafValues>0.156334326 -0.0937261209</leafValues>
+            <internalNodes>0 -1 120 0.0441231579</internalNodes>
+            <leafValues>-0.0741547272 0.207302943</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 351 -0.0589368418</internalNodes>
-            <leafValues>-0.378979117 0.0225868374</leafValues>
+            <internalNodes>0 -1 118 0.14791967</internalNodes>
+            <leafValues>0.0602710955 -0.0755586848</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 37 -0.255086929</internalNodes>
-            <leafValues>-0.233767092 0.0484940037</leafValues>
+            <internalNodes>0 -1 308 0.0859248042</internalNodes>
+            <leafValues>-0.0352739431 0.194239959</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 418 0.0102145672</internalNodes>
-            <leafValues>0.0187295768 -0.531065524</leafValues>
+            <internalNodes>0 -1 395 -0.0108599877</internalNodes>
+            <leafValues>-0.157576084 0.0625947043</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 223 -0.0162033904</internalNodes>
-            <leafValues>0.187113136 -0.0355349593</leafValues>
+            <internalNodes>0 -1 56 0.033031445</internalNodes>
+            <leafValues>-0.144239962 0.101135261</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 246 -0.0244797263</internalNodes>
-            <leafValues>-0.161206082 0.070825249</leafValues>
+            <internalNodes>0 -1 360 0.00208164426</internalNodes>
+            <leafValues>-0.0404402055 0.222229958</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 203 0.0665680543</internalNodes>
-            <leafValues>0.0101796016 -0.720281184</leafValues>
+            <internalNodes>0 -1 375 0.0133297024</internalNodes>
+            <leafValues>0.0176186245 -0.536906481</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 431 -0.0146918241</internalNodes>
-            <leafValues>-0.455111504 0.0185499005</leafValues>
+            <internalNodes>0 -1 147 -0.0119324867</internalNodes>
+            <leafValues>0.121308133 -0.0469197966</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 352 -0.0110180443</internalNodes>
-            <leafValues>0.121658966 -0.0839968398</leafValues>
+            <internalNodes>0 -1 107 0.0306807123</internalNodes>
+            <leafValues>-0.0567086153 0.144306883</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 255 -0.0357450172</internalNodes>
-            <leafValues>0.176374912 -0.0362808295</leafValues>
+            <internalNodes>0 -1 58 0.114702761</internalNodes>
+            <leafValues>0.0174985398 -0.511202693</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 216 -0.0271242447</internalNodes>
-            <leafValues>0.119746268 -0.0697535276</leafValues>
+            <internalNodes>0 -1 73 -0.0115228221</internalNodes>
+            <leafValues>-0.239760026 0.0395287424</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 368 -0.00230506458</internalNodes>
-            <leafValues>0.150778472 -0.0544927567</leafValues>
+            <internalNodes>0 -1 235 0.0899157226</internalNodes>
+            <leafValues>-0.100499399 0.0950608775</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 336 0.00756735448</internalNodes>
-            <leafValues>-0.0609940104 0.122000434</leafValues>
+            <internalNodes>0 -1 90 0.0194516946</internalNodes>
+            <leafValues>-0.0930336416 0.118239857</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 54 0.00655948231</internalNodes>
-            <leafValues>0.0106690535 -0.816475332</leafValues>
+            <internalNodes>0 -1 8 0.0787680149</internalNodes>
+            <leafValues>-0.0348911993 0.207551643</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 133 -0.000677488162</internalNodes>
-            <leafValues>0.113329962 -0.0632015094</leafValues>
+            <internalNodes>0 -1 348 -0.00706590759</internalNodes>
+            <leafValues>0.12766397 -0.0906473175</leafValues>
+          </_>
+          <_>
+            <internalNodes>0 -1 3 0.00662476476</internalNodes>
+            <leafValues>0.0592544265 -0.174406677</leafValues>
+          </_>
+          <_>
+            <internalNodes>0 -1 345 0.00748072052</internalNodes>
+            <leafValues>0.017724799 -0.488150418</leafValues>
+          </_>
+          <_>
+            <internalNodes>0 -1 146 0.0171133894</internalNodes>
+            <leafValues>-0.0342431106 0.193008229</leafValues>
+          </_>
+          <_>
+            <internalNodes>0 -1 136 0.173855528</internalNodes>
+            <leafValues>0.0092711607 -0.484719813</leafValues>
           </_>
         </weakClassifiers>
       </_>
       <!-- stage 6 -->
       <_>
         <maxWeakCount>100</maxWeakCount>
-        <stageThreshold>-1.39756322</stageThreshold>
+        <stageThreshold>-1.40115392</stageThreshold>
         <weakClassifiers>
           <_>
-            <internalNodes>0 -1 31 0.398714513</internalNodes>
-            <leafValues>-0.387376994 0.444599897</leafValues>
+            <internalNodes>0 -1 34 0.539635479</internalNodes>
+            <leafValues>-0.280587047 0.735041261</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 140 0.141497687</internalNodes>
-            <leafValues>-0.265849262 0.262469649</leafValues>
+            <internalNodes>0 -1 118 0.115707174</internalNodes>
+            <leafValues>-0.30476585 0.284190953</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 32 0.810222208</internalNodes>
-            <leafValues>-0.0890929028 0.638176858</leafValues>
+            <internalNodes>0 -1 105 -0.0747627839</internalNodes>
+            <leafValues>0.222254679 -0.266790181</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 150 0.335596502</internalNodes>
-            <leafValues>-0.0897907019 0.321755141</leafValues>
+            <internalNodes>0 -1 24 0.389552504</internalNodes>
+            <leafValues>-0.209804609 0.223539606</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 149 -0.244546264</internalNodes>
-            <leafValues>0.50733304 -0.0544729494</leafValues>
+            <internalNodes>0 -1 174 -0.237056673</internalNodes>
+            <leafValues>0.438893557 -0.0599582754</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 124 -0.0695021451</internalNodes>
-            <leafValues>0.140052587 -0.183582708</leafValues>
+            <internalNodes>0 -1 80 0.0117646754</internalNodes>
+            <leafValues>0.0862492397 -0.370469689</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 224 -0.0188330151</internalNodes>
-            <leafValues>0.275607169 -0.0629348084</leafValues>
+            <internalNodes>0 -1 264 -0.0970372707</internalNodes>
+            <leafValues>0.365733415 -0.0510648564</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 214 0.0167209059</internalNodes>
-            <leafValues>-0.0544104055 0.276686996</leafValues>
+            <internalNodes>0 -1 393 0.0284832548</internalNodes>
+            <leafValues>0.0538146831 -0.456273139</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 361 -0.0708492771</internalNodes>
-            <leafValues>0.193256781 -0.153908804</leafValues>
+            <internalNodes>0 -1 125 0.0434563681</internalNodes>
+            <leafValues>-0.0770416781 0.388983041</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 83 0.0136263557</internalNodes>
-            <leafValues>0.0612909943 -0.373846918</leafValues>
+            <internalNodes>0 -1 73 0.0116293617</internalNodes>
+            <leafValues>0.0685302392 -0.331861377</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 286 -0.0105827609</internalNodes>
-            <leafValues>0.270953536 -0.0547748953</leafValues>
+            <internalNodes>0 -1 30 0.0182827469</internalNodes>
+            <leafValues>0.0691568181 -0.303645194</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 245 0.158453003</internalNodes>
-            <leafValues>-0.0759312883 0.293581098</leafValues>
+            <internalNodes>0 -1 38 0.0458846651</internalNodes>
+            <leafValues>-0.122288279 0.229811281</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 164 0.0129750008</internalNodes>
-            <leafValues>-0.132657319 0.220668092</leafValues>
+            <internalNodes>0 -1 246 -0.0310914908</internalNodes>
+            <leafValues>0.227013737 -0.0661499426</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 292 0.0888575613</internalNodes>
-            <leafValues>-0.0463548116 0.341581523</leafValues>
+            <internalNodes>0 -1 278 0.027912898</internalNodes>
+            <leafValues>-0.0443525054 0.352614015</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 196 0.0202423893</internalNodes>
-            <leafValues>-0.068810463 0.29547599</leafValues>
+            <internalNodes>0 -1 258 -0.00982519891</internalNodes>
+            <leafValues>-0.297403067 0.0624223389</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 372 0.00780663546</internalNodes>
-            <leafValues>-0.038974259 0.310321331</leafValues>
+            <internalNodes>0 -1 217 0.00883240812</internalNodes>
+            <leafValues>-0.131815478 0.156791717</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 77 -0.0123965992</internalNodes>
-            <leafValues>-0.274191797 0.0647825301</leafValues>
+            <internalNodes>0 -1 287 0.0765613094</internalNodes>
+            <leafValues>-0.0300874226 0.310540318</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 298 -0.00389455189</internalNodes>
-            <leafValues>0.12968576 -0.0986358374</leafValues>
+            <internalNodes>0 -1 332 -0.0773127228</internalNodes>
+            <leafValues>0.198598951 -0.138503119</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 428 -0.00730179949</internalNodes>
-            <leafValues>-0.335809827 0.0424039029</leafValues>
+            <internalNodes>0 -1 34 0.539635479</internalNodes>
+            <leafValues>0.0141778672 -0.070062317</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 428 0.00403821096</internalNodes>
-            <leafValues>0.077281788 -0.271803975</leafValues>
+            <internalNodes>0 -1 303 -0.460951924</internalNodes>
+            <leafValues>-0.516793489 0.0232902262</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 76 0.0282619093</internalNodes>
-            <leafValues>0.0449240282 -0.346289992</leafValues>
+            <internalNodes>0 -1 160 -0.00703142583</internalNodes>
+            <leafValues>-0.246832862 0.0645455196</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 177 -0.0231987275</internalNodes>
-            <leafValues>0.180173472 -0.085265778</leafValues>
+            <internalNodes>0 -1 4 -0.0225176252</internalNodes>
+            <leafValues>-0.293275714 0.0528087504</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 29 0.00921300426</internalNodes>
-            <leafValues>0.0466074347 -0.329051793</leafValues>
+            <internalNodes>0 -1 133 -0.0278174747</internalNodes>
+            <leafValues>0.266788393 -0.0331455506</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 180 -0.108918779</internalNodes>
-            <leafValues>0.239287332 -0.0460875258</leafValues>
+            <internalNodes>0 -1 129 0.0117975818</internalNodes>
+            <leafValues>-0.154839396 0.147230059</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 126 -0.0264153071</internalNodes>
-            <leafValues>0.204017028 -0.0544673838</leafValues>
+            <internalNodes>0 -1 358 0.0228742771</internalNodes>
+            <leafValues>-0.0352787487 0.244845271</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 78 0.0126370732</internalNodes>
-            <leafValues>0.0585139357 -0.229912564</leafValues>
+            <internalNodes>0 -1 351 0.0204974227</internalNodes>
+            <leafValues>-0.0362727679 0.323726177</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 34 -0.0210519079</internalNodes>
-            <leafValues>-0.324836791 0.0343736447</leafValues>
+            <internalNodes>0 -1 286 0.0169282574</internalNodes>
+            <leafValues>-0.112146705 0.150113896</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 137 0.045375213</internalNodes>
-            <leafValues>-0.0436040871 0.298359245</leafValues>
+            <internalNodes>0 -1 144 -0.0391215794</internalNodes>
+            <leafValues>0.199697822 -0.0630865768</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 228 -0.0155800264</internalNodes>
-            <leafValues>0.152546912 -0.0471579209</leafValues>
+            <internalNodes>0 -1 257 0.0115632797</internalNodes>
+            <leafValues>-0.108757578 0.157660022</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 230 0.00154582178</internalNodes>
-            <leafValues>-0.110613838 0.151572123</leafValues>
+            <internalNodes>0 -1 367 0.00581080001</internalNodes>
+            <leafValues>0.0582484379 -0.244933218</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 359 0.018051777</internalNodes>
-            <leafValues>-0.0449492037 0.188645795</leafValues>
+            <internalNodes>0 -1 149 -0.0269737802</internalNodes>
+            <leafValues>0.178952292 -0.0516781732</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 289 0.0288383346</internalNodes>
-            <leafValues>-0.0668744296 0.195695341</leafValues>
+            <internalNodes>0 -1 124 0.0735458136</internalNodes>
+            <leafValues>0.0157923773 -0.764728665</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 423 -0.00798037555</internalNodes>
-            <leafValues>-0.548384011 0.0233566463</leafValues>
+            <internalNodes>0 -1 9 -0.12206611</internalNodes>
+            <leafValues>-0.198604375 0.0639969707</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 0 -0.00349698542</internalNodes>
-            <leafValues>-0.392415017 0.0277724415</leafValues>
+            <internalNodes>0 -1 231 -0.0746175572</internalNodes>
+            <leafValues>0.291861594 -0.0261054989</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 125 -0.0280335657</internalNodes>
-            <leafValues>-0.534256518 0.016145952</leafValues>
+            <internalNodes>0 -1 26 0.0484333187</internalNodes>
+            <leafValues>-0.0679096878 0.176751122</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 38 0.0150996409</internalNodes>
-            <leafValues>-0.103280276 0.100672252</leafValues>
+            <internalNodes>0 -1 89 0.00525168655</internalNodes>
+            <leafValues>0.0200053565 -0.603227317</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 193 -0.0454297289</internalNodes>
-            <leafValues>0.183675766 -0.0442482717</leafValues>
+            <internalNodes>0 -1 98 0.0159334838</internalNodes>
+            <leafValues>0.0123111 -0.726418138</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 425 0.0102012679</internalNodes>
-            <leafValues>0.0170118846 -0.623805881</leafValues>
+            <internalNodes>0 -1 390 0.00615950488</internalNodes>
+            <leafValues>0.0465021357 -0.246055827</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 425 -0.00694572879</internalNodes>
-            <leafValues>-0.494661927 0.0189316068</leafValues>
+            <internalNodes>0 -1 337 0.0469905585</internalNodes>
+            <leafValues>-0.0209539123 0.327476919</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 85 -0.385123104</internalNodes>
-            <leafValues>-0.539357364 0.0170679372</leafValues>
+            <internalNodes>0 -1 99 -0.00585185224</internalNodes>
+            <leafValues>0.142197698 -0.0995878428</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 229 -0.00393939577</internalNodes>
-            <leafValues>0.121063136 -0.0586985834</leafValues>
+            <internalNodes>0 -1 34 0.539635479</internalNodes>
+            <leafValues>0.00429385342 -0.022515377</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 42 -0.00368793891</internalNodes>
-            <leafValues>0.114528209 -0.118348651</leafValues>
+            <internalNodes>0 -1 150 -0.0184085742</internalNodes>
+            <leafValues>0.172981262 -0.0402203389</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 259 -0.0148986494</internalNodes>
-            <leafValues>0.188562244 -0.0401660949</leafValues>
+            <internalNodes>0 -1 224 0.00982450135</internalNodes>
+            <leafValues>-0.046612978 0.24507302</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 55 0.00908227451</internalNodes>
-            <leafValues>0.0186895318 -0.575851202</leafValues>
+            <internalNodes>0 -1 276 0.0330084004</internalNodes>
+            <leafValues>-0.0364212766 0.221204728</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 97 0.025082754</internalNodes>
-            <leafValues>0.0103106238 -0.754935324</leafValues>
+            <internalNodes>0 -1 261 -0.0167836007</internalNodes>
+            <leafValues>0.15918918 -0.0800105929</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 174 -0.0339169353</internalNodes>
-            <leafValues>-0.892570317 0.00835920405</leafValues>
+            <internalNodes>0 -1 380 0.00370477606</internalNodes>
+            <leafValues>0.0490686521 -0.228755653</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 305 0.134681895</internalNodes>
-            <leafValues>-0.0340532698 0.251292169</leafValues>
+            <internalNodes>0 -1 94 0.0156553015</internalNodes>
+            <leafValues>-0.0339301825 0.253064334</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 171 -0.0076876767</internalNodes>
-            <leafValues>0.115058981 -0.0717456862</leafValues>
+            <internalNodes>0 -1 62 0.012557921</internalNodes>
+            <leafValues>0.0231645759 -0.427943915</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 258 -0.508291423</internalNodes>
-            <leafValues>-0.653344452 0.0145361256</leafValues>
+            <internalNodes>0 -1 297 0.0174383111</internalNodes>
+            <leafValues>0.0333408564 -0.301246315</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 105 0.0520192496</internalNodes>
-            <leafValues>-0.131655917 0.10419099</leafValues>
+            <internalNodes>0 -1 155 0.0482120477</internalNodes>
+            <leafValues>-0.0751395449 0.181383148</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 31 0.398714513</internalNodes>
-            <leafValues>0.0583547764 -0.0956232995</leafValues>
+            <internalNodes>0 -1 209 -0.0152875781</internalNodes>
+            <leafValues>0.14857088 -0.0409371965</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 297 -0.0490399748</internalNodes>
-            <leafValues>0.32068339 -0.0248093251</leafValues>
+            <internalNodes>0 -1 275 0.0104594622</internalNodes>
+            <leafValues>-0.11338792 0.110650815</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 139 -0.00134729769</internalNodes>
-            <leafValues>0.105172262 -0.0951900855</leafValues>
+            <internalNodes>0 -1 232 0.102054231</internalNodes>
+            <leafValues>-0.0278700348 0.426063597</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 83 -0.0059832735</internalNodes>
-            <leafValues>-0.203959301 0.0483147576</leafValues>
+            <internalNodes>0 -1 310 0.0507445745</internalNodes>
+            <leafValues>-0.0358657464 0.169360206</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 121 9.8191158e-05</internalNodes>
-            <leafValues>-0.0759387836 0.0996558219</leafValues>
+            <internalNodes>0 -1 370 -0.0490906611</internalNodes>
+            <leafValues>-0.526170015 0.0177970268</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 377 -0.00649817055</internalNodes>
-            <leafValues>-0.412864327 0.0221060477</leafValues>
+            <internalNodes>0 -1 373 -0.0135075971</internalNodes>
+            <leafValues>0.19282867 -0.0569585897</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 69 -0.0518720113</internalNodes>
-            <leafValues>-0.79928112 0.00940534752</leafValues>
+            <internalNodes>0 -1 369 0.0104022995</internalNodes>
+            <leafValues>-0.0322017111 0.206357181</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 394 -0.0484319218</internalNodes>
-            <leafValues>0.143060029 -0.0615119338</leafValues>
+            <internalNodes>0 -1 346 -0.01086378</internalNodes>
+            <leafValues>-0.413784653 0.0232683029</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 408 -0.0279242005</internalNodes>
-            <leafValues>-0.388536781 0.0249523427</leafValues>
+            <internalNodes>0 -1 374 0.0433715284</internalNodes>
+            <leafValues>0.0115410108 -0.685040593</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 388 0.0494024865</internalNodes>
-            <leafValues>-0.0202422608 0.385149688</leafValues>
+            <internalNodes>0 -1 296 0.00958136003</internalNodes>
+            <leafValues>0.0162738785 -0.514662743</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 422 -0.0142078018</internalNodes>
-            <leafValues>-0.752298355 0.0124502331</leafValues>
+            <internalNodes>0 -1 326 0.0302200243</internalNodes>
+            <leafValues>0.0100121368 -0.76057446</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 210 -0.0438331552</internalNodes>
-            <leafValues>0.181749746 -0.0336045846</leafValues>
+            <internalNodes>0 -1 387 0.00606876379</internalNodes>
+            <leafValues>0.0206147414 -0.380734414</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 204 0.0550200865</internalNodes>
-            <leafValues>-0.114010774 0.0843445584</leafValues>
+            <internalNodes>0 -1 67 -0.00505065266</internalNodes>
+            <leafValues>-0.345125288 0.0248833913</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 201 0.0015975131</internalNodes>
-            <leafValues>-0.0946850106 0.141221374</leafValues>
+            <internalNodes>0 -1 46 0.16469714</internalNodes>
+            <leafValues>0.047974024 -0.183738515</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 374 0.0102152461</internalNodes>
-            <leafValues>-0.0302633066 0.271651655</leafValues>
+            <internalNodes>0 -1 13 0.00981136411</internalNodes>
+            <leafValues>-0.154133856 0.083002381</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 41 0.0168341585</internalNodes>
-            <leafValues>0.0404040217 -0.264334142</leafValues>
+            <internalNodes>0 -1 77 -0.320003003</internalNodes>
+            <leafValues>-0.350797325 0.031483274</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 325 -0.0212019552</internalNodes>
-            <leafValues>0.179760501 -0.0417239591</leafValues>
+            <internalNodes>0 -1 316 -0.0381845571</internalNodes>
+            <leafValues>-0.436470389 0.0217451379</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 194 0.0087510962</internalNodes>
-            <leafValues>-0.0773075223 0.163687378</leafValues>
+            <internalNodes>0 -1 32 -0.0290725268</internalNodes>
+            <leafValues>0.126103416 -0.0421757363</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 140 0.148884773</internalNodes>
-            <leafValues>0.0621143468 -0.0742338747</leafValues>
+            <internalNodes>0 -1 322 -0.00123081135</internalNodes>
+            <leafValues>0.117708854 -0.0795593411</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 256 0.0525868423</internalNodes>
-            <leafValues>-0.0390559249 0.232305974</leafValues>
+            <internalNodes>0 -1 11 -0.00674707489</internalNodes>
+            <leafValues>-0.695163548 0.0127632199</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 222 -0.00589974225</internalNodes>
-            <leafValues>0.210538432 -0.0301014837</leafValues>
+            <internalNodes>0 -1 91 -0.00543720741</internalNodes>
+            <leafValues>0.139447197 -0.0804687962</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 345 -0.00274968124</internalNodes>
-            <leafValues>0.107424773 -0.129906401</leafValues>
+            <internalNodes>0 -1 34 0.539635479</internalNodes>
+            <leafValues>0.00805498101 -0.0486540459</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 344 0.00223401235</internalNodes>
-            <leafValues>-0.0371605791 0.169502571</leafValues>
+            <internalNodes>0 -1 178 0.073270373</internalNodes>
+            <leafValues>0.0149410469 -0.520637572</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 300 -0.129981071</internalNodes>
-            <leafValues>0.210647434 -0.0375393815</leafValues>
+            <internalNodes>0 -1 215 0.00019599279</internalNodes>
+            <leafValues>0.0724364966 -0.119947173</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 22 0.39349246</internalNodes>
-            <leafValues>0.0112135308 -0.752038062</leafValues>
+            <internalNodes>0 -1 110 -0.00105438265</internalNodes>
+            <leafValues>-0.174093172 0.0586356744</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 142 -0.00598624162</internalNodes>
-            <leafValues>-0.567417264 0.0130771575</leafValues>
+            <internalNodes>0 -1 57 -0.0268264227</internalNodes>
+            <leafValues>-0.386317074 0.0202828534</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 25 0.0544322692</internalNodes>
-            <leafValues>-0.0644059107 0.162855372</leafValues>
+            <internalNodes>0 -1 191 -0.127204567</internalNodes>
+            <leafValues>0.367774457 -0.0192696247</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 82 -0.0348859839</internalNodes>
-            <leafValues>0.136785999 -0.0580563508</leafValues>
+            <internalNodes>0 -1 10 0.185340479</internalNodes>
+            <leafValues>0.0522848107 -0.186494425</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 66 -0.0251736343</internalNodes>
-            <leafValues>-0.384682417 0.0210391711</leafValues>
+            <internalNodes>0 -1 340 -0.00187502929</internalNodes>
+            <leafValues>0.142882526 -0.0553846024</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 9 -0.148930833</internalNodes>
-            <leafValues>-0.185182601 0.0486596264</leafValues>
+            <internalNodes>0 -1 313 -0.0785155818</internalNodes>
+            <leafValues>-0.375440627 0.0173475035</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 206 -0.0115337642</internalNodes>
-            <leafValues>0.154001877 -0.0532140359</leafValues>
+            <internalNodes>0 -1 206 -0.0199604761</internalNodes>
+            <leafValues>0.170625195 -0.056391567</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 231 0.00380674377</internalNodes>
-            <leafValues>-0.0571427271 0.140693247</leafValues>
+            <internalNodes>0 -1 52 -0.00464532943</internalNodes>
+            <leafValues>0.11988312 -0.0821235999</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 348 0.00811545178</internalNodes>
-            <leafValues>0.0228934605 -0.380732715</leafValues>
+            <internalNodes>0 -1 147 -0.0112921856</internalNodes>
+            <leafValues>0.113893941 -0.0444178469</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 367 0.0139915524</internalNodes>
-            <leafValues>-0.0735536367 0.0997283161</leafValues>
+            <internalNodes>0 -1 213 0.000567458279</internalNodes>
+            <leafValues>-0.0974456295 0.0924696177</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 401 0.00971651077</internalNodes>
-            <leafValues>0.023183573 -0.367194414</leafValues>
+            <internalNodes>0 -1 286 -0.0300186686</internalNodes>
+            <leafValues>0.15181306 -0.0444552973</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 88 0.0036836036</internalNodes>
-            <leafValues>0.0512480363 -0.152244121</leafValues>
+            <internalNodes>0 -1 294 -0.000615499855</internalNodes>
+            <leafValues>0.118579365 -0.077681683</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 111 0.0242602695</internalNodes>
-            <leafValues>0.0322046876 -0.25402689</leafValues>
+            <internalNodes>0 -1 112 0.00212938292</internalNodes>
+            <leafValues>0.0609539747 -0.160182551</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 45 0.0138583044</internalNodes>
-            <leafValues>0.0137729729 -0.572050214</leafValues>
+            <internalNodes>0 -1 282 -0.00258686789</internalNodes>
+            <leafValues>0.152888626 -0.0400611758</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 355 -0.263939977</internalNodes>
-            <leafValues>-0.569893897 0.00909390394</leafValues>
+            <internalNodes>0 -1 47 -0.00592578435</internalNodes>
+            <leafValues>-0.707954049 0.0117542828</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 251 -0.00482284045</internalNodes>
-            <leafValues>0.0641366914 -0.180120513</leafValues>
+            <internalNodes>0 -1 304 0.0395575538</internalNodes>
+            <leafValues>-0.0381265804 0.152103528</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 335 0.0106058167</internalNodes>
-            <leafValues>-0.0376500413 0.205345929</leafValues>
+            <internalNodes>0 -1 6 -0.0104651768</internalNodes>
+            <leafValues>-0.421556026 0.0204614643</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 129 -0.0327291787</internalNodes>
-            <leafValues>-0.508200347 0.0162083302</leafValues>
+            <internalNodes>0 -1 325 -0.054085128</internalNodes>
+            <leafValues>0.168538526 -0.032598123</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 16 -0.0539137982</internalNodes>
-            <leafValues>-0.166597337 0.0472935066</leafValues>
+            <internalNodes>0 -1 44 -0.0104551222</internalNodes>
+            <leafValues>-0.644248605 0.0122653097</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 17 0.0260571949</internalNodes>
-            <leafValues>-0.0194429997 0.395994008</leafValues>
+            <internalNodes>0 -1 339 0.0143316602</internalNodes>
+            <leafValues>0.0141529366 -0.484105766</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 52 0.119947784</internalNodes>
-            <leafValues>0.0164620969 -0.333475113</leafValues>
+            <internalNodes>0 -1 290 -0.00754783722</internalNodes>
+            <leafValues>-0.662817895 0.00928506907</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 369 -0.0415431373</internalNodes>
-            <leafValues>-0.672893405 0.0100990813</leafValues>
+            <internalNodes>0 -1 274 0.0129773607</internalNodes>
+            <leafValues>-0.0416391231 0.159927458</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 322 -0.0889581218</internalNodes>
-            <leafValues>0.164406598 -0.0643492788</leafValues>
+            <internalNodes>0 -1 384 0.0102331694</internalNodes>
+            <leafValues>0.0120564448 -0.627117097</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 317 -0.0809578747</internalNodes>
-            <leafValues>-0.575332344 0.0159571469</leafValues>
+            <internalNodes>0 -1 366 -0.0247332957</internalNodes>
+            <leafValues>-0.681449294 0.00962082203</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 357 -0.00958204828</internalNodes>
-            <leafValues>-0.449485093 0.0122915385</leafValues>
+            <internalNodes>0 -1 342 -0.0158314202</internalNodes>
+            <leafValues>0.140108556 -0.0816565603</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 404 0.00320790801</internalNodes>
-            <leafValues>0.032737907 -0.232101202</leafValues>
+            <internalNodes>0 -1 253 -0.0193360597</internalNodes>
+            <leafValues>0.130780801 -0.0337413028</leafValues>
           </_>
         </weakClassifiers>
       </_>
       <!-- stage 7 -->
       <_>
         <maxWeakCount>100</maxWeakCount>
-        <stageThreshold>-1.33319831</stageThreshold>
+        <stageThreshold>-1.37830281</stageThreshold>
         <weakClassifiers>
           <_>
-            <internalNodes>0 -1 31 0.540406525</internalNodes>
-            <leafValues>-0.261312515 0.613152325</leafValues>
+            <internalNodes>0 -1 25 0.736846685</internalNodes>
+            <leafValues>-0.256346047 0.668192506</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 239 0.150857121</internalNodes>
-            <leafValues>-0.221224263 0.330020308</leafValues>
+            <internalNodes>0 -1 260 0.110256135</internalNodes>
+            <leafValues>-0.217053622 0.412436068</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 273 -0.0159295574</internalNodes>
-            <leafValues>0.203974292 -0.20509325</leafValues>
+            <internalNodes>0 -1 247 -0.0912721008</internalNodes>
+            <leafValues>0.24792403 -0.264960945</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 185 0.731613159</internalNodes>
-            <leafValues>-0.0436126851 0.536053181</leafValues>
+            <internalNodes>0 -1 164 0.0609967224</internalNodes>
+            <leafValues>-0.0974951759 0.300813109</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 180 0.0659101531</internalNodes>
-            <leafValues>-0.0857361704 0.28335169</leafValues>
+            <internalNodes>0 -1 16 -0.0471877195</internalNodes>
+            <leafValues>-0.318353951 0.0821407437</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 387 -0.0183240809</internalNodes>
-            <leafValues>0.190970853 -0.150528044</leafValues>
+            <internalNodes>0 -1 76 0.0183447413</internalNodes>
+            <leafValues>0.0786086172 -0.300630093</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 267 0.110245943</internalNodes>
-            <leafValues>-0.0356594957 0.444618821</leafValues>
+            <internalNodes>0 -1 73 0.0194208398</internalNodes>
+            <leafValues>0.0434232578 -0.441637576</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 135 0.0108083338</internalNodes>
-            <leafValues>-0.142898723 0.185418308</leafValues>
+            <internalNodes>0 -1 397 -0.0118580256</internalNodes>
+            <leafValues>-0.310132682 0.0751374438</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 161 -0.00505361054</internalNodes>
-            <leafValues>0.242736101 -0.0510285385</leafValues>
+            <internalNodes>0 -1 68 -0.0039314772</internalNodes>
+            <leafValues>-0.247627273 0.0915167183</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 421 -0.0354621336</internalNodes>
-            <leafValues>-0.285127848 0.0611357465</leafValues>
+            <internalNodes>0 -1 207 -0.0270939954</internalNodes>
+            <leafValues>0.23897244 -0.0426288545</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 381 -0.00276843202</internalNodes>
-            <leafValues>-0.238610178 0.067678377</leafValues>
+            <internalNodes>0 -1 309 -0.0243560132</internalNodes>
+            <leafValues>0.191025913 -0.0531049632</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 14 0.13864848</internalNodes>
-            <leafValues>-0.198498666 0.107148938</leafValues>
+            <internalNodes>0 -1 42 0.0419307351</internalNodes>
+            <leafValues>-0.148593515 0.214977279</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 339 0.00294947345</internalNodes>
-            <leafValues>-0.0550615042 0.188696876</leafValues>
+            <internalNodes>0 -1 25 0.736846685</internalNodes>
+            <leafValues>0.00364033179 -0.0136345243</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 99 0.0282807648</internalNodes>
-            <leafValues>0.0473665297 -0.369571149</leafValues>
+            <internalNodes>0 -1 267 0.351865619</internalNodes>
+            <leafValues>-0.0345931016 0.358613551</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 70 -0.00124089315</internalNodes>
-            <leafValues>0.0863280222 -0.174755991</leafValues>
+            <internalNodes>0 -1 279 0.0363858156</internalNodes>
+            <leafValues>-0.128954455 0.180813313</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 429 -0.0139153982</internalNodes>
-            <leafValues>-0.337466449 0.0411679298</leafValues>
+            <internalNodes>0 -1 25 0.736846685</internalNodes>
+            <leafValues>-0.00227890257 0.0143414475</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 20 0.00470385421</internalNodes>
-            <leafValues>0.054883685 -0.224460676</leafValues>
+            <internalNodes>0 -1 25 0.736846685</internalNodes>
+            <leafValues>-3.86443144e-09 9.83037012e-07</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 89 -0.0112107014</internalNodes>
-            <leafValues>-0.299907476 0.0440393724</leafValues>
+            <internalNodes>0 -1 25 0.736846685</internalNodes>
+            <leafValues>6.62808443e-17 4.19359473e-14</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 144 0.0206184983</internalNodes>
-            <leafValues>-0.0676792711 0.230021253</leafValues>
+            <internalNodes>0 -1 25 0.736846685</internalNodes>
+            <leafValues>0 -8.5409257e-17</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 168 -0.0536114052</internalNodes>
-            <leafValues>0.163869947 -0.074544102</leafValues>
+            <internalNodes>0 -1 25 0.736846685</internalNodes>
+            <leafValues>0 0</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 155 -0.0947560444</internalNodes>
-            <leafValues>0.213632792 -0.0481740274</leafValues>
+            <internalNodes>0 -1 25 0.736846685</internalNodes>
+            <leafValues>0 0</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 269 -0.0141426409</internalNodes>
-            <leafValues>0.21537064 -0.0430206545</leafValues>
+            <internalNodes>0 -1 25 0.736846685</internalNodes>
+            <leafValues>0 0</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 313 0.00269001652</internalNodes>
-            <leafValues>-0.0977160558 0.146758661</leafValues>
+            <internalNodes>0 -1 25 0.736846685</internalNodes>
+            <leafValues>0 0</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 78 0.0127145238</internalNodes>
-            <leafValues>0.0598808974 -0.23811543</leafValues>
+            <internalNodes>0 -1 25 0.736846685</internalNodes>
+            <leafValues>0 0</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 80 -0.0130101079</internalNodes>
-            <leafValues>-0.345098406 0.0393754877</leafValues>
+            <internalNodes>0 -1 25 0.736846685</internalNodes>
+            <leafValues>0 0</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 232 -0.01557671</internalNodes>
-            <leafValues>0.21162121 -0.0469232276</leafValues>
+            <internalNodes>0 -1 25 0.736846685</internalNodes>
+            <leafValues>0 0</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 323 0.0358148143</internalNodes>
-            <leafValues>-0.135145843 0.0931916609</leafValues>
+            <internalNodes>0 -1 25 0.736846685</internalNodes>
+            <leafValues>0 0</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 148 -0.0180713683</internalNodes>
-            <leafValues>0.245371878 -0.0332425572</leafValues>
+            <internalNodes>0 -1 25 0.736846685</internalNodes>
+            <leafValues>0 0</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 238 -0.0538982935</internalNodes>
-            <leafValues>0.214514419 -0.0749620721</leafValues>
+            <internalNodes>0 -1 25 0.736846685</internalNodes>
+            <leafValues>0 0</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 31 0.540406525</internalNodes>
-            <leafValues>0.0187618863 -0.0672102869</leafValues>
+            <internalNodes>0 -1 25 0.736846685</internalNodes>
+            <leafValues>0 0</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 83 -0.00687776972</internalNodes>
-            <leafValues>-0.23470296 0.045387309</leafValues>
+            <internalNodes>0 -1 25 0.736846685</internalNodes>
+            <leafValues>0 0</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 334 -0.124810189</internalNodes>
-            <leafValues>0.351203769 -0.0223956015</leafValues>
+            <internalNodes>0 -1 25 0.736846685</internalNodes>
+            <leafValues>0 0</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 42 -0.00785683095</internalNodes>
-            <leafValues>0.138612553 -0.0874017179</leafValues>
+            <internalNodes>0 -1 25 0.736846685</internalNodes>
+            <leafValues>0 0</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 19 -0.0535872541</internalNodes>
-            <leafValues>-0.484720588 0.0181428343</leafValues>
+            <internalNodes>0 -1 25 0.736846685</internalNodes>
+            <leafValues>0 0</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 247 -0.0228423923</internalNodes>
-            <leafValues>-0.514900982 0.0149850054</leafValues>
+            <internalNodes>0 -1 25 0.736846685</internalNodes>
+            <leafValues>0 0</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 435 0.0291738696</internalNodes>
-            <leafValues>0.0381980725 -0.2584095</leafValues>
+            <internalNodes>0 -1 25 0.736846685</internalNodes>
+            <leafValues>0 0</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 309 -0.0426552966</internalNodes>
-            <leafValues>0.255134642 -0.0267095193</leafValues>
+            <internalNodes>0 -1 25 0.736846685</internalNodes>
+            <leafValues>0 0</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 349 -0.00603862898</internalNodes>
-            <leafValues>-0.256505579 0.0386308953</leafValues>
+            <internalNodes>0 -1 25 0.736846685</internalNodes>
+            <leafValues>0 0</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 116 0.0570835434</internalNodes>
-            <leafValues>-0.148071483 0.0973975658</leafValues>
+            <internalNodes>0 -1 25 0.736846685</internalNodes>
+            <leafValues>0 0</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 31 0.540406525</internalNodes>
-            <leafValues>0.0220769998 -0.0851150379</leafValues>
+            <internalNodes>0 -1 25 0.736846685</internalNodes>
+            <leafValues>0 0</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 209 -0.00677071884</internalNodes>
-            <leafValues>0.2429768 -0.0253046975</leafValues>
+            <internalNodes>0 -1 25 0.736846685</internalNodes>
+            <leafValues>0 0</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 244 0.00970006268</internalNodes>
-            <leafValues>-0.0954017341 0.126220286</leafValues>
+            <internalNodes>0 -1 25 0.736846685</internalNodes>
+            <leafValues>0 0</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 406 0.0100767557</internalNodes>
-            <leafValues>-0.0724884197 0.140676916</leafValues>
+            <internalNodes>0 -1 25 0.736846685</internalNodes>
+            <leafValues>0 0</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 263 0.144470558</internalNodes>
-            <leafValues>-0.0373991169 0.18178843</leafValues>
+            <internalNodes>0 -1 25 0.736846685</internalNodes>
+            <leafValues>0 0</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 386 0.0137967672</internalNodes>
-            <leafValues>0.0165894143 -0.543718398</leafValues>
+            <internalNodes>0 -1 25 0.736846685</internalNodes>
+            <leafValues>0 0</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 399 0.00134126155</internalNodes>
-            <leafValues>-0.0806730464 0.0940009505</leafValues>
+            <internalNodes>0 -1 25 0.736846685</internalNodes>
+            <leafValues>0 0</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 64 0.0066021746</internalNodes>
-            <leafValues>0.0247292742 -0.354338408</leafValues>
+            <internalNodes>0 -1 25 0.736846685</internalNodes>
+            <leafValues>0 0</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 380 0.0249237381</internalNodes>
-            <leafValues>-0.0168539174 0.407042384</leafValues>
+            <internalNodes>0 -1 25 0.736846685</internalNodes>
+            <leafValues>0 0</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 103 0.0209633857</internalNodes>
-            <leafValues>-0.0861912668 0.108988605</leafValues>
+            <internalNodes>0 -1 25 0.736846685</internalNodes>
+            <leafValues>0 0</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 113 0.00315178046</internalNodes>
-            <leafValues>-0.0715209767 0.101045586</leafValues>
+            <internalNodes>0 -1 25 0.736846685</internalNodes>
+            <leafValues>0 0</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 311 -0.0191317238</internalNodes>
-            <leafValues>0.157515585 -0.0681299716</leafValues>
+            <internalNodes>0 -1 25 0.736846685</internalNodes>
+            <leafValues>0 0</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 170 -0.0276103336</internalNodes>
-            <leafValues>0.176533133 -0.0405005328</leafValues>
+            <internalNodes>0 -1 25 0.736846685</internalNodes>
+            <leafValues>0 0</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 176 0.00890590437</internalNodes>
-            <leafValues>0.0289713386 -0.311174691</leafValues>
+            <internalNodes>0 -1 25 0.736846685</internalNodes>
+            <leafValues>0 0</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 319 0.0024671806</internalNodes>
-            <leafValues>-0.0467259698 0.201640844</leafValues>
+            <internalNodes>0 -1 25 0.736846685</internalNodes>
+            <leafValues>0 0</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 321 -0.0108264694</internalNodes>
-            <leafValues>0.138454854 -0.0592921227</leafValues>
+            <internalNodes>0 -1 25 0.736846685</internalNodes>
+            <leafValues>0 0</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 187 -0.0910443887</internalNodes>
-            <leafValues>0.161744043 -0.0466733798</leafValues>
+            <internalNodes>0 -1 25 0.736846685</internalNodes>
+            <leafValues>0 0</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 402 0.00600307574</internalNodes>
-            <leafValues>0.0113872448 -0.761961639</leafValues>
+            <internalNodes>0 -1 25 0.736846685</internalNodes>
+            <leafValues>0 0</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 28 0.00703883264</internalNodes>
-            <leafValues>-0.0858029798 0.13649331</leafValues>
+            <internalNodes>0 -1 25 0.736846685</internalNodes>
+            <leafValues>0 0</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 147 0.0104639623</internalNodes>
-            <leafValues>0.0210438557 -0.419972092</leafValues>
+            <internalNodes>0 -1 25 0.736846685</internalNodes>
+            <leafValues>0 0</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 146 -0.0377443321</internalNodes>
-            <leafValues>0.164590061 -0.0345772989</leafValues>
+            <internalNodes>0 -1 25 0.736846685</internalNodes>
+            <leafValues>0 0</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 0 -0.00413341355</internalNodes>
-            <leafValues>-0.365700513 0.0214962009</leafValues>
+            <internalNodes>0 -1 25 0.736846685</internalNodes>
+            <leafValues>0 0</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 51 0.0306904595</internalNodes>
-            <leafValues>0.00854286645 -0.854071438</leafValues>
+            <internalNodes>0 -1 25 0.736846685</internalNodes>
+            <leafValues>0 0</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 37 0.288986981</internalNodes>
-            <leafValues>0.0314663872 -0.258534044</leafValues>
+            <internalNodes>0 -1 25 0.736846685</internalNodes>
+            <leafValues>0 0</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 63 -0.0111600906</internalNodes>
-            <leafValues>-0.158158451 0.0581009202</leafValues>
+            <internalNodes>0 -1 25 0.736846685</internalNodes>
+            <leafValues>0 0</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 405 -0.00940862391</internalNodes>
-            <leafValues>-0.528081417 0.0151180876</leafValues>
+            <internalNodes>0 -1 25 0.736846685</internalNodes>
+            <leafValues>0 0</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 389 0.0232840851</internalNodes>
-            <leafValues>-0.0562866144 0.10750585</leafValues>
+            <internalNodes>0 -1 25 0.736846685</internalNodes>
+            <leafValues>0 0</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 253 0.698568165</internalNodes>
-            <leafValues>0.0122940941 -0.645413399</leafValues>
+            <internalNodes>0 -1 25 0.736846685</internalNodes>
+            <leafValues>0 0</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 86 0.270598799</internalNodes>
-            <leafValues>0.0333285145 -0.22526744</leafValues>
+            <internalNodes>0 -1 25 0.736846685</internalNodes>
+            <leafValues>0 0</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 281 -0.00842341408</internalNodes>
-            <leafValues>-0.201816887 0.0448395424</leafValues>
+            <internalNodes>0 -1 25 0.736846685</internalNodes>
+            <leafValues>0 0</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 143 -0.021542294</internalNodes>
-            <leafValues>0.0990973264 -0.0447563492</leafValues>
+            <internalNodes>0 -1 25 0.736846685</internalNodes>
+            <leafValues>0 0</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 368 -0.00245969975</internalNodes>
-            <leafValues>0.131482765 -0.0490068868</leafValues>
+            <internalNodes>0 -1 25 0.736846685</internalNodes>
+            <leafValues>0 0</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 31 0.540406525</internalNodes>
-            <leafValues>0.010292884 -0.0389482901</leafValues>
+            <internalNodes>0 -1 25 0.736846685</internalNodes>
+            <leafValues>0 0</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 140 -0.0138829108</internalNodes>
-            <leafValues>-0.206568345 0.0474601649</leafValues>
+            <internalNodes>0 -1 25 0.736846685</internalNodes>
+            <leafValues>0 0</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 218 0.0126756644</internalNodes>
-            <leafValues>-0.0312383398 0.203957587</leafValues>
+            <internalNodes>0 -1 25 0.736846685</internalNodes>
+            <leafValues>0 0</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 400 -0.0284158699</internalNodes>
-            <leafValues>-0.459224612 0.0163454749</leafValues>
+            <internalNodes>0 -1 25 0.736846685</internalNodes>
+            <leafValues>0 0</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 314 -0.00838549808</internalNodes>
-            <leafValues>-0.490927219 0.0137963155</leafValues>
+            <internalNodes>0 -1 25 0.736846685</internalNodes>
+            <leafValues>0 0</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 175 -0.00112070306</internalNodes>
-            <leafValues>0.108342253 -0.0625676736</leafValues>
+            <internalNodes>0 -1 25 0.736846685</internalNodes>
+            <leafValues>0 0</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 365 0.021635212</internalNodes>
-            <leafValues>-0.0216769427 0.224541128</leafValues>
+            <internalNodes>0 -1 25 0.736846685</internalNodes>
+            <leafValues>0 0</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 173 -0.00692086108</internalNodes>
-            <leafValues>0.0763294697 -0.130321681</leafValues>
+            <internalNodes>0 -1 25 0.736846685</internalNodes>
+            <leafValues>0 0</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 277 0.00836064667</internalNodes>
-            <leafValues>-0.0189279523 0.342546582</leafValues>
+            <internalNodes>0 -1 25 0.736846685</internalNodes>
+            <leafValues>0 0</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 275 -0.0224918928</internalNodes>
-            <leafValues>-0.622538984 0.0144121861</leafValues>
+            <internalNodes>0 -1 25 0.736846685</internalNodes>
+            <leafValues>0 0</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 6 -0.0146321217</internalNodes>
-            <leafValues>-0.149273023 0.0490062013</leafValues>
+            <internalNodes>0 -1 25 0.736846685</internalNodes>
+            <leafValues>0 0</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 284 -0.0996461287</internalNodes>
-            <leafValues>0.191599727 -0.0309947878</leafValues>
+            <internalNodes>0 -1 25 0.736846685</internalNodes>
+            <leafValues>0 0</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 22 0.354409099</internalNodes>
-            <leafValues>0.0156611931 -0.444052309</leafValues>
+            <internalNodes>0 -1 25 0.736846685</internalNodes>
+            <leafValues>0 0</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 417 -0.00886573363</internalNodes>
-            <leafValues>-0.48046279 0.0135920588</leafValues>
+            <internalNodes>0 -1 25 0.736846685</internalNodes>
+            <leafValues>0 0</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 71 0.00587487733</internalNodes>
-            <leafValues>0.0172856897 -0.402836114</leafValues>
+            <internalNodes>0 -1 25 0.736846685</internalNodes>
+            <leafValues>0 0</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 280 -0.00108878873</internalNodes>
-            <leafValues>0.125286117 -0.0578873865</leafValues>
+            <internalNodes>0 -1 25 0.736846685</internalNodes>
+            <leafValues>0 0</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 179 0.00355307385</internalNodes>
-            <leafValues>0.0151403854 -0.432546377</leafValues>
+            <internalNodes>0 -1 25 0.736846685</internalNodes>
+            <leafValues>0 0</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 31 0.540406525</internalNodes>
-            <leafValues>0.00966600422 -0.0433412641</leafValues>
+            <internalNodes>0 -1 25 0.736846685</internalNodes>
+            <leafValues>0 0</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 214 0.00443899352</internalNodes>
-            <leafValues>-0.0573911816 0.0910061449</leafValues>
+            <internalNodes>0 -1 25 0.736846685</internalNodes>
+            <leafValues>0 0</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 257 0.467867315</internalNodes>
-            <leafValues>0.0119428644 -0.537222147</leafValues>
+            <internalNodes>0 -1 25 0.736846685</internalNodes>
+            <leafValues>0 0</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 302 0.00399238849</internalNodes>
-            <leafValues>-0.0266755819 0.167632341</leafValues>
+            <internalNodes>0 -1 25 0.736846685</internalNodes>
+            <leafValues>0 0</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 271 -0.00811311509</internalNodes>
-            <leafValues>-0.629074872 0.00996448752</leafValues>
+            <internalNodes>0 -1 25 0.736846685</internalNodes>
+            <leafValues>0 0</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 375 0.0206418131</internalNodes>
-            <leafValues>0.0108429883 -0.468823045</leafValues>
+            <internalNodes>0 -1 25 0.736846685</internalNodes>
+            <leafValues>0 0</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 341 -0.00551234931</internalNodes>
-            <leafValues>0.144510746 -0.0334836394</leafValues>
+            <internalNodes>0 -1 25 0.736846685</internalNodes>
+            <leafValues>0 0</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 414 -0.0115619637</internalNodes>
-            <leafValues>-0.470331728 0.0150642861</leafValues>
+            <internalNodes>0 -1 25 0.736846685</internalNodes>
+            <leafValues>0 0</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 50 -0.000168805913</internalNodes>
-            <leafValues>0.0985820293 -0.0619910546</leafValues>
+            <internalNodes>0 -1 25 0.736846685</internalNodes>
+            <leafValues>0 0</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 345 -0.00678950269</internalNodes>
-            <leafValues>0.115388244 -0.0841072649</leafValues>
+            <internalNodes>0 -1 25 0.736846685</internalNodes>
+            <leafValues>0 0</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 114 -0.0841463506</internalNodes>
-            <leafValues>0.167601228 -0.0442806371</leafValues>
+            <internalNodes>0 -1 25 0.736846685</internalNodes>
+            <leafValues>0 0</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 305 0.0954736173</internalNodes>
-            <leafValues>-0.0345060118 0.154331341</leafValues>
+            <internalNodes>0 -1 25 0.736846685</internalNodes>
+            <leafValues>0 0</leafValues>
           </_>
         </weakClassifiers>
       </_>
       <!-- stage 8 -->
       <_>
         <maxWeakCount>100</maxWeakCount>
-        <stageThreshold>-1.31882286</stageThreshold>
+        <stageThreshold>-1.36569262</stageThreshold>
         <weakClassifiers>
           <_>
-            <internalNodes>0 -1 21 0.469067484</internalNodes>
-            <leafValues>-0.35918355 0.396557629</leafValues>
+            <internalNodes>0 -1 25 0.65324682</internalNodes>
+            <leafValues>-0.31608808 0.616880894</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 32 0.899114609</internalNodes>
-            <leafValues>-0.0768254027 0.755766392</leafValues>
+            <internalNodes>0 -1 260 0.107723162</internalNodes>
+            <leafValues>-0.212192222 0.374695033</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 185 0.573237836</internalNodes>
-            <leafValues>-0.0923876986 0.412404805</leafValues>
+            <internalNodes>0 -1 145 -0.0902757943</internalNodes>
+            <leafValues>0.175500438 -0.28429082</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 89 0.00945545919</internalNodes>
-            <leafValues>0.079803966 -0.360354871</leafValues>
+            <internalNodes>0 -1 230 -0.186678588</internalNodes>
+            <leafValues>0.385395139 -0.0515812002</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 278 -0.0156855267</internalNodes>
-            <leafValues>0.204657272 -0.16363585</leafValues>
+            <internalNodes>0 -1 25 0.926777542</internalNodes>
+            <leafValues>-0.0509860851 0.743311942</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 84 -0.00530403154</internalNodes>
-            <leafValues>-0.224776968 0.0805067122</leafValues>
+            <internalNodes>0 -1 169 0.692207575</internalNodes>
+            <leafValues>-0.0352472663 0.476596564</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 192 -0.0379555337</internalNodes>
-            <leafValues>0.238171488 -0.0477648899</leafValues>
+            <internalNodes>0 -1 7 0.0504518077</internalNodes>
+            <leafValues>0.0597851463 -0.375652224</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 379 -0.0108469492</internalNodes>
-            <leafValues>0.180783898 -0.121988505</leafValues>
+            <internalNodes>0 -1 7 -0.0252827108</internalNodes>
+            <leafValues>-0.34077248 0.0663976371</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 228 -0.0281425919</internalNodes>
-            <leafValues>0.223408818 -0.0424663275</leafValues>
+            <internalNodes>0 -1 301 0.00530986162</internalNodes>
+            <leafValues>-0.0927138552 0.219299689</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 79 0.00679994049</internalNodes>
-            <leafValues>0.0406888798 -0.365743846</leafValues>
+            <internalNodes>0 -1 112 0.00700219115</internalNodes>
+            <leafValues>0.0525730178 -0.368911564</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 44 0.0502427891</internalNodes>
-            <leafValues>-0.0926586837 0.175103292</leafValues>
+            <internalNodes>0 -1 135 0.00749096414</internalNodes>
+            <leafValues>-0.102940872 0.226207584</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 260 -0.0254877843</internalNodes>
-            <leafValues>0.242048904 -0.043390803</leafValues>
+            <internalNodes>0 -1 243 0.00736222789</internalNodes>
+            <leafValues>-0.0606859885 0.251639009</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 325 0.0124813961</internalNodes>
-            <leafValues>-0.0811975822 0.195855156</leafValues>
+            <internalNodes>0 -1 361 -0.031645406</internalNodes>
+            <leafValues>0.147580892 -0.0949617699</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 189 0.229741484</internalNodes>
-            <leafValues>-0.143664971 0.105225965</leafValues>
+            <internalNodes>0 -1 277 -0.0335566886</internalNodes>
+            <leafValues>0.3055664 -0.0329794884</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 438 -0.00778414216</internalNodes>
-            <leafValues>-0.226658389 0.0624908917</leafValues>
+            <internalNodes>0 -1 380 -0.00432498613</internalNodes>
+            <leafValues>-0.249121338 0.06121438</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 433 -0.0150384242</internalNodes>
-            <leafValues>-0.195739254 0.062302731</leafValues>
+            <internalNodes>0 -1 199 0.0102412263</internalNodes>
+            <leafValues>-0.0579131022 0.156859472</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 39 -0.506848395</internalNodes>
-            <leafValues>-0.4851982 0.0234450437</leafValues>
+            <internalNodes>0 -1 102 0.0229120553</internalNodes>
+            <leafValues>-0.0740798041 0.153620869</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 73 -0.00715511572</internalNodes>
-            <leafValues>-0.207632795 0.0536640622</leafValues>
+            <internalNodes>0 -1 227 0.0088084694</internalNodes>
+            <leafValues>-0.0941399187 0.157506898</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 310 0.00312840496</internalNodes>
-            <leafValues>-0.0534678772 0.163048074</leafValues>
+            <internalNodes>0 -1 25 0.65324682</internalNodes>
+            <leafValues>0.0101343729 -0.0328502506</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 306 -0.00642624404</internalNodes>
-            <leafValues>0.128799677 -0.0583910644</leafValues>
+            <internalNodes>0 -1 69 0.00863854401</internalNodes>
+            <leafValues>0.0388968475 -0.344027847</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 186 0.0177808702</internalNodes>
-            <leafValues>-0.110307954 0.139048979</leafValues>
+            <internalNodes>0 -1 379 0.00335218851</internalNodes>
+            <leafValues>0.038991861 -0.295448273</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 21 0.469067484</internalNodes>
-            <leafValues>0.0521066822 -0.0740643144</leafValues>
+            <internalNodes>0 -1 37 0.0383511633</internalNodes>
+            <leafValues>0.0231384188 -0.456883878</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 194 -0.00214870996</internalNodes>
-            <leafValues>0.138151392 -0.0416154154</leafValues>
+            <internalNodes>0 -1 55 0.254629642</internalNodes>
+            <leafValues>0.0206224546 -0.393806338</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 188 0.0585913844</internalNodes>
-            <leafValues>-0.096462056 0.137517914</leafValues>
+            <internalNodes>0 -1 21 -0.014910806</internalNodes>
+            <leafValues>-0.194553837 0.0519068949</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 153 0.0869759694</internalNodes>
-            <leafValues>-0.0793915913 0.127105892</leafValues>
+            <internalNodes>0 -1 335 -0.00957244169</internalNodes>
+            <leafValues>0.116948999 -0.14174518</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 34 0.0164118912</internalNodes>
-            <leafValues>0.0439306125 -0.24788028</leafValues>
+            <internalNodes>0 -1 25 0.65324682</internalNodes>
+            <leafValues>0.0146941366 -0.0512149185</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 112 -0.0149625409</internalNodes>
-            <leafValues>0.183149517 -0.0320758596</leafValues>
+            <internalNodes>0 -1 252 -0.0226476248</internalNodes>
+            <leafValues>0.20409821 -0.0340091959</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 409 -0.0038641172</internalNodes>
-            <leafValues>0.104630731 -0.115895681</leafValues>
+            <internalNodes>0 -1 396 -0.0191998202</internalNodes>
+            <leafValues>-0.230956659 0.0591962859</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 416 -0.0125787035</internalNodes>
-            <leafValues>-0.378577828 0.0254529528</leafValues>
+            <internalNodes>0 -1 166 0.0170338787</internalNodes>
+            <leafValues>-0.0832301453 0.14879173</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 395 0.0446930341</internalNodes>
-            <leafValues>-0.0187429972 0.408323556</leafValues>
+            <internalNodes>0 -1 173 -0.137112156</internalNodes>
+            <leafValues>0.230960354 -0.0308452286</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 169 0.00345526473</internalNodes>
-            <leafValues>-0.122827478 0.103743315</leafValues>
+            <internalNodes>0 -1 279 0.0341596417</internalNodes>
+            <leafValues>-0.102370262 0.127892658</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 300 -0.131313995</internalNodes>
-            <leafValues>0.187593594 -0.0377192162</leafValues>
+            <internalNodes>0 -1 289 -0.014286058</internalNodes>
+            <leafValues>0.176679775 -0.0504839122</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 197 -0.00112459797</internalNodes>
-            <leafValues>0.126851007 -0.0639959797</leafValues>
+            <internalNodes>0 -1 177 0.0136354938</internalNodes>
+            <leafValues>-0.122522429 0.16838634</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 402 0.000562817324</internalNodes>
-            <leafValues>-0.075012356 0.133195311</leafValues>
+            <internalNodes>0 -1 25 0.65324682</internalNodes>
+            <leafValues>0.0183724891 -0.0635519847</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 170 -0.0194394793</internalNodes>
-            <leafValues>0.140582547 -0.0383402333</leafValues>
+            <internalNodes>0 -1 103 -0.0405089222</internalNodes>
+            <leafValues>0.248543322 -0.027605962</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 230 0.00171378348</internalNodes>
-            <leafValues>-0.103408858 0.13679032</leafValues>
+            <internalNodes>0 -1 94 0.0132334847</internalNodes>
+            <leafValues>-0.0411574766 0.214079246</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 230 0.00960311759</internalNodes>
-            <leafValues>0.0157931484 -0.48518011</leafValues>
+            <internalNodes>0 -1 32 -0.0303343572</internalNodes>
+            <leafValues>0.140748546 -0.0408534147</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 75 0.0375209041</internalNodes>
-            <leafValues>0.035557203 -0.231555358</leafValues>
+            <internalNodes>0 -1 15 -0.418028563</internalNodes>
+            <leafValues>-0.655892849 0.0153256943</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 24 -0.0204211529</internalNodes>
-            <leafValues>-0.224495754 0.0356678031</leafValues>
+            <internalNodes>0 -1 122 0.0337432288</internalNodes>
+            <leafValues>0.00992597267 -0.777981997</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 332 -0.0150329331</internalNodes>
-            <leafValues>0.11832086 -0.107892081</leafValues>
+            <internalNodes>0 -1 180 0.326116502</internalNodes>
+            <leafValues>0.0216418598 -0.400995702</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 262 0.0123073217</internalNodes>
-            <leafValues>-0.039472539 0.140877038</leafValues>
+            <internalNodes>0 -1 154 0.109508604</internalNodes>
+            <leafValues>0.0297825709 -0.326194227</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 144 -0.0328157395</internalNodes>
-            <leafValues>0.40630284 -0.0163283795</leafValues>
+            <internalNodes>0 -1 132 -0.00622974057</internalNodes>
+            <leafValues>-0.726518571 0.010271159</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 428 -0.00792231038</internalNodes>
-            <leafValues>-0.277890921 0.0314030796</leafValues>
+            <internalNodes>0 -1 242 0.00425151829</internalNodes>
+            <leafValues>-0.0288482662 0.195172191</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 303 -0.0408781096</internalNodes>
-            <leafValues>0.303853184 -0.023125099</leafValues>
+            <internalNodes>0 -1 156 -0.0158770625</internalNodes>
+            <leafValues>0.108543165 -0.105042741</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 172 -0.0129232109</internalNodes>
-            <leafValues>0.110211499 -0.0584208779</leafValues>
+            <internalNodes>0 -1 327 0.0363527872</internalNodes>
+            <leafValues>-0.0775228217 0.0906853601</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 74 -0.000506937446</internalNodes>
-            <leafValues>0.0817440078 -0.088900283</leafValues>
+            <internalNodes>0 -1 328 -0.0398876667</internalNodes>
+            <leafValues>0.25843823 -0.0256111603</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 254 0.00410674745</internalNodes>
-            <leafValues>-0.10240829 0.0992272124</leafValues>
+            <internalNodes>0 -1 23 0.050644774</internalNodes>
+            <leafValues>-0.141454577 0.0989473984</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 148 -0.031705156</internalNodes>
-            <leafValues>0.315229654 -0.0196981933</leafValues>
+            <internalNodes>0 -1 45 -0.0443436988</internalNodes>
+            <leafValues>0.317883253 -0.0223756377</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 71 -0.00406520301</internalNodes>
-            <leafValues>-0.309998631 0.0255090762</leafValues>
+            <internalNodes>0 -1 12 0.00328102405</internalNodes>
+            <leafValues>0.0451640114 -0.2214607</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 390 0.00890774932</internalNodes>
-            <leafValues>-0.0374261513 0.128916264</leafValues>
+            <internalNodes>0 -1 12 -0.0034124977</internalNodes>
+            <leafValues>-0.25703007 0.0414420888</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 398 0.0031501872</internalNodes>
-            <leafValues>-0.0542420894 0.115549587</leafValues>
+            <internalNodes>0 -1 125 -0.0126619684</internalNodes>
+            <leafValues>0.211316198 -0.0297377706</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 363 0.0458299443</internalNodes>
-            <leafValues>-0.0269553866 0.277808666</leafValues>
+            <internalNodes>0 -1 81 0.0173923075</internalNodes>
+            <leafValues>-0.029658217 0.229424968</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 274 0.00233313185</internalNodes>
-            <leafValues>-0.0720721409 0.12508899</leafValues>
+            <internalNodes>0 -1 359 -0.0131816501</internalNodes>
+            <leafValues>0.119701378 -0.101473406</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 248 0.69807446</internalNodes>
-            <leafValues>-0.0188649595 0.415054888</leafValues>
+            <internalNodes>0 -1 350 -0.0205831211</internalNodes>
+            <leafValues>0.193663552 -0.0481748171</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 392 0.180746779</internalNodes>
-            <leafValues>0.0120311221 -0.588203728</leafValues>
+            <internalNodes>0 -1 273 -0.0259194579</internalNodes>
+            <leafValues>0.167749152 -0.0405757539</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 53 -0.000562817324</internalNodes>
-            <leafValues>0.0812197179 -0.0929220617</leafValues>
+            <internalNodes>0 -1 239 0.0628207624</internalNodes>
+            <leafValues>-0.0330788083 0.164078653</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 228 -0.00367192598</internalNodes>
-            <leafValues>0.0882262513 -0.0410719551</leafValues>
+            <internalNodes>0 -1 349 -0.00476134336</internalNodes>
+            <leafValues>0.140414909 -0.0962536335</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 291 0.00952367112</internalNodes>
-            <leafValues>0.0147018619 -0.434295267</leafValues>
+            <internalNodes>0 -1 25 0.65324682</internalNodes>
+            <leafValues>0.0145571493 -0.0505883917</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 2 -0.0357333906</internalNodes>
-            <leafValues>-0.194326311 0.025247585</leafValues>
+            <internalNodes>0 -1 318 -0.00334417517</internalNodes>
+            <leafValues>-0.11002899 0.06570521</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 268 -0.0534313172</internalNodes>
-            <leafValues>0.0759231746 -0.131818831</leafValues>
+            <internalNodes>0 -1 67 -0.00423286296</internalNodes>
+            <leafValues>-0.315472066 0.0269847978</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 372 0.00546202995</internalNodes>
-            <leafValues>-0.0321960859 0.183503613</leafValues>
+            <internalNodes>0 -1 108 0.000956922595</internalNodes>
+            <leafValues>-0.0817952752 0.0884885713</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 326 0.043518357</internalNodes>
-            <leafValues>-0.0516061932 0.162809461</leafValues>
+            <internalNodes>0 -1 392 -0.026497975</internalNodes>
+            <leafValues>-0.476583749 0.0183550455</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 95 -0.0954189822</internalNodes>
-            <leafValues>0.169577569 -0.0391319878</leafValues>
+            <internalNodes>0 -1 371 0.0119415196</internalNodes>
+            <leafValues>-0.0548777878 0.0880555585</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 240 0.0490465574</internalNodes>
-            <leafValues>-0.0301753674 0.272731274</leafValues>
+            <internalNodes>0 -1 152 0.0119521637</internalNodes>
+            <leafValues>0.0100331791 -0.696540117</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 98 0.0534861349</internalNodes>
-            <leafValues>-0.0781430304 0.0910078138</leafValues>
+            <internalNodes>0 -1 17 0.337732583</internalNodes>
+            <leafValues>0.010898157 -0.570549071</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 209 -0.00444005616</internalNodes>
-            <leafValues>0.175775424 -0.0265217256</leafValues>
+            <internalNodes>0 -1 209 -0.0446711518</internalNodes>
+            <leafValues>0.209618792 -0.0219243877</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 33 0.00306433206</internalNodes>
-            <leafValues>0.0201733019 -0.398030847</leafValues>
+            <internalNodes>0 -1 364 0.0120334905</internalNodes>
+            <leafValues>0.0160988215 -0.447911739</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 357 -0.00975120533</internalNodes>
-            <leafValues>-0.434617639 0.01361991</leafValues>
+            <internalNodes>0 -1 208 0.00266503217</internalNodes>
+            <leafValues>-0.0787297636 0.150493398</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 237 0</internalNodes>
-            <leafValues>-0.17490378 0.0473047607</leafValues>
+            <internalNodes>0 -1 51 0.519841611</internalNodes>
+            <leafValues>0.023378104 -0.118048541</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 221 0.159297556</internalNodes>
-            <leafValues>-0.029168658 0.216605842</leafValues>
+            <internalNodes>0 -1 248 -0.018979758</internalNodes>
+            <leafValues>0.193778843 -0.0256154966</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 212 0.00343947252</internalNodes>
-            <leafValues>-0.0296306498 0.187066987</leafValues>
+            <internalNodes>0 -1 170 0.0698092878</internalNodes>
+            <leafValues>0.0152929761 -0.426144987</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 241 -0.0919588357</internalNodes>
-            <leafValues>0.364104152 -0.0136045851</leafValues>
+            <internalNodes>0 -1 1 0.00161011354</internalNodes>
+            <leafValues>0.0568474978 -0.129794419</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 126 -0.0263405181</internalNodes>
-            <leafValues>0.149337456 -0.0386297703</leafValues>
+            <internalNodes>0 -1 172 0.0233905055</internalNodes>
+            <leafValues>-0.0654384792 0.143165648</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 225 -0.0297040399</internalNodes>
-            <leafValues>0.253246605 -0.0214815177</leafValues>
+            <internalNodes>0 -1 229 0.000348336442</internalNodes>
+            <leafValues>0.104560256 -0.0487978309</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 183 -0.470446795</internalNodes>
-            <leafValues>0.472178489 -0.00927764829</leafValues>
+            <internalNodes>0 -1 79 0.0720987841</internalNodes>
+            <leafValues>-0.153782785 0.0664528832</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 118 0.00604456104</internalNodes>
-            <leafValues>-0.0788104609 0.0875738114</leafValues>
+            <internalNodes>0 -1 193 0.0731667429</internalNodes>
+            <leafValues>-0.0246856213 0.202379063</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 184 -0.177074447</internalNodes>
-            <leafValues>0.323862076 -0.0144790486</leafValues>
+            <internalNodes>0 -1 347 -0.0135012968</internalNodes>
+            <leafValues>-0.364867955 0.0186915789</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 13 -0.194860354</internalNodes>
-            <leafValues>-0.603071153 0.0112217963</leafValues>
+            <internalNodes>0 -1 304 -0.0331043378</internalNodes>
+            <leafValues>0.112033047 -0.0685857683</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 115 -0.00552386558</internalNodes>
-            <leafValues>0.125158221 -0.0697261244</leafValues>
+            <internalNodes>0 -1 233 -0.0576160438</internalNodes>
+            <leafValues>-0.160600215 0.0574175566</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 119 -0.00877818093</internalNodes>
-            <leafValues>-0.368379146 0.0158979762</leafValues>
+            <internalNodes>0 -1 20 0.0452162065</internalNodes>
+            <leafValues>-0.0916962028 0.110352412</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 383 0.00519459788</internalNodes>
-            <leafValues>0.0130089791 -0.392019868</leafValues>
+            <internalNodes>0 -1 120 0.00183061464</internalNodes>
+            <leafValues>0.0884907097 -0.0474801846</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 384 -0.00107887434</internalNodes>
-            <leafValues>0.137415931 -0.0499469973</leafValues>
+            <internalNodes>0 -1 41 -0.0320195816</internalNodes>
+            <leafValues>0.132268354 -0.0519376509</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 122 -0.0190302189</internalNodes>
-            <leafValues>0.13830477 -0.0339109264</leafValues>
+            <internalNodes>0 -1 35 0.0485354327</internalNodes>
+            <leafValues>0.0127186514 -0.561123133</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 117 0.00704169413</internalNodes>
-            <leafValues>0.0108067803 -0.594978809</leafValues>
+            <internalNodes>0 -1 391 0.0140569052</internalNodes>
+            <leafValues>0.0160218589 -0.39948687</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 384 0.000540838111</internalNodes>
-            <leafValues>-0.0361371338 0.114488095</leafValues>
+            <internalNodes>0 -1 343 -0.00121585641</internalNodes>
+            <leafValues>0.14113605 -0.0523816906</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 404 -0.00345452852</internalNodes>
-            <leafValues>-0.233029082 0.0299830567</leafValues>
+            <internalNodes>0 -1 258 -0.0137588866</internalNodes>
+            <leafValues>-0.245181918 0.0327615216</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 243 0.769440472</internalNodes>
-            <leafValues>0.0110199712 -0.416162252</leafValues>
+            <internalNodes>0 -1 320 -0.0100225946</internalNodes>
+            <leafValues>-0.692950785 0.00903339684</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 176 -0.0151541792</internalNodes>
-            <leafValues>-0.427648038 0.0126776919</leafValues>
+            <internalNodes>0 -1 29 -0.0221110899</internalNodes>
+            <leafValues>-0.258111179 0.0250719935</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 141 0.182804644</internalNodes>
-            <leafValues>0.014087691 -0.296315521</leafValues>
+            <internalNodes>0 -1 157 0.000134056958</internalNodes>
+            <leafValues>-0.0972226337 0.0687454417</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 139 -0.00187408319</internalNodes>
-            <leafValues>0.0919352099 -0.0821101367</leafValues>
+            <internalNodes>0 -1 111 0.0152860871</internalNodes>
+            <leafValues>0.0303468723 -0.239806324</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 0 -0.00132559286</internalNodes>
-            <leafValues>-0.154876024 0.0346218646</leafValues>
+            <internalNodes>0 -1 39 -0.0147493146</internalNodes>
+            <leafValues>-0.598459005 0.00957454275</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 11 0.00314470707</internalNodes>
-            <leafValues>0.0351680852 -0.192510933</leafValues>
+            <internalNodes>0 -1 288 -0.0138605451</internalNodes>
+            <leafValues>0.131088182 -0.0329265557</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 100 0.0234170612</internalNodes>
-            <leafValues>-0.0548404567 0.131839171</leafValues>
+            <internalNodes>0 -1 283 0.000609259354</internalNodes>
+            <leafValues>0.0588508174 -0.104690574</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 96 -0.0160513502</internalNodes>
-            <leafValues>0.113744028 -0.0599663146</leafValues>
+            <internalNodes>0 -1 127 -0.102592304</internalNodes>
+            <leafValues>0.186356723 -0.0289935898</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 156 -0.00728496909</internalNodes>
-            <leafValues>-0.676676929 0.00866171531</leafValues>
+            <internalNodes>0 -1 82 -0.0377825648</internalNodes>
+            <leafValues>0.142315403 -0.0467983782</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 8 0.127777204</internalNodes>
-            <leafValues>0.0350601226 -0.1618644</leafValues>
+            <internalNodes>0 -1 260 0.107723162</internalNodes>
+            <leafValues>0.0335157551 -0.0637886599</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 27 -0.0786645785</internalNodes>
-            <leafValues>-0.102933504 0.0579732992</leafValues>
+            <internalNodes>0 -1 222 -0.00168305996</internalNodes>
+            <leafValues>0.114810832 -0.0729279071</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 276 -0.00155906542</internalNodes>
-            <leafValues>0.120251603 -0.059525568</leafValues>
+            <internalNodes>0 -1 201 0.0014154599</internalNodes>
+            <leafValues>-0.0727298036 0.102237619</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 234 -0.0112977857</internalNodes>
-            <leafValues>-0.198393464 0.0357751511</leafValues>
+            <internalNodes>0 -1 245 0.0258030705</internalNodes>
+            <leafValues>-0.0465736501 0.130447894</leafValues>
           </_>
           <_>
-            <internalNodes>0 -1 246 0.235801876</internalNodes>
-            <leafValues>0.0242790654 -0.269640744</leafValues>
+            <internalNodes>0 -1 292 -0.016074853</internalNodes>
+            <leafValues>0.142745391 -0.0425956845</leafValues>
+          </_>
+        </weakClassifiers>
+      </_>
+      <!-- stage 9 -->
+      <_>
+        <maxWeakCount>100</maxWeakCount>
+        <stageThreshold>-1.24800897</stageThreshold>
+        <weakClassifiers>
+          <_>
+            <internalNodes>0 -1 24 0.647853911</internalNodes>
+            <leafValues>-0.261496514 0.66748172</leafValues>
+          </_>
+          <_>
+            <internalNodes>0 -1 223 0.0601204894</internalNodes>
+            <leafValues>-0.253209382 0.310410261</leafValues>
+          </_>
+          <_>
+            <internalNodes>0 -1 106 -0.0287264604</internalNodes>
+            <leafValues>0.143101752 -0.338233501</leafValues>
+          </_>
+          <_>
+            <internalNodes>0 -1 258 0.0104432805</internalNodes>
+            <leafValues>0.0580691323 -0.386022359</leafValues>
+          </_>
+          <_>
+            <internalNodes>0 -1 358 -0.0548868366</internalNodes>
+            <leafValues>0.228051081 -0.0872472301</leafValues>
+          </_>
+          <_>
+            <internalNodes>0 -1 164 0.058418531</internalNodes>
+            <leafValues>-0.0814192742 0.227357402</leafValues>
+          </_>
+          <_>
+            <internalNodes>0 -1 119 0.0138763776</internalNodes>
+            <leafValues>-0.103600614 0.181607082</leafValues>
+          </_>
+          <_>
+            <internalNodes>0 -1 203 0.0596430041</internalNodes>
+            <leafValues>-0.033736065 0.332633823</leafValues>
+          </_>
+          <_>
+            <internalNodes>0 -1 318 0.00628582528</internalNodes>
+            <leafValues>0.0637200847 -0.268613011</leafValues>
+          </_>
+          <_>
+            <internalNodes>0 -1 2 0.0149081619</internalNodes>
+            <leafValues>0.0515581258 -0.304170072</leafValues>
+          </_>
+          <_>
+            <internalNodes>0 -1 158 0.0242371485</internalNodes>
+            <leafValues>0.0517792404 -0.295387357</leafValues>
+          </_>
+          <_>
+            <internalNodes>0 -1 202 0.0825330839</internalNodes>
+            <leafValues>-0.120206483 0.233694673</leafValues>
+          </_>
+          <_>
+            <internalNodes>0 -1 24 0.647853911</internalNodes>
+            <leafValues>0.00417793216 -0.012671506</leafValues>
+          </_>
+          <_>
+            <internalNodes>0 -1 24 0.647853911</internalNodes>
+            <leafValues>2.44412721e-08 -6.77854246e-07</leafValues>
+          </_>
+          <_>
+            <internalNodes>0 -1 24 0.647853911</internalNodes>
+            <leafValues>0 9.84810479e-15</leafValues>
+          </_>
+          <_>
+            <internalNodes>0 -1 24 0.647853911</internalNodes>
+            <leafValues>-6.80786849e-17 0</leafValues>
+          </_>
+          <_>
+            <internalNodes>0 -1 24 0.647853911</internalNodes>
+            <leafValues>6.80786849e-17 0</leafValues>
+          </_>
+          <_>
+            <internalNodes>0 -1 24 0.647853911</internalNodes>
+            <leafValues>-6.80786849e-17 0</leafValues>
+          </_>
+          <_>
+            <internalNodes>0 -1 24 0.647853911</internalNodes>
+            <leafValues>6.80786849e-17 0</leafValues>
+          </_>
+          <_>
+            <internalNodes>0 -1 24 0.647853911</internalNodes>
+            <leafValues>0 0</leafValues>
+          </_>
+          <_>
+            <internalNodes>0 -1 24 0.647853911</internalNodes>
+            <leafValues>0 0</leafValues>
+          </_>
+          <_>
+            <internalNodes>0 -1 24 0.647853911</internalNodes>
+            <leafValues>0 0</leafValues>
+          </_>
+          <_>
+            <internalNodes>0 -1 24 0.647853911</internalNodes>
+            <leafValues>0 0</leafValues>
+          </_>
+          <_>
+            <internalNodes>0 -1 24 0.647853911</internalNodes>
+            <leafValues>0 0</leafValues>
+          </_>
+          <_>
+            <internalNodes>0 -1 24 0.647853911</internalNodes>
+            <leafValues>0 0</leafValues>
+          </_>
+          <_>
+            <internalNodes>0 -1 24 0.647853911</internalNodes>
+            <leafValues>0 0</leafValues>
+          </_>
+          <_>
+            <internalNodes>0 -1 24 0.647853911</internalNodes>
+            <leafValues>0 0</leafValues>
+          </_>
+          <_>
+            <internalNodes>0 -1 24 0.647853911</internalNodes>
+            <leafValues>0 0</leafValues>
+          </_>
+          <_>
+            <internalNodes>0 -1 24 0.647853911</internalNodes>
+            <leafValues>0 0</leafValues>
+          </_>
+          <_>
+            <internalNodes>0 -1 24 0.647853911</internalNodes>
+            <leafValues>0 0</leafValues>
+          </_>
+          <_>
+            <internalNodes>0 -1 24 0.647853911</internalNodes>
+            <leafValues>0 0</leafValues>
+          </_>
+          <_>
+            <internalNodes>0 -1 24 0.647853911</internalNodes>
+            <leafValues>0 0</leafValues>
+          </_>
+          <_>
+            <internalNodes>0 -1 24 0.647853911</internalNodes>
+            <leafValues>0 0</leafValues>
+          </_>
+          <_>
+            <internalNodes>0 -1 24 0.647853911</internalNodes>
+            <leafValues>0 0</leafValues>
+          </_>
+          <_>
+            <internalNodes>0 -1 24 0.647853911</internalNodes>
+            <leafValues>0 0</leafValues>
+          </_>
+          <_>
+            <internalNodes>0 -1 24 0.647853911</internalNodes>
+            <leafValues>0 0</leafValues>
+          </_>
+          <_>
+            <internalNodes>0 -1 24 0.647853911</internalNodes>
+            <leafValues>0 0</leafValues>
+          </_>
+          <_>
+            <internalNodes>0 -1 24 0.647853911</internalNodes>
+            <leafValues>0 0</leafValues>
+          </_>
+          <_>
+            <internalNodes>0 -1 24 0.647853911</internalNodes>
+            <leafValues>0 0</leafValues>
+          </_>
+          <_>
+            <internalNodes>0 -1 24 0.647853911</internalNodes>
+            <leafValues>0 0</leafValues>
+          </_>
+          <_>
+            <internalNodes>0 -1 24 0.647853911</internalNodes>
+            <leafValues>0 0</leafValues>
+          </_>
+          <_>
+            <internalNodes>0 -1 24 0.647853911</internalNodes>
+            <leafValues>0 0</leafValues>
+          </_>
+          <_>
+            <internalNodes>0 -1 24 0.647853911</internalNodes>
+            <leafValues>0 0</leafValues>
+          </_>
+          <_>
+            <internalNodes>0 -1 24 0.647853911</internalNodes>
+            <leafValues>0 0</leafValues>
+          </_>
+          <_>
+            <internalNodes>0 -1 24 0.647853911</internalNodes>
+            <leafValues>0 0</leafValues>
+          </_>
+          <_>
+            <internalNodes>0 -1 24 0.647853911</internalNodes>
+            <leafValues>0 0</leafValues>
+          </_>
+          <_>
+            <internalNodes>0 -1 24 0.647853911</internalNodes>
+            <leafValues>0 0</leafValues>
+          </_>
+          <_>
+            <internalNodes>0 -1 24 0.647853911</internalNodes>
+            <leafValues>0 0</leafValues>
+          </_>
+          <_>
+            <internalNodes>0 -1 24 0.647853911</internalNodes>
+            <leafValues>0 0</leafValues>
+          </_>
+          <_>
+            <internalNodes>0 -1 24 0.647853911</internalNodes>
+            <leafValues>0 0</leafValues>
+          </_>
+          <_>
+            <internalNodes>0 -1 24 0.647853911</internalNodes>
+            <leafValues>0 0</leafValues>
+          </_>
+          <_>
+            <internalNodes>0 -1 24 0.647853911</internalNodes>
+            <leafValues>0 0</leafValues>
+          </_>
+          <_>
+            <internalNodes>0 -1 24 0.647853911</internalNodes>
+            <leafValues>0 0</leafValues>
+          </_>
+          <_>
+            <internalNodes>0 -1 24 0.647853911</internalNodes>
+            <leafValues>0 0</leafValues>
+          </_>
+          <_>
+            <internalNodes>0 -1 24 0.647853911</internalNodes>
+            <leafValues>0 0</leafValues>
+          </_>
+          <_>
+            <internalNodes>0 -1 24 0.647853911</internalNodes>
+            <leafValues>0 0</leafValues>
+          </_>
+          <_>
+            <internalNodes>0 -1 24 0.647853911</internalNodes>
+            <leafValues>0 0</leafValues>
+          </_>
+          <_>
+            <internalNodes>0 -1 24 0.647853911</internalNodes>
+            <leafValues>0 0</leafValues>
+          </_>
+          <_>
+            <internalNodes>0 -1 24 0.647853911</internalNodes>
+            <leafValues>0 0</leafValues>
+          </_>
+          <_>
+            <internalNodes>0 -1 24 0.647853911</internalNodes>
+            <leafValues>0 0</leafValues>
+          </_>
+          <_>
+            <internalNodes>0 -1 24 0.647853911</internalNodes>
+            <leafValues>0 0</leafValues>
+          </_>
+          <_>
+            <internalNodes>0 -1 24 0.647853911</internalNodes>
+            <leafValues>0 0</leafValues>
+          </_>
+          <_>
+            <internalNodes>0 -1 24 0.647853911</internalNodes>
+            <leafValues>0 0</leafValues>
+          </_>
+          <_>
+            <internalNodes>0 -1 24 0.647853911</internalNodes>
+            <leafValues>0 0</leafValues>
+          </_>
+          <_>
+            <internalNodes>0 -1 24 0.647853911</internalNodes>
+            <leafValues>0 0</leafValues>
+          </_>
+          <_>
+            <internalNodes>0 -1 24 0.647853911</internalNodes>
+            <leafValues>0 0</leafValues>
+          </_>
+          <_>
+            <internalNodes>0 -1 24 0.647853911</internalNodes>
+            <leafValues>0 0</leafValues>
+          </_>
+          <_>
+            <internalNodes>0 -1 24 0.647853911</internalNodes>
+            <leafValues>0 0</leafValues>
+          </_>
+          <_>
+            <internalNodes>0 -1 24 0.647853911</internalNodes>
+            <leafValues>0 0</leafValues>
+          </_>
+          <_>
+            <internalNodes>0 -1 24 0.647853911</internalNodes>
+            <leafValues>0 0</leafValues>
+          </_>
+          <_>
+            <internalNodes>0 -1 24 0.647853911</internalNodes>
+            <leafValues>0 0</leafValues>
+          </_>
+          <_>
+            <internalNodes>0 -1 24 0.647853911</internalNodes>
+            <leafValues>0 0</leafValues>
+          </_>
+          <_>
+            <internalNodes>0 -1 24 0.647853911</internalNodes>
+            <leafValues>0 0</leafValues>
+          </_>
+          <_>
+            <internalNodes>0 -1 24 0.647853911</internalNodes>
+            <leafValues>0 0</leafValues>
+          </_>
+          <_>
+            <internalNodes>0 -1 24 0.647853911</internalNodes>
+            <leafValues>0 0</leafValues>
+          </_>
+          <_>
+            <internalNodes>0 -1 24 0.647853911</internalNodes>
+            <leafValues>0 0</leafValues>
+          </_>
+          <_>
+            <internalNodes>0 -1 24 0.647853911</internalNodes>
+            <leafValues>0 0</leafValues>
+          </_>
+          <_>
+            <internalNodes>0 -1 24 0.647853911</internalNodes>
+            <leafValues>0 0</leafValues>
+          </_>
+          <_>
+            <internalNodes>0 -1 24 0.647853911</internalNodes>
+            <leafValues>0 0</leafValues>
+          </_>
+          <_>
+            <internalNodes>0 -1 24 0.647853911</internalNodes>
+            <leafValues>0 0</leafValues>
+          </_>
+          <_>
+            <internalNodes>0 -1 24 0.647853911</internalNodes>
+            <leafValues>0 0</leafValues>
+          </_>
+          <_>
+            <internalNodes>0 -1 24 0.647853911</internalNodes>
+            <leafValues>0 0</leafValues>
+          </_>
+          <_>
+            <internalNodes>0 -1 24 0.647853911</internalNodes>
+            <leafValues>0 0</leafValues>
+          </_>
+          <_>
+            <internalNodes>0 -1 24 0.647853911</internalNodes>
+            <leafValues>0 0</leafValues>
+          </_>
+          <_>
+            <internalNodes>0 -1 24 0.647853911</internalNodes>
+            <leafValues>0 0</leafValues>
+          </_>
+          <_>
+            <internalNodes>0 -1 24 0.647853911</internalNodes>
+            <leafValues>0 0</leafValues>
+          </_>
+          <_>
+            <internalNodes>0 -1 24 0.647853911</internalNodes>
+            <leafValues>0 0</leafValues>
+          </_>
+          <_>
+            <internalNodes>0 -1 24 0.647853911</internalNodes>
+            <leafValues>0 0</leafValues>
+          </_>
+          <_>
+            <internalNodes>0 -1 24 0.647853911</internalNodes>
+            <leafValues>0 0</leafValues>
+          </_>
+          <_>
+            <internalNodes>0 -1 24 0.647853911</internalNodes>
+            <leafValues>0 0</leafValues>
+          </_>
+          <_>
+            <internalNodes>0 -1 24 0.647853911</internalNodes>
+            <leafValues>0 0</leafValues>
+          </_>
+          <_>
+            <internalNodes>0 -1 24 0.647853911</internalNodes>
+            <leafValues>0 0</leafValues>
+          </_>
+          <_>
+            <internalNodes>0 -1 24 0.647853911</internalNodes>
+            <leafValues>0 0</leafValues>
+          </_>
+          <_>
+            <internalNodes>0 -1 24 0.647853911</internalNodes>
+            <leafValues>0 0</leafValues>
+          </_>
+          <_>
+            <internalNodes>0 -1 24 0.647853911</internalNodes>
+            <leafValues>0 0</leafValues>
+          </_>
+          <_>
+            <internalNodes>0 -1 24 0.647853911</internalNodes>
+            <leafValues>0 0</leafValues>
+          </_>
+          <_>
+            <internalNodes>0 -1 24 0.647853911</internalNodes>
+            <leafValues>0 0</leafValues>
+          </_>
+          <_>
+            <internalNodes>0 -1 24 0.647853911</internalNodes>
+            <leafValues>0 0</leafValues>
+          </_>
+          <_>
+            <internalNodes>0 -1 24 0.647853911</internalNodes>
+            <leafValues>0 0</leafValues>
+          </_>
+          <_>
+            <internalNodes>0 -1 24 0.647853911</internalNodes>
+            <leafValues>0 0</leafValues>
           </_>
         </weakClassifiers>
       </_>
@@ -2567,6 +2858,14 @@
       </_>
       <_>
         <rects>
+          <_>0 0 2 6 -1</_>
+          <_>0 0 1 3 2</_>
+          <_>1 3 1 3 2</_>
+        </rects>
+        <tilted>0</tilted>
+      </_>
+      <_>
+        <rects>
           <_>0 0 1 12 -1</_>
           <_>0 4 1 4 3</_>
         </rects>
@@ -2574,50 +2873,44 @@
       </_>
       <_>
         <rects>
-          <_>0 0 3 19 -1</_>
-          <_>1 0 1 19 3</_>
+          <_>0 0 2 6 -1</_>
+          <_>0 3 2 3 2</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
-          <_>0 0 2 4 -1</_>
-          <_>0 2 2 2 2</_>
+          <_>0 0 2 9 -1</_>
+          <_>0 3 2 3 3</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
-          <_>0 0 3 3 -1</_>
-          <_>0 1 3 1 3</_>
+          <_>0 0 12 1 -1</_>
+          <_>4 0 4 1 3</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
-          <_>0 0 3 6 -1</_>
-          <_>0 2 3 2 3</_>
+          <_>0 0 8 2 -1</_>
+          <_>0 0 4 1 2</_>
+          <_>4 1 4 1 2</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
-          <_>0 0 9 4 -1</_>
-          <_>3 0 3 4 3</_>
+          <_>0 0 12 2 -1</_>
+          <_>4 0 4 2 3</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
-          <_>0 0 4 2 -1</_>
-          <_>0 1 4 1 2</_>
-        </rects>
-        <tilted>0</tilted>
-      </_>
-      <_>
-        <rects>
-          <_>0 0 12 8 -1</_>
-          <_>6 0 6 8 2</_>
+          <_>0 0 6 9 -1</_>
+          <_>0 3 6 3 3</_>
         </rects>
         <tilted>0</tilted>
       </_>
@@ -2630,8 +2923,15 @@
       </_>
       <_>
         <rects>
-          <_>0 0 7 2 -1</_>
-          <_>0 1 7 1 2</_>
+          <_>0 0 12 12 -1</_>
+          <_>6 0 6 12 2</_>
+        </rects>
+        <tilted>0</tilted>
+      </_>
+      <_>
+        <rects>
+          <_>0 1 3 1 -1</_>
+          <_>1 1 1 1 3</_>
         </rects>
         <tilted>0</tilted>
       </_>
@@ -2644,22 +2944,8 @@
       </_>
       <_>
         <rects>
-          <_>0 1 1 12 -1</_>
-          <_>0 5 1 4 3</_>
-        </rects>
-        <tilted>0</tilted>
-      </_>
-      <_>
-        <rects>
-          <_>0 1 3 18 -1</_>
-          <_>0 7 3 6 3</_>
-        </rects>
-        <tilted>0</tilted>
-      </_>
-      <_>
-        <rects>
-          <_>0 1 12 9 -1</_>
-          <_>4 1 4 9 3</_>
+          <_>0 1 8 6 -1</_>
+          <_>4 1 4 6 2</_>
         </rects>
         <tilted>0</tilted>
       </_>
@@ -2672,57 +2958,44 @@
       </_>
       <_>
         <rects>
-          <_>0 1 12 4 -1</_>
-          <_>6 1 6 4 2</_>
+          <_>0 1 10 18 -1</_>
+          <_>0 1 5 9 2</_>
+          <_>5 10 5 9 2</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
-          <_>0 1 8 2 -1</_>
-          <_>0 2 8 1 2</_>
+          <_>0 1 12 3 -1</_>
+          <_>6 1 6 3 2</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
-          <_>0 1 11 9 -1</_>
-          <_>0 4 11 3 3</_>
+          <_>0 1 6 12 -1</_>
+          <_>0 7 6 6 2</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
-          <_>0 2 3 17 -1</_>
-          <_>1 2 1 17 3</_>
+          <_>0 2 6 18 -1</_>
+          <_>2 2 2 18 3</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
-          <_>0 2 2 4 -1</_>
-          <_>0 4 2 2 2</_>
+          <_>0 2 12 9 -1</_>
+          <_>4 2 4 9 3</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
-          <_>0 2 12 12 -1</_>
-          <_>4 2 4 12 3</_>
-        </rects>
-        <tilted>0</tilted>
-      </_>
-      <_>
-        <rects>
-          <_>0 2 8 10 -1</_>
-          <_>0 7 8 5 2</_>
-        </rects>
-        <tilted>0</tilted>
-      </_>
-      <_>
-        <rects>
-          <_>0 3 1 12 -1</_>
-          <_>0 7 1 4 3</_>
+          <_>0 2 11 9 -1</_>
+          <_>0 5 11 3 3</_>
         </rects>
         <tilted>0</tilted>
       </_>
@@ -2735,41 +3008,6 @@
       </_>
       <_>
         <rects>
-          <_>0 3 4 8 -1</_>
-          <_>2 3 2 8 2</_>
-        </rects>
-        <tilted>0</tilted>
-      </_>
-      <_>
-        <rects>
-          <_>0 3 9 7 -1</_>
-          <_>3 3 3 7 3</_>
-        </rects>
-        <tilted>0</tilted>
-      </_>
-      <_>
-        <rects>
-          <_>0 3 12 11 -1</_>
-          <_>6 3 6 11 2</_>
-        </rects>
-        <tilted>0</tilted>
-      </_>
-      <_>
-        <rects>
-          <_>0 3 8 2 -1</_>
-          <_>0 4 8 1 2</_>
-        </rects>
-        <tilted>0</tilted>
-      </_>
-      <_>
-        <rects>
-          <_>0 4 1 6 -1</_>
-          <_>0 7 1 3 2</_>
-        </rects>
-        <tilted>0</tilted>
-      </_>
-      <_>
-        <rects>
           <_>0 4 6 14 -1</_>
           <_>2 4 2 14 3</_>
         </rects>
@@ -2777,8 +3015,15 @@
       </_>
       <_>
         <rects>
-          <_>0 4 12 9 -1</_>
-          <_>4 4 4 9 3</_>
+          <_>0 4 6 6 -1</_>
+          <_>3 4 3 6 2</_>
+        </rects>
+        <tilted>0</tilted>
+      </_>
+      <_>
+        <rects>
+          <_>0 4 12 10 -1</_>
+          <_>4 4 4 10 3</_>
         </rects>
         <tilted>0</tilted>
       </_>
@@ -2791,22 +3036,36 @@
       </_>
       <_>
         <rects>
-          <_>0 5 1 2 -1</_>
-          <_>0 6 1 1 2</_>
+          <_>0 4 9 6 -1</_>
+          <_>0 6 9 2 3</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
-          <_>0 5 1 12 -1</_>
-          <_>0 9 1 4 3</_>
+          <_>0 5 1 9 -1</_>
+          <_>0 8 1 3 3</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
-          <_>0 5 6 5 -1</_>
-          <_>2 5 2 5 3</_>
+          <_>0 5 1 8 -1</_>
+          <_>0 9 1 4 2</_>
+        </rects>
+        <tilted>0</tilted>
+      </_>
+      <_>
+        <rects>
+          <_>0 5 1 10 -1</_>
+          <_>0 10 1 5 2</_>
+        </rects>
+        <tilted>0</tilted>
+      </_>
+      <_>
+        <rects>
+          <_>0 5 1 14 -1</_>
+          <_>0 12 1 7 2</_>
         </rects>
         <tilted>0</tilted>
       </_>
@@ -2819,50 +3078,43 @@
       </_>
       <_>
         <rects>
-          <_>0 5 12 12 -1</_>
-          <_>6 5 6 12 2</_>
+          <_>0 5 9 4 -1</_>
+          <_>3 5 3 4 3</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
-          <_>0 5 11 6 -1</_>
-          <_>0 7 11 2 3</_>
+          <_>0 5 9 5 -1</_>
+          <_>3 5 3 5 3</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
-          <_>0 5 11 14 -1</_>
-          <_>0 12 11 7 2</_>
+          <_>0 5 12 8 -1</_>
+          <_>4 5 4 8 3</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
-          <_>0 5 12 14 -1</_>
-          <_>0 12 12 7 2</_>
+          <_>0 5 12 3 -1</_>
+          <_>0 6 12 1 3</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
-          <_>0 6 1 10 -1</_>
-          <_>0 11 1 5 2</_>
+          <_>0 6 1 3 -1</_>
+          <_>0 7 1 1 3</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
-          <_>0 6 3 7 -1</_>
-          <_>1 6 1 7 3</_>
-        </rects>
-        <tilted>0</tilted>
-      </_>
-      <_>
-        <rects>
-          <_>0 6 2 6 -1</_>
-          <_>0 8 2 2 3</_>
+          <_>0 6 1 12 -1</_>
+          <_>0 10 1 4 3</_>
         </rects>
         <tilted>0</tilted>
       </_>
@@ -2882,58 +3134,51 @@
       </_>
       <_>
         <rects>
-          <_>0 6 6 14 -1</_>
-          <_>0 6 3 7 2</_>
-          <_>3 13 3 7 2</_>
+          <_>0 6 12 1 -1</_>
+          <_>4 6 4 1 3</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
-          <_>0 6 12 2 -1</_>
-          <_>4 6 4 2 3</_>
+          <_>0 7 4 10 -1</_>
+          <_>0 7 2 5 2</_>
+          <_>2 12 2 5 2</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
-          <_>0 6 12 11 -1</_>
-          <_>4 6 4 11 3</_>
+          <_>0 7 6 2 -1</_>
+          <_>3 7 3 2 2</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
-          <_>0 7 12 13 -1</_>
-          <_>4 7 4 13 3</_>
+          <_>0 7 5 3 -1</_>
+          <_>0 8 5 1 3</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
-          <_>0 8 2 1 -1</_>
-          <_>1 8 1 1 2</_>
+          <_>0 8 3 1 -1</_>
+          <_>1 8 1 1 3</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
-          <_>0 8 2 4 -1</_>
-          <_>0 10 2 2 2</_>
+          <_>0 8 4 8 -1</_>
+          <_>2 8 2 8 2</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
-          <_>0 8 6 3 -1</_>
-          <_>3 8 3 3 2</_>
-        </rects>
-        <tilted>0</tilted>
-      </_>
-      <_>
-        <rects>
-          <_>0 9 3 1 -1</_>
-          <_>1 9 1 1 3</_>
+          <_>0 8 12 11 -1</_>
+          <_>6 8 6 11 2</_>
         </rects>
         <tilted>0</tilted>
       </_>
@@ -2947,51 +3192,57 @@
       </_>
       <_>
         <rects>
-          <_>0 9 2 3 -1</_>
-          <_>0 10 2 1 3</_>
+          <_>0 9 1 4 -1</_>
+          <_>0 11 1 2 2</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
-          <_>0 9 6 4 -1</_>
-          <_>0 9 3 2 2</_>
-          <_>3 11 3 2 2</_>
+          <_>0 9 6 2 -1</_>
+          <_>2 9 2 2 3</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
-          <_>0 9 6 4 -1</_>
-          <_>3 9 3 4 2</_>
+          <_>0 9 6 3 -1</_>
+          <_>2 9 2 3 3</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
-          <_>0 9 6 7 -1</_>
-          <_>3 9 3 7 2</_>
+          <_>0 9 12 11 -1</_>
+          <_>4 9 4 11 3</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
-          <_>0 9 12 5 -1</_>
-          <_>4 9 4 5 3</_>
+          <_>0 10 3 6 -1</_>
+          <_>1 10 1 6 3</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
-          <_>0 10 1 8 -1</_>
-          <_>0 14 1 4 2</_>
+          <_>0 10 6 1 -1</_>
+          <_>3 10 3 1 2</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
-          <_>0 10 4 10 -1</_>
-          <_>2 10 2 10 2</_>
+          <_>0 10 6 7 -1</_>
+          <_>3 10 3 7 2</_>
+        </rects>
+        <tilted>0</tilted>
+      </_>
+      <_>
+        <rects>
+          <_>0 10 6 10 -1</_>
+          <_>3 10 3 10 2</_>
         </rects>
         <tilted>0</tilted>
       </_>
@@ -3004,29 +3255,29 @@
       </_>
       <_>
         <rects>
-          <_>0 11 2 8 -1</_>
-          <_>0 15 2 4 2</_>
+          <_>0 11 3 8 -1</_>
+          <_>1 11 1 8 3</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
-          <_>0 12 1 4 -1</_>
-          <_>0 14 1 2 2</_>
+          <_>0 11 4 7 -1</_>
+          <_>2 11 2 7 2</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
-          <_>0 12 2 6 -1</_>
-          <_>1 12 1 6 2</_>
+          <_>0 11 11 2 -1</_>
+          <_>0 12 11 1 2</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
-          <_>0 12 3 8 -1</_>
-          <_>1 12 1 8 3</_>
+          <_>0 12 1 6 -1</_>
+          <_>0 14 1 2 3</_>
         </rects>
         <tilted>0</tilted>
       </_>
@@ -3039,15 +3290,29 @@
       </_>
       <_>
         <rects>
-          <_>0 12 12 1 -1</_>
-          <_>4 12 4 1 3</_>
+          <_>0 13 4 3 -1</_>
+          <_>0 14 4 1 3</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
-          <_>0 13 12 3 -1</_>
-          <_>0 14 12 1 3</_>
+          <_>0 14 2 3 -1</_>
+          <_>0 15 2 1 3</_>
+        </rects>
+        <tilted>0</tilted>
+      </_>
+      <_>
+        <rects>
+          <_>0 15 9 3 -1</_>
+          <_>0 16 9 1 3</_>
+        </rects>
+        <tilted>0</tilted>
+      </_>
+      <_>
+        <rects>
+          <_>0 16 1 4 -1</_>
+          <_>0 18 1 2 2</_>
         </rects>
         <tilted>0</tilted>
       </_>
@@ -3067,13 +3332,6 @@
       </_>
       <_>
         <rects>
-          <_>0 17 9 3 -1</_>
-          <_>3 17 3 3 3</_>
-        </rects>
-        <tilted>0</tilted>
-      </_>
-      <_>
-        <rects>
           <_>0 17 12 1 -1</_>
           <_>4 17 4 1 3</_>
         </rects>
@@ -3081,22 +3339,22 @@
       </_>
       <_>
         <rects>
-          <_>0 17 5 2 -1</_>
-          <_>0 18 5 1 2</_>
+          <_>0 17 9 3 -1</_>
+          <_>0 18 9 1 3</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
-          <_>0 17 10 2 -1</_>
-          <_>5 17 5 2 2</_>
+          <_>0 17 12 2 -1</_>
+          <_>0 18 12 1 2</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
-          <_>0 18 12 1 -1</_>
-          <_>4 18 4 1 3</_>
+          <_>0 18 4 2 -1</_>
+          <_>2 18 2 2 2</_>
         </rects>
         <tilted>0</tilted>
       </_>
@@ -3104,20 +3362,6 @@
         <rects>
           <_>0 18 8 2 -1</_>
           <_>4 18 4 2 2</_>
-        </rects>
-        <tilted>0</tilted>
-      </_>
-      <_>
-        <rects>
-          <_>0 18 12 1 -1</_>
-          <_>6 18 6 1 2</_>
-        </rects>
-        <tilted>0</tilted>
-      </_>
-      <_>
-        <rects>
-          <_>0 19 6 1 -1</_>
-          <_>2 19 2 1 3</_>
         </rects>
         <tilted>0</tilted>
       </_>
@@ -3131,14 +3375,8 @@
       <_>
         <rects>
           <_>1 0 4 10 -1</_>
-          <_>3 0 2 10 2</_>
-        </rects>
-        <tilted>0</tilted>
-      </_>
-      <_>
-        <rects>
-          <_>1 0 6 10 -1</_>
-          <_>3 0 2 10 3</_>
+          <_>1 0 2 5 2</_>
+          <_>3 5 2 5 2</_>
         </rects>
         <tilted>0</tilted>
       </_>
@@ -3151,8 +3389,8 @@
       </_>
       <_>
         <rects>
-          <_>1 0 10 1 -1</_>
-          <_>6 0 5 1 2</_>
+          <_>1 0 10 2 -1</_>
+          <_>6 0 5 2 2</_>
         </rects>
         <tilted>0</tilted>
       </_>
@@ -3166,22 +3404,15 @@
       </_>
       <_>
         <rects>
-          <_>1 0 6 18 -1</_>
-          <_>1 9 6 9 2</_>
+          <_>1 0 11 10 -1</_>
+          <_>1 5 11 5 2</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
-          <_>1 0 7 20 -1</_>
-          <_>1 10 7 10 2</_>
-        </rects>
-        <tilted>0</tilted>
-      </_>
-      <_>
-        <rects>
-          <_>1 1 2 4 -1</_>
-          <_>1 3 2 2 2</_>
+          <_>1 0 11 18 -1</_>
+          <_>1 6 11 6 3</_>
         </rects>
         <tilted>0</tilted>
       </_>
@@ -3194,23 +3425,36 @@
       </_>
       <_>
         <rects>
-          <_>1 1 11 6 -1</_>
-          <_>1 3 11 2 3</_>
+          <_>1 1 8 2 -1</_>
+          <_>1 2 8 1 2</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
-          <_>1 2 10 18 -1</_>
-          <_>1 2 5 9 2</_>
-          <_>6 11 5 9 2</_>
+          <_>1 1 8 6 -1</_>
+          <_>1 3 8 2 3</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
-          <_>1 3 6 9 -1</_>
-          <_>3 3 2 9 3</_>
+          <_>1 2 6 10 -1</_>
+          <_>3 2 2 10 3</_>
+        </rects>
+        <tilted>0</tilted>
+      </_>
+      <_>
+        <rects>
+          <_>1 2 9 8 -1</_>
+          <_>4 2 3 8 3</_>
+        </rects>
+        <tilted>0</tilted>
+      </_>
+      <_>
+        <rects>
+          <_>1 3 1 3 -1</_>
+          <_>1 4 1 1 3</_>
         </rects>
         <tilted>0</tilted>
       </_>
@@ -3223,30 +3467,9 @@
       </_>
       <_>
         <rects>
-          <_>1 3 10 3 -1</_>
-          <_>1 4 10 1 3</_>
-        </rects>
-        <tilted>0</tilted>
-      </_>
-      <_>
-        <rects>
-          <_>1 3 10 9 -1</_>
-          <_>1 6 10 3 3</_>
-        </rects>
-        <tilted>0</tilted>
-      </_>
-      <_>
-        <rects>
-          <_>1 4 6 5 -1</_>
-          <_>3 4 2 5 3</_>
-        </rects>
-        <tilted>0</tilted>
-      </_>
-      <_>
-        <rects>
-          <_>1 4 6 2 -1</_>
-          <_>1 4 3 1 2</_>
-          <_>4 5 3 1 2</_>
+          <_>1 4 4 8 -1</_>
+          <_>1 4 2 4 2</_>
+          <_>3 8 2 4 2</_>
         </rects>
         <tilted>0</tilted>
       </_>
@@ -3259,29 +3482,8 @@
       </_>
       <_>
         <rects>
-          <_>1 5 1 14 -1</_>
-          <_>1 12 1 7 2</_>
-        </rects>
-        <tilted>0</tilted>
-      </_>
-      <_>
-        <rects>
-          <_>1 5 6 3 -1</_>
-          <_>3 5 2 3 3</_>
-        </rects>
-        <tilted>0</tilted>
-      </_>
-      <_>
-        <rects>
-          <_>1 5 4 11 -1</_>
-          <_>3 5 2 11 2</_>
-        </rects>
-        <tilted>0</tilted>
-      </_>
-      <_>
-        <rects>
-          <_>1 5 9 4 -1</_>
-          <_>4 5 3 4 3</_>
+          <_>1 5 1 3 -1</_>
+          <_>1 6 1 1 3</_>
         </rects>
         <tilted>0</tilted>
       </_>
@@ -3294,50 +3496,29 @@
       </_>
       <_>
         <rects>
-          <_>1 5 11 4 -1</_>
-          <_>1 7 11 2 2</_>
+          <_>1 6 3 4 -1</_>
+          <_>2 6 1 4 3</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
-          <_>1 6 9 3 -1</_>
-          <_>4 6 3 3 3</_>
+          <_>1 6 4 11 -1</_>
+          <_>3 6 2 11 2</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
-          <_>1 7 6 5 -1</_>
-          <_>3 7 2 5 3</_>
+          <_>1 7 4 12 -1</_>
+          <_>3 7 2 12 2</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
-          <_>1 7 6 11 -1</_>
-          <_>3 7 2 11 3</_>
-        </rects>
-        <tilted>0</tilted>
-      </_>
-      <_>
-        <rects>
-          <_>1 7 4 13 -1</_>
-          <_>3 7 2 13 2</_>
-        </rects>
-        <tilted>0</tilted>
-      </_>
-      <_>
-        <rects>
-          <_>1 7 6 2 -1</_>
-          <_>1 8 6 1 2</_>
-        </rects>
-        <tilted>0</tilted>
-      </_>
-      <_>
-        <rects>
-          <_>1 7 9 12 -1</_>
-          <_>1 11 9 4 3</_>
+          <_>1 8 2 3 -1</_>
+          <_>2 8 1 3 2</_>
         </rects>
         <tilted>0</tilted>
       </_>
@@ -3357,107 +3538,57 @@
       </_>
       <_>
         <rects>
-          <_>1 8 3 4 -1</_>
-          <_>1 10 3 2 2</_>
+          <_>1 9 4 6 -1</_>
+          <_>1 11 4 2 3</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
-          <_>1 8 7 6 -1</_>
-          <_>1 11 7 3 2</_>
+          <_>1 10 1 4 -1</_>
+          <_>1 12 1 2 2</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
-          <_>1 9 3 3 -1</_>
-          <_>2 9 1 3 3</_>
+          <_>1 10 3 8 -1</_>
+          <_>2 10 1 8 3</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
-          <_>1 9 6 10 -1</_>
-          <_>4 9 3 10 2</_>
+          <_>1 10 4 6 -1</_>
+          <_>1 13 4 3 2</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
-          <_>1 10 1 3 -1</_>
-          <_>1 11 1 1 3</_>
+          <_>1 11 9 6 -1</_>
+          <_>4 11 3 6 3</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
-          <_>1 10 2 10 -1</_>
-          <_>2 10 1 10 2</_>
+          <_>1 12 6 3 -1</_>
+          <_>3 12 2 3 3</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
-          <_>1 11 3 1 -1</_>
-          <_>2 11 1 1 3</_>
+          <_>1 12 9 2 -1</_>
+          <_>4 12 3 2 3</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
-          <_>1 11 1 3 -1</_>
-          <_>1 12 1 1 3</_>
-        </rects>
-        <tilted>0</tilted>
-      </_>
-      <_>
-        <rects>
-          <_>1 11 2 2 -1</_>
-          <_>1 11 1 1 2</_>
-          <_>2 12 1 1 2</_>
-        </rects>
-        <tilted>0</tilted>
-      </_>
-      <_>
-        <rects>
-          <_>1 11 3 4 -1</_>
-          <_>1 13 3 2 2</_>
-        </rects>
-        <tilted>0</tilted>
-      </_>
-      <_>
-        <rects>
-          <_>1 11 6 6 -1</_>
-          <_>1 13 6 2 3</_>
-        </rects>
-        <tilted>0</tilted>
-      </_>
-      <_>
-        <rects>
-          <_>1 11 11 8 -1</_>
-          <_>1 15 11 4 2</_>
-        </rects>
-        <tilted>0</tilted>
-      </_>
-      <_>
-        <rects>
-          <_>1 12 3 5 -1</_>
-          <_>2 12 1 5 3</_>
-        </rects>
-        <tilted>0</tilted>
-      </_>
-      <_>
-        <rects>
-          <_>1 12 6 5 -1</_>
-          <_>3 12 2 5 3</_>
-        </rects>
-        <tilted>0</tilted>
-      </_>
-      <_>
-        <rects>
-          <_>1 12 9 7 -1</_>
-          <_>4 12 3 7 3</_>
+          <_>1 12 9 8 -1</_>
+          <_>4 12 3 8 3</_>
         </rects>
         <tilted>0</tilted>
       </_>
@@ -3470,51 +3601,64 @@
       </_>
       <_>
         <rects>
-          <_>1 14 10 3 -1</_>
-          <_>1 15 10 1 3</_>
+          <_>1 12 10 8 -1</_>
+          <_>1 16 10 4 2</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
-          <_>1 15 1 2 -1</_>
-          <_>1 16 1 1 2</_>
+          <_>1 13 6 5 -1</_>
+          <_>3 13 2 5 3</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
-          <_>1 15 3 5 -1</_>
-          <_>2 15 1 5 3</_>
+          <_>1 15 2 4 -1</_>
+          <_>2 15 1 4 2</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
-          <_>1 16 8 4 -1</_>
-          <_>1 18 8 2 2</_>
+          <_>1 16 11 3 -1</_>
+          <_>1 17 11 1 3</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
-          <_>1 17 3 1 -1</_>
-          <_>2 17 1 1 3</_>
+          <_>1 18 2 2 -1</_>
+          <_>2 18 1 2 2</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
-          <_>1 17 10 3 -1</_>
-          <_>6 17 5 3 2</_>
+          <_>1 18 6 2 -1</_>
+          <_>3 18 2 2 3</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
-          <_>2 0 2 12 -1</_>
-          <_>2 0 1 6 2</_>
-          <_>3 6 1 6 2</_>
+          <_>1 18 11 2 -1</_>
+          <_>1 19 11 1 2</_>
+        </rects>
+        <tilted>0</tilted>
+      </_>
+      <_>
+        <rects>
+          <_>1 19 3 1 -1</_>
+          <_>2 19 1 1 3</_>
+        </rects>
+        <tilted>0</tilted>
+      </_>
+      <_>
+        <rects>
+          <_>1 19 4 1 -1</_>
+          <_>3 19 2 1 2</_>
         </rects>
         <tilted>0</tilted>
       </_>
@@ -3527,15 +3671,8 @@
       </_>
       <_>
         <rects>
-          <_>2 0 6 4 -1</_>
-          <_>2 2 6 2 2</_>
-        </rects>
-        <tilted>0</tilted>
-      </_>
-      <_>
-        <rects>
-          <_>2 0 7 9 -1</_>
-          <_>2 3 7 3 3</_>
+          <_>2 0 6 10 -1</_>
+          <_>4 0 2 10 3</_>
         </rects>
         <tilted>0</tilted>
       </_>
@@ -3555,37 +3692,30 @@
       </_>
       <_>
         <rects>
-          <_>2 0 9 6 -1</_>
-          <_>2 3 9 3 2</_>
-        </rects>
-        <tilted>0</tilted>
-      </_>
-      <_>
-        <rects>
-          <_>2 1 3 1 -1</_>
-          <_>3 1 1 1 3</_>
-        </rects>
-        <tilted>0</tilted>
-      </_>
-      <_>
-        <rects>
           <_>2 1 2 12 -1</_>
-          <_>2 5 2 4 3</_>
+          <_>2 1 1 6 2</_>
+          <_>3 7 1 6 2</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
-          <_>2 1 6 4 -1</_>
-          <_>2 1 3 2 2</_>
-          <_>5 3 3 2 2</_>
+          <_>2 2 7 4 -1</_>
+          <_>2 4 7 2 2</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
-          <_>2 3 1 3 -1</_>
-          <_>2 4 1 1 3</_>
+          <_>2 2 7 12 -1</_>
+          <_>2 6 7 4 3</_>
+        </rects>
+        <tilted>0</tilted>
+      </_>
+      <_>
+        <rects>
+          <_>2 2 8 3 -1</_>
+          <_>2 3 8 1 3</_>
         </rects>
         <tilted>0</tilted>
       </_>
@@ -3598,15 +3728,29 @@
       </_>
       <_>
         <rects>
-          <_>2 3 3 3 -1</_>
-          <_>2 4 3 1 3</_>
+          <_>2 4 3 11 -1</_>
+          <_>3 4 1 11 3</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
-          <_>2 4 6 2 -1</_>
-          <_>4 4 2 2 3</_>
+          <_>2 4 9 1 -1</_>
+          <_>5 4 3 1 3</_>
+        </rects>
+        <tilted>0</tilted>
+      </_>
+      <_>
+        <rects>
+          <_>2 4 3 8 -1</_>
+          <_>2 8 3 4 2</_>
+        </rects>
+        <tilted>0</tilted>
+      </_>
+      <_>
+        <rects>
+          <_>2 4 5 9 -1</_>
+          <_>2 7 5 3 3</_>
         </rects>
         <tilted>0</tilted>
       </_>
@@ -3619,36 +3763,37 @@
       </_>
       <_>
         <rects>
-          <_>2 4 7 15 -1</_>
-          <_>2 9 7 5 3</_>
+          <_>2 5 2 8 -1</_>
+          <_>3 5 1 8 2</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
-          <_>2 4 9 9 -1</_>
-          <_>2 7 9 3 3</_>
+          <_>2 5 6 5 -1</_>
+          <_>4 5 2 5 3</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
-          <_>2 5 2 7 -1</_>
-          <_>3 5 1 7 2</_>
+          <_>2 5 9 3 -1</_>
+          <_>5 5 3 3 3</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
-          <_>2 5 4 12 -1</_>
-          <_>2 9 4 4 3</_>
+          <_>2 6 2 2 -1</_>
+          <_>2 6 1 1 2</_>
+          <_>3 7 1 1 2</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
-          <_>2 6 8 6 -1</_>
-          <_>2 9 8 3 2</_>
+          <_>2 6 6 2 -1</_>
+          <_>4 6 2 2 3</_>
         </rects>
         <tilted>0</tilted>
       </_>
@@ -3662,15 +3807,7 @@
       <_>
         <rects>
           <_>2 7 2 2 -1</_>
-          <_>2 7 1 1 2</_>
-          <_>3 8 1 1 2</_>
-        </rects>
-        <tilted>0</tilted>
-      </_>
-      <_>
-        <rects>
-          <_>2 7 2 12 -1</_>
-          <_>3 7 1 12 2</_>
+          <_>3 7 1 2 2</_>
         </rects>
         <tilted>0</tilted>
       </_>
@@ -3683,37 +3820,22 @@
       </_>
       <_>
         <rects>
-          <_>2 7 9 2 -1</_>
-          <_>5 7 3 2 3</_>
-        </rects>
-        <tilted>0</tilted>
-      </_>
-      <_>
-        <rects>
           <_>2 7 6 8 -1</_>
-          <_>2 7 3 4 2</_>
-          <_>5 11 3 4 2</_>
+          <_>4 7 2 8 3</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
-          <_>2 9 4 1 -1</_>
-          <_>4 9 2 1 2</_>
+          <_>2 9 6 6 -1</_>
+          <_>2 11 6 2 3</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
-          <_>2 9 4 7 -1</_>
-          <_>4 9 2 7 2</_>
-        </rects>
-        <tilted>0</tilted>
-      </_>
-      <_>
-        <rects>
-          <_>2 9 7 6 -1</_>
-          <_>2 11 7 2 3</_>
+          <_>2 10 2 2 -1</_>
+          <_>3 10 1 2 2</_>
         </rects>
         <tilted>0</tilted>
       </_>
@@ -3726,6 +3848,13 @@
       </_>
       <_>
         <rects>
+          <_>2 10 6 1 -1</_>
+          <_>4 10 2 1 3</_>
+        </rects>
+        <tilted>0</tilted>
+      </_>
+      <_>
+        <rects>
           <_>2 10 4 4 -1</_>
           <_>4 10 2 4 2</_>
         </rects>
@@ -3733,86 +3862,123 @@
       </_>
       <_>
         <rects>
-          <_>2 10 3 4 -1</_>
-          <_>2 12 3 2 2</_>
+          <_>2 10 9 2 -1</_>
+          <_>5 10 3 2 3</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
-          <_>2 11 6 3 -1</_>
-          <_>4 11 2 3 3</_>
+          <_>2 10 4 9 -1</_>
+          <_>2 13 4 3 3</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
-          <_>2 11 7 9 -1</_>
-          <_>2 14 7 3 3</_>
+          <_>2 10 7 10 -1</_>
+          <_>2 15 7 5 2</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
-          <_>2 12 2 8 -1</_>
-          <_>3 12 1 8 2</_>
+          <_>2 11 4 4 -1</_>
+          <_>2 11 2 2 2</_>
+          <_>4 13 2 2 2</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
-          <_>2 12 6 6 -1</_>
-          <_>4 12 2 6 3</_>
+          <_>2 11 6 7 -1</_>
+          <_>4 11 2 7 3</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
-          <_>2 12 10 2 -1</_>
-          <_>2 13 10 1 2</_>
+          <_>2 11 9 2 -1</_>
+          <_>5 11 3 2 3</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
-          <_>2 13 5 6 -1</_>
-          <_>2 15 5 2 3</_>
+          <_>2 11 8 4 -1</_>
+          <_>2 11 4 2 2</_>
+          <_>6 13 4 2 2</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
-          <_>2 13 6 4 -1</_>
-          <_>2 15 6 2 2</_>
+          <_>2 12 6 4 -1</_>
+          <_>4 12 2 4 3</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
-          <_>2 15 7 3 -1</_>
-          <_>2 16 7 1 3</_>
+          <_>2 12 9 8 -1</_>
+          <_>2 16 9 4 2</_>
+        </rects>
+        <tilted>0</tilted>
+      </_>
+      <_>
+        <rects>
+          <_>2 13 3 1 -1</_>
+          <_>3 13 1 1 3</_>
+        </rects>
+        <tilted>0</tilted>
+      </_>
+      <_>
+        <rects>
+          <_>2 13 4 6 -1</_>
+          <_>2 13 2 3 2</_>
+          <_>4 16 2 3 2</_>
+        </rects>
+        <tilted>0</tilted>
+      </_>
+      <_>
+        <rects>
+          <_>2 14 10 6 -1</_>
+          <_>7 14 5 6 2</_>
+        </rects>
+        <tilted>0</tilted>
+      </_>
+      <_>
+        <rects>
+          <_>2 15 9 3 -1</_>
+          <_>5 15 3 3 3</_>
+        </rects>
+        <tilted>0</tilted>
+      </_>
+      <_>
+        <rects>
+          <_>2 15 6 4 -1</_>
+          <_>2 17 6 2 2</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
           <_>2 16 2 4 -1</_>
-          <_>2 16 1 2 2</_>
-          <_>3 18 1 2 2</_>
+          <_>3 16 1 4 2</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
-          <_>2 16 3 4 -1</_>
-          <_>3 16 1 4 3</_>
+          <_>2 18 9 2 -1</_>
+          <_>5 18 3 2 3</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
-          <_>2 16 7 4 -1</_>
-          <_>2 18 7 2 2</_>
+          <_>2 18 10 2 -1</_>
+          <_>7 18 5 2 2</_>
         </rects>
         <tilted>0</tilted>
       </_>
@@ -3825,8 +3991,22 @@
       </_>
       <_>
         <rects>
-          <_>3 0 1 2 -1</_>
-          <_>3 1 1 1 2</_>
+          <_>3 0 6 11 -1</_>
+          <_>5 0 2 11 3</_>
+        </rects>
+        <tilted>0</tilted>
+      </_>
+      <_>
+        <rects>
+          <_>3 0 6 17 -1</_>
+          <_>5 0 2 17 3</_>
+        </rects>
+        <tilted>0</tilted>
+      </_>
+      <_>
+        <rects>
+          <_>3 0 5 6 -1</_>
+          <_>3 3 5 3 2</_>
         </rects>
         <tilted>0</tilted>
       </_>
@@ -3839,29 +4019,29 @@
       </_>
       <_>
         <rects>
-          <_>3 0 5 12 -1</_>
-          <_>3 4 5 4 3</_>
+          <_>3 0 6 18 -1</_>
+          <_>3 6 6 6 3</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
-          <_>3 0 5 18 -1</_>
-          <_>3 6 5 6 3</_>
+          <_>3 1 1 12 -1</_>
+          <_>3 5 1 4 3</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
-          <_>3 0 6 20 -1</_>
-          <_>3 10 6 10 2</_>
+          <_>3 1 6 13 -1</_>
+          <_>5 1 2 13 3</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
-          <_>3 1 2 18 -1</_>
-          <_>3 7 2 6 3</_>
+          <_>3 1 6 10 -1</_>
+          <_>3 6 6 5 2</_>
         </rects>
         <tilted>0</tilted>
       </_>
@@ -3874,8 +4054,22 @@
       </_>
       <_>
         <rects>
-          <_>3 2 2 10 -1</_>
-          <_>4 2 1 10 2</_>
+          <_>3 2 3 15 -1</_>
+          <_>4 2 1 15 3</_>
+        </rects>
+        <tilted>0</tilted>
+      </_>
+      <_>
+        <rects>
+          <_>3 2 6 4 -1</_>
+          <_>5 2 2 4 3</_>
+        </rects>
+        <tilted>0</tilted>
+      </_>
+      <_>
+        <rects>
+          <_>3 2 5 6 -1</_>
+          <_>3 4 5 2 3</_>
         </rects>
         <tilted>0</tilted>
       </_>
@@ -3888,6 +4082,20 @@
       </_>
       <_>
         <rects>
+          <_>3 2 7 15 -1</_>
+          <_>3 7 7 5 3</_>
+        </rects>
+        <tilted>0</tilted>
+      </_>
+      <_>
+        <rects>
+          <_>3 2 8 6 -1</_>
+          <_>3 4 8 2 3</_>
+        </rects>
+        <tilted>0</tilted>
+      </_>
+      <_>
+        <rects>
           <_>3 2 8 9 -1</_>
           <_>3 5 8 3 3</_>
         </rects>
@@ -3895,81 +4103,51 @@
       </_>
       <_>
         <rects>
-          <_>3 2 8 18 -1</_>
-          <_>3 8 8 6 3</_>
+          <_>3 3 2 7 -1</_>
+          <_>4 3 1 7 2</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
-          <_>3 3 6 2 -1</_>
-          <_>5 3 2 2 3</_>
+          <_>3 3 3 14 -1</_>
+          <_>4 3 1 14 3</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
-          <_>3 3 4 4 -1</_>
-          <_>3 3 2 2 2</_>
-          <_>5 5 2 2 2</_>
+          <_>3 3 5 12 -1</_>
+          <_>3 7 5 4 3</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
-          <_>3 3 4 8 -1</_>
-          <_>3 3 2 4 2</_>
-          <_>5 7 2 4 2</_>
+          <_>3 3 9 12 -1</_>
+          <_>3 9 9 6 2</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
-          <_>3 3 3 9 -1</_>
-          <_>3 6 3 3 3</_>
+          <_>3 4 4 4 -1</_>
+          <_>3 4 2 2 2</_>
+          <_>5 6 2 2 2</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
-          <_>3 3 6 2 -1</_>
-          <_>3 4 6 1 2</_>
+          <_>3 4 6 4 -1</_>
+          <_>5 4 2 4 3</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
-          <_>3 3 6 12 -1</_>
-          <_>3 7 6 4 3</_>
-        </rects>
-        <tilted>0</tilted>
-      </_>
-      <_>
-        <rects>
-          <_>3 4 6 1 -1</_>
-          <_>5 4 2 1 3</_>
-        </rects>
-        <tilted>0</tilted>
-      </_>
-      <_>
-        <rects>
-          <_>3 4 4 2 -1</_>
-          <_>3 4 2 1 2</_>
-          <_>5 5 2 1 2</_>
-        </rects>
-        <tilted>0</tilted>
-      </_>
-      <_>
-        <rects>
-          <_>3 4 6 7 -1</_>
-          <_>5 4 2 7 3</_>
-        </rects>
-        <tilted>0</tilted>
-      </_>
-      <_>
-        <rects>
-          <_>3 4 4 9 -1</_>
-          <_>3 7 4 3 3</_>
+          <_>3 4 9 6 -1</_>
+          <_>6 4 3 6 3</_>
         </rects>
         <tilted>0</tilted>
       </_>
@@ -3982,50 +4160,29 @@
       </_>
       <_>
         <rects>
-          <_>3 5 2 1 -1</_>
-          <_>4 5 1 1 2</_>
+          <_>3 5 1 12 -1</_>
+          <_>3 9 1 4 3</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
-          <_>3 5 2 6 -1</_>
-          <_>4 5 1 6 2</_>
+          <_>3 5 6 12 -1</_>
+          <_>5 5 2 12 3</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
-          <_>3 5 2 8 -1</_>
-          <_>4 5 1 8 2</_>
+          <_>3 5 4 9 -1</_>
+          <_>3 8 4 3 3</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
-          <_>3 5 4 15 -1</_>
-          <_>3 10 4 5 3</_>
-        </rects>
-        <tilted>0</tilted>
-      </_>
-      <_>
-        <rects>
-          <_>3 5 9 9 -1</_>
-          <_>3 8 9 3 3</_>
-        </rects>
-        <tilted>0</tilted>
-      </_>
-      <_>
-        <rects>
-          <_>3 6 1 12 -1</_>
-          <_>3 10 1 4 3</_>
-        </rects>
-        <tilted>0</tilted>
-      </_>
-      <_>
-        <rects>
-          <_>3 6 3 9 -1</_>
-          <_>3 9 3 3 3</_>
+          <_>3 5 7 6 -1</_>
+          <_>3 7 7 2 3</_>
         </rects>
         <tilted>0</tilted>
       </_>
@@ -4038,29 +4195,58 @@
       </_>
       <_>
         <rects>
-          <_>3 7 2 2 -1</_>
-          <_>4 7 1 2 2</_>
+          <_>3 7 2 6 -1</_>
+          <_>3 9 2 2 3</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
-          <_>3 8 2 9 -1</_>
-          <_>3 11 2 3 3</_>
+          <_>3 7 6 8 -1</_>
+          <_>3 7 3 4 2</_>
+          <_>6 11 3 4 2</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
-          <_>3 8 5 12 -1</_>
-          <_>3 14 5 6 2</_>
+          <_>3 8 9 3 -1</_>
+          <_>6 8 3 3 3</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
-          <_>3 9 1 2 -1</_>
-          <_>3 10 1 1 2</_>
+          <_>3 8 3 12 -1</_>
+          <_>3 14 3 6 2</_>
+        </rects>
+        <tilted>0</tilted>
+      </_>
+      <_>
+        <rects>
+          <_>3 8 5 3 -1</_>
+          <_>3 9 5 1 3</_>
+        </rects>
+        <tilted>0</tilted>
+      </_>
+      <_>
+        <rects>
+          <_>3 8 6 6 -1</_>
+          <_>3 10 6 2 3</_>
+        </rects>
+        <tilted>0</tilted>
+      </_>
+      <_>
+        <rects>
+          <_>3 8 7 12 -1</_>
+          <_>3 12 7 4 3</_>
+        </rects>
+        <tilted>0</tilted>
+      </_>
+      <_>
+        <rects>
+          <_>3 8 9 6 -1</_>
+          <_>3 11 9 3 2</_>
         </rects>
         <tilted>0</tilted>
       </_>
@@ -4081,21 +4267,6 @@
       </_>
       <_>
         <rects>
-          <_>3 9 4 8 -1</_>
-          <_>3 9 2 4 2</_>
-          <_>5 13 2 4 2</_>
-        </rects>
-        <tilted>0</tilted>
-      </_>
-      <_>
-        <rects>
-          <_>3 9 3 6 -1</_>
-          <_>3 12 3 3 2</_>
-        </rects>
-        <tilted>0</tilted>
-      </_>
-      <_>
-        <rects>
           <_>3 9 5 10 -1</_>
           <_>3 14 5 5 2</_>
         </rects>
@@ -4103,43 +4274,22 @@
       </_>
       <_>
         <rects>
-          <_>3 10 1 6 -1</_>
-          <_>3 13 1 3 2</_>
+          <_>3 10 3 1 -1</_>
+          <_>4 10 1 1 3</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
-          <_>3 10 5 4 -1</_>
-          <_>3 12 5 2 2</_>
+          <_>3 10 6 9 -1</_>
+          <_>5 10 2 9 3</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
-          <_>3 10 5 6 -1</_>
-          <_>3 12 5 2 3</_>
-        </rects>
-        <tilted>0</tilted>
-      </_>
-      <_>
-        <rects>
-          <_>3 10 7 9 -1</_>
-          <_>3 13 7 3 3</_>
-        </rects>
-        <tilted>0</tilted>
-      </_>
-      <_>
-        <rects>
-          <_>3 11 2 2 -1</_>
-          <_>4 11 1 2 2</_>
-        </rects>
-        <tilted>0</tilted>
-      </_>
-      <_>
-        <rects>
-          <_>3 11 4 2 -1</_>
-          <_>5 11 2 2 2</_>
+          <_>3 10 3 8 -1</_>
+          <_>3 14 3 4 2</_>
         </rects>
         <tilted>0</tilted>
       </_>
@@ -4152,23 +4302,16 @@
       </_>
       <_>
         <rects>
-          <_>3 11 4 4 -1</_>
-          <_>3 11 2 2 2</_>
-          <_>5 13 2 2 2</_>
+          <_>3 11 4 8 -1</_>
+          <_>3 15 4 4 2</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
-          <_>3 11 6 2 -1</_>
-          <_>3 12 6 1 2</_>
-        </rects>
-        <tilted>0</tilted>
-      </_>
-      <_>
-        <rects>
-          <_>3 12 3 2 -1</_>
-          <_>4 12 1 2 3</_>
+          <_>3 12 4 6 -1</_>
+          <_>3 12 2 3 2</_>
+          <_>5 15 2 3 2</_>
         </rects>
         <tilted>0</tilted>
       </_>
@@ -4181,14 +4324,6 @@
       </_>
       <_>
         <rects>
-          <_>3 12 8 2 -1</_>
-          <_>3 12 4 1 2</_>
-          <_>7 13 4 1 2</_>
-        </rects>
-        <tilted>0</tilted>
-      </_>
-      <_>
-        <rects>
           <_>3 13 2 1 -1</_>
           <_>4 13 1 1 2</_>
         </rects>
@@ -4196,37 +4331,57 @@
       </_>
       <_>
         <rects>
-          <_>3 13 6 2 -1</_>
-          <_>3 13 3 1 2</_>
-          <_>6 14 3 1 2</_>
+          <_>3 13 6 5 -1</_>
+          <_>5 13 2 5 3</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
-          <_>3 14 6 3 -1</_>
-          <_>5 14 2 3 3</_>
+          <_>3 13 4 6 -1</_>
+          <_>3 16 4 3 2</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
-          <_>3 15 2 1 -1</_>
-          <_>4 15 1 1 2</_>
+          <_>3 14 4 3 -1</_>
+          <_>3 15 4 1 3</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
-          <_>3 16 9 3 -1</_>
-          <_>3 17 9 1 3</_>
+          <_>3 15 6 5 -1</_>
+          <_>6 15 3 5 2</_>
+        </rects>
+        <tilted>0</tilted>
+      </_>
+      <_>
+        <rects>
+          <_>3 16 2 4 -1</_>
+          <_>4 16 1 4 2</_>
+        </rects>
+        <tilted>0</tilted>
+      </_>
+      <_>
+        <rects>
+          <_>3 17 4 1 -1</_>
+          <_>5 17 2 1 2</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
           <_>3 17 3 3 -1</_>
-          <_>4 17 1 3 3</_>
+          <_>3 18 3 1 3</_>
+        </rects>
+        <tilted>0</tilted>
+      </_>
+      <_>
+        <rects>
+          <_>3 18 3 2 -1</_>
+          <_>4 18 1 2 3</_>
         </rects>
         <tilted>0</tilted>
       </_>
@@ -4239,23 +4394,15 @@
       </_>
       <_>
         <rects>
-          <_>4 0 3 8 -1</_>
-          <_>4 4 3 4 2</_>
+          <_>4 0 4 1 -1</_>
+          <_>6 0 2 1 2</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
-          <_>4 0 8 6 -1</_>
-          <_>4 0 4 3 2</_>
-          <_>8 3 4 3 2</_>
-        </rects>
-        <tilted>0</tilted>
-      </_>
-      <_>
-        <rects>
-          <_>4 0 4 12 -1</_>
-          <_>4 6 4 6 2</_>
+          <_>4 0 6 9 -1</_>
+          <_>6 0 2 9 3</_>
         </rects>
         <tilted>0</tilted>
       </_>
@@ -4268,50 +4415,36 @@
       </_>
       <_>
         <rects>
-          <_>4 0 7 6 -1</_>
-          <_>4 3 7 3 2</_>
+          <_>4 1 6 13 -1</_>
+          <_>6 1 2 13 3</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
-          <_>4 0 8 4 -1</_>
-          <_>4 2 8 2 2</_>
-        </rects>
-        <tilted>0</tilted>
-      </_>
-      <_>
-        <rects>
-          <_>4 0 8 18 -1</_>
-          <_>4 6 8 6 3</_>
+          <_>4 1 3 3 -1</_>
+          <_>4 2 3 1 3</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
           <_>4 1 3 8 -1</_>
-          <_>5 1 1 8 3</_>
+          <_>4 5 3 4 2</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
-          <_>4 1 4 12 -1</_>
-          <_>4 5 4 4 3</_>
+          <_>4 1 4 2 -1</_>
+          <_>4 2 4 1 2</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
-          <_>4 1 4 16 -1</_>
-          <_>4 9 4 8 2</_>
-        </rects>
-        <tilted>0</tilted>
-      </_>
-      <_>
-        <rects>
-          <_>4 1 6 3 -1</_>
-          <_>4 2 6 1 3</_>
+          <_>4 1 5 8 -1</_>
+          <_>4 5 5 4 2</_>
         </rects>
         <tilted>0</tilted>
       </_>
@@ -4331,6 +4464,13 @@
       </_>
       <_>
         <rects>
+          <_>4 2 3 7 -1</_>
+          <_>5 2 1 7 3</_>
+        </rects>
+        <tilted>0</tilted>
+      </_>
+      <_>
+        <rects>
           <_>4 2 4 4 -1</_>
           <_>4 4 4 2 2</_>
         </rects>
@@ -4338,29 +4478,8 @@
       </_>
       <_>
         <rects>
-          <_>4 2 8 7 -1</_>
-          <_>8 2 4 7 2</_>
-        </rects>
-        <tilted>0</tilted>
-      </_>
-      <_>
-        <rects>
-          <_>4 3 2 7 -1</_>
-          <_>5 3 1 7 2</_>
-        </rects>
-        <tilted>0</tilted>
-      </_>
-      <_>
-        <rects>
-          <_>4 3 8 15 -1</_>
-          <_>4 8 8 5 3</_>
-        </rects>
-        <tilted>0</tilted>
-      </_>
-      <_>
-        <rects>
-          <_>4 4 3 4 -1</_>
-          <_>5 4 1 4 3</_>
+          <_>4 3 4 15 -1</_>
+          <_>4 8 4 5 3</_>
         </rects>
         <tilted>0</tilted>
       </_>
@@ -4373,8 +4492,22 @@
       </_>
       <_>
         <rects>
-          <_>4 5 2 6 -1</_>
-          <_>4 8 2 3 2</_>
+          <_>4 4 3 6 -1</_>
+          <_>4 7 3 3 2</_>
+        </rects>
+        <tilted>0</tilted>
+      </_>
+      <_>
+        <rects>
+          <_>4 4 3 12 -1</_>
+          <_>4 10 3 6 2</_>
+        </rects>
+        <tilted>0</tilted>
+      </_>
+      <_>
+        <rects>
+          <_>4 4 6 6 -1</_>
+          <_>4 6 6 2 3</_>
         </rects>
         <tilted>0</tilted>
       </_>
@@ -4387,44 +4520,43 @@
       </_>
       <_>
         <rects>
-          <_>4 6 8 14 -1</_>
-          <_>4 13 8 7 2</_>
+          <_>4 5 6 6 -1</_>
+          <_>4 7 6 2 3</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
-          <_>4 7 2 8 -1</_>
-          <_>4 7 1 4 2</_>
-          <_>5 11 1 4 2</_>
+          <_>4 6 6 2 -1</_>
+          <_>6 6 2 2 3</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
-          <_>4 7 2 6 -1</_>
-          <_>4 9 2 2 3</_>
+          <_>4 6 7 9 -1</_>
+          <_>4 9 7 3 3</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
-          <_>4 7 6 9 -1</_>
-          <_>6 7 2 9 3</_>
+          <_>4 7 2 9 -1</_>
+          <_>4 10 2 3 3</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
-          <_>4 7 6 2 -1</_>
-          <_>7 7 3 2 2</_>
+          <_>4 8 3 6 -1</_>
+          <_>4 10 3 2 3</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
-          <_>4 8 8 9 -1</_>
-          <_>4 11 8 3 3</_>
+          <_>4 8 4 6 -1</_>
+          <_>4 11 4 3 2</_>
         </rects>
         <tilted>0</tilted>
       </_>
@@ -4437,8 +4569,8 @@
       </_>
       <_>
         <rects>
-          <_>4 9 4 8 -1</_>
-          <_>4 13 4 4 2</_>
+          <_>4 9 1 4 -1</_>
+          <_>4 11 1 2 2</_>
         </rects>
         <tilted>0</tilted>
       </_>
@@ -4451,15 +4583,23 @@
       </_>
       <_>
         <rects>
-          <_>4 10 4 10 -1</_>
-          <_>4 15 4 5 2</_>
+          <_>4 10 4 6 -1</_>
+          <_>6 10 2 6 2</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
-          <_>4 10 8 9 -1</_>
-          <_>8 10 4 9 2</_>
+          <_>4 10 6 8 -1</_>
+          <_>4 10 3 4 2</_>
+          <_>7 14 3 4 2</_>
+        </rects>
+        <tilted>0</tilted>
+      </_>
+      <_>
+        <rects>
+          <_>4 10 4 10 -1</_>
+          <_>4 15 4 5 2</_>
         </rects>
         <tilted>0</tilted>
       </_>
@@ -4472,79 +4612,65 @@
       </_>
       <_>
         <rects>
-          <_>4 12 1 8 -1</_>
-          <_>4 16 1 4 2</_>
+          <_>4 10 6 10 -1</_>
+          <_>4 15 6 5 2</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
-          <_>4 13 2 2 -1</_>
-          <_>4 13 1 1 2</_>
-          <_>5 14 1 1 2</_>
+          <_>4 10 8 6 -1</_>
+          <_>4 13 8 3 2</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
-          <_>4 13 2 2 -1</_>
-          <_>4 14 2 1 2</_>
+          <_>4 11 1 2 -1</_>
+          <_>4 12 1 1 2</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
-          <_>4 13 2 6 -1</_>
-          <_>4 16 2 3 2</_>
+          <_>4 11 6 2 -1</_>
+          <_>6 11 2 2 3</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
-          <_>4 14 3 2 -1</_>
-          <_>5 14 1 2 3</_>
+          <_>4 11 6 4 -1</_>
+          <_>6 11 2 4 3</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
-          <_>4 14 4 3 -1</_>
-          <_>4 15 4 1 3</_>
+          <_>4 11 3 9 -1</_>
+          <_>4 14 3 3 3</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
-          <_>4 15 1 2 -1</_>
-          <_>4 16 1 1 2</_>
+          <_>4 12 8 8 -1</_>
+          <_>4 12 4 4 2</_>
+          <_>8 16 4 4 2</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
-          <_>4 15 3 2 -1</_>
-          <_>4 16 3 1 2</_>
+          <_>4 19 6 1 -1</_>
+          <_>7 19 3 1 2</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
-          <_>4 15 4 4 -1</_>
-          <_>4 17 4 2 2</_>
-        </rects>
-        <tilted>0</tilted>
-      </_>
-      <_>
-        <rects>
-          <_>4 16 4 2 -1</_>
-          <_>4 17 4 1 2</_>
-        </rects>
-        <tilted>0</tilted>
-      </_>
-      <_>
-        <rects>
-          <_>5 0 1 3 -1</_>
-          <_>5 1 1 1 3</_>
+          <_>5 0 3 11 -1</_>
+          <_>6 0 1 11 3</_>
         </rects>
         <tilted>0</tilted>
       </_>
@@ -4557,6 +4683,13 @@
       </_>
       <_>
         <rects>
+          <_>5 0 2 12 -1</_>
+          <_>5 4 2 4 3</_>
+        </rects>
+        <tilted>0</tilted>
+      </_>
+      <_>
+        <rects>
           <_>5 0 3 10 -1</_>
           <_>5 5 3 5 2</_>
         </rects>
@@ -4564,8 +4697,22 @@
       </_>
       <_>
         <rects>
+          <_>5 0 4 6 -1</_>
+          <_>5 2 4 2 3</_>
+        </rects>
+        <tilted>0</tilted>
+      </_>
+      <_>
+        <rects>
+          <_>5 1 6 17 -1</_>
+          <_>7 1 2 17 3</_>
+        </rects>
+        <tilted>0</tilted>
+      </_>
+      <_>
+        <rects>
           <_>5 1 3 2 -1</_>
-          <_>6 1 1 2 3</_>
+          <_>5 2 3 1 2</_>
         </rects>
         <tilted>0</tilted>
       </_>
@@ -4578,50 +4725,43 @@
       </_>
       <_>
         <rects>
-          <_>5 2 3 10 -1</_>
-          <_>6 2 1 10 3</_>
+          <_>5 2 4 18 -1</_>
+          <_>7 2 2 18 2</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
-          <_>5 2 2 6 -1</_>
-          <_>5 5 2 3 2</_>
+          <_>5 3 6 9 -1</_>
+          <_>7 3 2 9 3</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
-          <_>5 3 2 6 -1</_>
-          <_>5 5 2 2 3</_>
+          <_>5 3 4 15 -1</_>
+          <_>5 8 4 5 3</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
-          <_>5 3 4 11 -1</_>
-          <_>7 3 2 11 2</_>
+          <_>5 4 6 11 -1</_>
+          <_>7 4 2 11 3</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
-          <_>5 3 3 6 -1</_>
-          <_>5 5 3 2 3</_>
+          <_>5 4 3 4 -1</_>
+          <_>5 6 3 2 2</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
-          <_>5 4 6 5 -1</_>
-          <_>8 4 3 5 2</_>
-        </rects>
-        <tilted>0</tilted>
-      </_>
-      <_>
-        <rects>
-          <_>5 5 1 3 -1</_>
-          <_>5 6 1 1 3</_>
+          <_>5 5 1 4 -1</_>
+          <_>5 7 1 2 2</_>
         </rects>
         <tilted>0</tilted>
       </_>
@@ -4641,8 +4781,15 @@
       </_>
       <_>
         <rects>
-          <_>5 6 6 7 -1</_>
-          <_>7 6 2 7 3</_>
+          <_>5 6 6 3 -1</_>
+          <_>7 6 2 3 3</_>
+        </rects>
+        <tilted>0</tilted>
+      </_>
+      <_>
+        <rects>
+          <_>5 6 6 2 -1</_>
+          <_>5 7 6 1 2</_>
         </rects>
         <tilted>0</tilted>
       </_>
@@ -4655,45 +4802,43 @@
       </_>
       <_>
         <rects>
-          <_>5 7 6 2 -1</_>
-          <_>7 7 2 2 3</_>
+          <_>5 7 3 4 -1</_>
+          <_>5 9 3 2 2</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
-          <_>5 7 4 6 -1</_>
-          <_>5 7 2 3 2</_>
-          <_>7 10 2 3 2</_>
+          <_>5 8 1 9 -1</_>
+          <_>5 11 1 3 3</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
-          <_>5 8 4 6 -1</_>
-          <_>5 8 2 3 2</_>
-          <_>7 11 2 3 2</_>
+          <_>5 8 2 4 -1</_>
+          <_>5 10 2 2 2</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
-          <_>5 8 4 9 -1</_>
-          <_>5 11 4 3 3</_>
+          <_>5 8 2 12 -1</_>
+          <_>5 12 2 4 3</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
-          <_>5 8 4 8 -1</_>
-          <_>5 12 4 4 2</_>
+          <_>5 8 3 6 -1</_>
+          <_>5 10 3 2 3</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
-          <_>5 8 7 4 -1</_>
-          <_>5 10 7 2 2</_>
+          <_>5 8 4 12 -1</_>
+          <_>5 12 4 4 3</_>
         </rects>
         <tilted>0</tilted>
       </_>
@@ -4706,22 +4851,36 @@
       </_>
       <_>
         <rects>
-          <_>5 9 1 9 -1</_>
-          <_>5 12 1 3 3</_>
+          <_>5 9 1 6 -1</_>
+          <_>5 12 1 3 2</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
-          <_>5 9 3 4 -1</_>
-          <_>5 11 3 2 2</_>
+          <_>5 10 6 2 -1</_>
+          <_>7 10 2 2 3</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
-          <_>5 10 6 9 -1</_>
-          <_>5 13 6 3 3</_>
+          <_>5 10 2 6 -1</_>
+          <_>5 12 2 2 3</_>
+        </rects>
+        <tilted>0</tilted>
+      </_>
+      <_>
+        <rects>
+          <_>5 10 2 9 -1</_>
+          <_>5 13 2 3 3</_>
+        </rects>
+        <tilted>0</tilted>
+      </_>
+      <_>
+        <rects>
+          <_>5 10 3 10 -1</_>
+          <_>5 15 3 5 2</_>
         </rects>
         <tilted>0</tilted>
       </_>
@@ -4735,52 +4894,52 @@
       </_>
       <_>
         <rects>
-          <_>5 11 4 4 -1</_>
-          <_>5 13 4 2 2</_>
-        </rects>
-        <tilted>0</tilted>
-      </_>
-      <_>
-        <rects>
-          <_>5 12 2 2 -1</_>
-          <_>6 12 1 2 2</_>
-        </rects>
-        <tilted>0</tilted>
-      </_>
-      <_>
-        <rects>
-          <_>5 12 6 6 -1</_>
-          <_>5 12 3 3 2</_>
-          <_>8 15 3 3 2</_>
+          <_>5 12 2 6 -1</_>
+          <_>5 14 2 2 3</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
           <_>5 13 2 2 -1</_>
-          <_>6 13 1 2 2</_>
+          <_>5 13 1 1 2</_>
+          <_>6 14 1 1 2</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
-          <_>5 14 4 6 -1</_>
-          <_>7 14 2 6 2</_>
+          <_>5 13 2 6 -1</_>
+          <_>5 16 2 3 2</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
-          <_>5 14 7 6 -1</_>
-          <_>5 17 7 3 2</_>
+          <_>5 13 6 3 -1</_>
+          <_>7 13 2 3 3</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
-          <_>5 16 6 2 -1</_>
-          <_>5 16 3 1 2</_>
-          <_>8 17 3 1 2</_>
+          <_>5 14 6 6 -1</_>
+          <_>5 14 3 3 2</_>
+          <_>8 17 3 3 2</_>
+        </rects>
+        <tilted>0</tilted>
+      </_>
+      <_>
+        <rects>
+          <_>5 16 1 3 -1</_>
+          <_>5 17 1 1 3</_>
+        </rects>
+        <tilted>0</tilted>
+      </_>
+      <_>
+        <rects>
+          <_>5 16 4 4 -1</_>
+          <_>5 18 4 2 2</_>
         </rects>
         <tilted>0</tilted>
       </_>
@@ -4794,7 +4953,7 @@
       <_>
         <rects>
           <_>5 18 6 2 -1</_>
-          <_>8 18 3 2 2</_>
+          <_>7 18 2 2 3</_>
         </rects>
         <tilted>0</tilted>
       </_>
@@ -4807,201 +4966,115 @@
       </_>
       <_>
         <rects>
-          <_>6 0 2 20 -1</_>
-          <_>7 0 1 20 2</_>
+          <_>6 0 4 20 -1</_>
+          <_>8 0 2 20 2</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
-          <_>6 0 6 10 -1</_>
-          <_>6 0 3 5 2</_>
-          <_>9 5 3 5 2</_>
+          <_>6 0 6 8 -1</_>
+          <_>6 0 3 4 2</_>
+          <_>9 4 3 4 2</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
-          <_>6 1 1 2 -1</_>
-          <_>6 2 1 1 2</_>
+          <_>6 1 1 6 -1</_>
+          <_>6 3 1 2 3</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
-          <_>6 1 2 8 -1</_>
-          <_>7 1 1 8 2</_>
+          <_>6 1 2 9 -1</_>
+          <_>6 4 2 3 3</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
-          <_>6 1 2 6 -1</_>
-          <_>6 3 2 2 3</_>
+          <_>6 1 6 17 -1</_>
+          <_>9 1 3 17 2</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
-          <_>6 1 6 15 -1</_>
-          <_>8 1 2 15 3</_>
+          <_>6 2 6 7 -1</_>
+          <_>8 2 2 7 3</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
-          <_>6 1 3 14 -1</_>
-          <_>6 8 3 7 2</_>
+          <_>6 3 6 9 -1</_>
+          <_>9 3 3 9 2</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
-          <_>6 2 2 8 -1</_>
-          <_>7 2 1 8 2</_>
+          <_>6 4 1 9 -1</_>
+          <_>6 7 1 3 3</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
-          <_>6 2 2 6 -1</_>
-          <_>6 4 2 2 3</_>
+          <_>6 4 2 12 -1</_>
+          <_>6 8 2 4 3</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
-          <_>6 2 2 6 -1</_>
-          <_>6 5 2 3 2</_>
+          <_>6 4 6 14 -1</_>
+          <_>8 4 2 14 3</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
-          <_>6 2 6 13 -1</_>
-          <_>8 2 2 13 3</_>
+          <_>6 8 4 8 -1</_>
+          <_>6 8 2 4 2</_>
+          <_>8 12 2 4 2</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
-          <_>6 2 6 18 -1</_>
-          <_>6 11 6 9 2</_>
+          <_>6 9 6 5 -1</_>
+          <_>8 9 2 5 3</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
-          <_>6 3 2 8 -1</_>
-          <_>7 3 1 8 2</_>
+          <_>6 10 6 1 -1</_>
+          <_>9 10 3 1 2</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
-          <_>6 4 1 12 -1</_>
-          <_>6 8 1 4 3</_>
+          <_>6 10 3 9 -1</_>
+          <_>6 13 3 3 3</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
-          <_>6 4 4 10 -1</_>
-          <_>6 4 2 5 2</_>
-          <_>8 9 2 5 2</_>
+          <_>6 11 6 2 -1</_>
+          <_>9 11 3 2 2</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
-          <_>6 6 4 2 -1</_>
-          <_>8 6 2 2 2</_>
-        </rects>
-        <tilted>0</tilted>
-      </_>
-      <_>
-        <rects>
-          <_>6 6 6 3 -1</_>
-          <_>8 6 2 3 3</_>
-        </rects>
-        <tilted>0</tilted>
-      </_>
-      <_>
-        <rects>
-          <_>6 6 3 9 -1</_>
-          <_>6 9 3 3 3</_>
-        </rects>
-        <tilted>0</tilted>
-      </_>
-      <_>
-        <rects>
-          <_>6 7 4 2 -1</_>
-          <_>8 7 2 2 2</_>
-        </rects>
-        <tilted>0</tilted>
-      </_>
-      <_>
-        <rects>
-          <_>6 7 4 4 -1</_>
-          <_>6 7 2 2 2</_>
-          <_>8 9 2 2 2</_>
-        </rects>
-        <tilted>0</tilted>
-      </_>
-      <_>
-        <rects>
-          <_>6 7 6 8 -1</_>
-          <_>8 7 2 8 3</_>
-        </rects>
-        <tilted>0</tilted>
-      </_>
-      <_>
-        <rects>
-          <_>6 8 3 4 -1</_>
-          <_>6 10 3 2 2</_>
-        </rects>
-        <tilted>0</tilted>
-      </_>
-      <_>
-        <rects>
-          <_>6 9 4 1 -1</_>
-          <_>8 9 2 1 2</_>
-        </rects>
-        <tilted>0</tilted>
-      </_>
-      <_>
-        <rects>
-          <_>6 9 6 3 -1</_>
-          <_>8 9 2 3 3</_>
-        </rects>
-        <tilted>0</tilted>
-      </_>
-      <_>
-        <rects>
-          <_>6 11 2 4 -1</_>
-          <_>6 11 1 2 2</_>
-          <_>7 13 1 2 2</_>
-        </rects>
-        <tilted>0</tilted>
-      </_>
-      <_>
-        <rects>
-          <_>6 12 2 4 -1</_>
-          <_>7 12 1 4 2</_>
-        </rects>
-        <tilted>0</tilted>
-      </_>
-      <_>
-        <rects>
-          <_>6 12 6 4 -1</_>
-          <_>8 12 2 4 3</_>
-        </rects>
-        <tilted>0</tilted>
-      </_>
-      <_>
-        <rects>
-          <_>6 13 2 1 -1</_>
-          <_>7 13 1 1 2</_>
+          <_>6 12 1 8 -1</_>
+          <_>6 16 1 4 2</_>
         </rects>
         <tilted>0</tilted>
       </_>
@@ -5014,51 +5087,51 @@
       </_>
       <_>
         <rects>
-          <_>6 13 4 6 -1</_>
-          <_>6 13 2 3 2</_>
-          <_>8 16 2 3 2</_>
+          <_>7 0 3 10 -1</_>
+          <_>8 0 1 10 3</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
-          <_>6 16 2 2 -1</_>
-          <_>7 16 1 2 2</_>
+          <_>7 0 2 20 -1</_>
+          <_>8 0 1 20 2</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
-          <_>6 17 2 3 -1</_>
-          <_>7 17 1 3 2</_>
+          <_>7 0 4 3 -1</_>
+          <_>9 0 2 3 2</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
-          <_>6 19 6 1 -1</_>
-          <_>8 19 2 1 3</_>
+          <_>7 0 4 15 -1</_>
+          <_>7 5 4 5 3</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
-          <_>7 0 1 3 -1</_>
-          <_>7 1 1 1 3</_>
+          <_>7 2 1 3 -1</_>
+          <_>7 3 1 1 3</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
-          <_>7 0 2 13 -1</_>
-          <_>8 0 1 13 2</_>
+          <_>7 2 4 12 -1</_>
+          <_>7 2 2 6 2</_>
+          <_>9 8 2 6 2</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
-          <_>7 1 4 5 -1</_>
-          <_>9 1 2 5 2</_>
+          <_>7 3 3 2 -1</_>
+          <_>8 3 1 2 3</_>
         </rects>
         <tilted>0</tilted>
       </_>
@@ -5071,16 +5144,8 @@
       </_>
       <_>
         <rects>
-          <_>7 4 2 6 -1</_>
-          <_>7 4 1 3 2</_>
-          <_>8 7 1 3 2</_>
-        </rects>
-        <tilted>0</tilted>
-      </_>
-      <_>
-        <rects>
-          <_>7 4 4 16 -1</_>
-          <_>9 4 2 16 2</_>
+          <_>7 3 5 10 -1</_>
+          <_>7 8 5 5 2</_>
         </rects>
         <tilted>0</tilted>
       </_>
@@ -5093,6 +5158,34 @@
       </_>
       <_>
         <rects>
+          <_>7 4 5 3 -1</_>
+          <_>7 5 5 1 3</_>
+        </rects>
+        <tilted>0</tilted>
+      </_>
+      <_>
+        <rects>
+          <_>7 4 5 12 -1</_>
+          <_>7 8 5 4 3</_>
+        </rects>
+        <tilted>0</tilted>
+      </_>
+      <_>
+        <rects>
+          <_>7 5 1 9 -1</_>
+          <_>7 8 1 3 3</_>
+        </rects>
+        <tilted>0</tilted>
+      </_>
+      <_>
+        <rects>
+          <_>7 5 3 12 -1</_>
+          <_>7 9 3 4 3</_>
+        </rects>
+        <tilted>0</tilted>
+      </_>
+      <_>
+        <rects>
           <_>7 6 2 1 -1</_>
           <_>8 6 1 1 2</_>
         </rects>
@@ -5100,36 +5193,16 @@
       </_>
       <_>
         <rects>
-          <_>7 6 4 4 -1</_>
-          <_>9 6 2 4 2</_>
+          <_>7 6 4 12 -1</_>
+          <_>7 6 2 6 2</_>
+          <_>9 12 2 6 2</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
-          <_>7 7 2 4 -1</_>
-          <_>7 9 2 2 2</_>
-        </rects>
-        <tilted>0</tilted>
-      </_>
-      <_>
-        <rects>
-          <_>7 7 2 10 -1</_>
-          <_>7 12 2 5 2</_>
-        </rects>
-        <tilted>0</tilted>
-      </_>
-      <_>
-        <rects>
-          <_>7 7 4 10 -1</_>
-          <_>9 7 2 10 2</_>
-        </rects>
-        <tilted>0</tilted>
-      </_>
-      <_>
-        <rects>
-          <_>7 7 3 8 -1</_>
-          <_>7 11 3 4 2</_>
+          <_>7 6 4 9 -1</_>
+          <_>9 6 2 9 2</_>
         </rects>
         <tilted>0</tilted>
       </_>
@@ -5142,8 +5215,8 @@
       </_>
       <_>
         <rects>
-          <_>7 9 2 3 -1</_>
-          <_>8 9 1 3 2</_>
+          <_>7 8 4 7 -1</_>
+          <_>9 8 2 7 2</_>
         </rects>
         <tilted>0</tilted>
       </_>
@@ -5156,129 +5229,50 @@
       </_>
       <_>
         <rects>
-          <_>7 9 4 6 -1</_>
-          <_>9 9 2 6 2</_>
+          <_>7 10 1 6 -1</_>
+          <_>7 12 1 2 3</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
-          <_>7 9 3 9 -1</_>
-          <_>7 12 3 3 3</_>
-        </rects>
-        <tilted>0</tilted>
-      </_>
-      <_>
-        <rects>
-          <_>7 10 3 1 -1</_>
-          <_>8 10 1 1 3</_>
-        </rects>
-        <tilted>0</tilted>
-      </_>
-      <_>
-        <rects>
-          <_>7 10 3 5 -1</_>
-          <_>8 10 1 5 3</_>
-        </rects>
-        <tilted>0</tilted>
-      </_>
-      <_>
-        <rects>
-          <_>7 10 4 7 -1</_>
-          <_>9 10 2 7 2</_>
-        </rects>
-        <tilted>0</tilted>
-      </_>
-      <_>
-        <rects>
-          <_>7 11 1 4 -1</_>
-          <_>7 13 1 2 2</_>
-        </rects>
-        <tilted>0</tilted>
-      </_>
-      <_>
-        <rects>
-          <_>7 11 4 1 -1</_>
-          <_>9 11 2 1 2</_>
-        </rects>
-        <tilted>0</tilted>
-      </_>
-      <_>
-        <rects>
-          <_>7 11 4 3 -1</_>
-          <_>9 11 2 3 2</_>
-        </rects>
-        <tilted>0</tilted>
-      </_>
-      <_>
-        <rects>
-          <_>7 12 2 4 -1</_>
-          <_>8 12 1 4 2</_>
+          <_>7 11 4 7 -1</_>
+          <_>9 11 2 7 2</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
           <_>7 13 2 6 -1</_>
-          <_>7 13 1 3 2</_>
-          <_>8 16 1 3 2</_>
+          <_>8 13 1 6 2</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
-          <_>7 17 5 3 -1</_>
-          <_>7 18 5 1 3</_>
+          <_>7 14 3 3 -1</_>
+          <_>7 15 3 1 3</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
-          <_>8 0 3 2 -1</_>
-          <_>9 0 1 2 3</_>
+          <_>7 17 2 2 -1</_>
+          <_>8 17 1 2 2</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
           <_>8 0 4 3 -1</_>
-          <_>10 0 2 3 2</_>
+          <_>8 1 4 1 3</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
-          <_>8 1 2 10 -1</_>
-          <_>8 1 1 5 2</_>
-          <_>9 6 1 5 2</_>
-        </rects>
-        <tilted>0</tilted>
-      </_>
-      <_>
-        <rects>
-          <_>8 1 2 8 -1</_>
-          <_>9 1 1 8 2</_>
-        </rects>
-        <tilted>0</tilted>
-      </_>
-      <_>
-        <rects>
-          <_>8 2 4 1 -1</_>
-          <_>10 2 2 1 2</_>
-        </rects>
-        <tilted>0</tilted>
-      </_>
-      <_>
-        <rects>
-          <_>8 2 3 3 -1</_>
-          <_>8 3 3 1 3</_>
-        </rects>
-        <tilted>0</tilted>
-      </_>
-      <_>
-        <rects>
-          <_>8 3 3 1 -1</_>
-          <_>9 3 1 1 3</_>
+          <_>8 2 3 17 -1</_>
+          <_>9 2 1 17 3</_>
         </rects>
         <tilted>0</tilted>
       </_>
@@ -5292,8 +5286,16 @@
       </_>
       <_>
         <rects>
-          <_>8 4 2 3 -1</_>
-          <_>8 5 2 1 3</_>
+          <_>8 3 2 12 -1</_>
+          <_>9 3 1 12 2</_>
+        </rects>
+        <tilted>0</tilted>
+      </_>
+      <_>
+        <rects>
+          <_>8 4 4 2 -1</_>
+          <_>8 4 2 1 2</_>
+          <_>10 5 2 1 2</_>
         </rects>
         <tilted>0</tilted>
       </_>
@@ -5306,15 +5308,22 @@
       </_>
       <_>
         <rects>
-          <_>8 5 2 8 -1</_>
-          <_>9 5 1 8 2</_>
+          <_>8 5 3 2 -1</_>
+          <_>9 5 1 2 3</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
-          <_>8 5 4 5 -1</_>
-          <_>10 5 2 5 2</_>
+          <_>8 5 3 8 -1</_>
+          <_>9 5 1 8 3</_>
+        </rects>
+        <tilted>0</tilted>
+      </_>
+      <_>
+        <rects>
+          <_>8 6 2 2 -1</_>
+          <_>9 6 1 2 2</_>
         </rects>
         <tilted>0</tilted>
       </_>
@@ -5327,22 +5336,23 @@
       </_>
       <_>
         <rects>
-          <_>8 6 3 8 -1</_>
-          <_>9 6 1 8 3</_>
+          <_>8 7 1 6 -1</_>
+          <_>8 9 1 2 3</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
-          <_>8 6 4 2 -1</_>
-          <_>8 7 4 1 2</_>
+          <_>8 7 2 9 -1</_>
+          <_>8 10 2 3 3</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
-          <_>8 6 4 9 -1</_>
-          <_>8 9 4 3 3</_>
+          <_>8 7 4 10 -1</_>
+          <_>8 7 2 5 2</_>
+          <_>10 12 2 5 2</_>
         </rects>
         <tilted>0</tilted>
       </_>
@@ -5355,6 +5365,27 @@
       </_>
       <_>
         <rects>
+          <_>8 7 4 11 -1</_>
+          <_>10 7 2 11 2</_>
+        </rects>
+        <tilted>0</tilted>
+      </_>
+      <_>
+        <rects>
+          <_>8 8 2 9 -1</_>
+          <_>9 8 1 9 2</_>
+        </rects>
+        <tilted>0</tilted>
+      </_>
+      <_>
+        <rects>
+          <_>8 8 4 2 -1</_>
+          <_>10 8 2 2 2</_>
+        </rects>
+        <tilted>0</tilted>
+      </_>
+      <_>
+        <rects>
           <_>8 8 4 5 -1</_>
           <_>10 8 2 5 2</_>
         </rects>
@@ -5362,16 +5393,22 @@
       </_>
       <_>
         <rects>
-          <_>8 9 4 4 -1</_>
-          <_>10 9 2 4 2</_>
+          <_>8 9 2 7 -1</_>
+          <_>9 9 1 7 2</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
-          <_>8 9 4 8 -1</_>
-          <_>8 9 2 4 2</_>
-          <_>10 13 2 4 2</_>
+          <_>8 10 2 1 -1</_>
+          <_>9 10 1 1 2</_>
+        </rects>
+        <tilted>0</tilted>
+      </_>
+      <_>
+        <rects>
+          <_>8 10 4 5 -1</_>
+          <_>10 10 2 5 2</_>
         </rects>
         <tilted>0</tilted>
       </_>
@@ -5384,37 +5421,30 @@
       </_>
       <_>
         <rects>
-          <_>8 12 3 4 -1</_>
-          <_>8 14 3 2 2</_>
+          <_>8 12 3 1 -1</_>
+          <_>9 12 1 1 3</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
-          <_>8 12 3 6 -1</_>
-          <_>8 14 3 2 3</_>
+          <_>8 13 2 4 -1</_>
+          <_>8 13 1 2 2</_>
+          <_>9 15 1 2 2</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
-          <_>8 13 3 7 -1</_>
-          <_>9 13 1 7 3</_>
+          <_>8 13 4 7 -1</_>
+          <_>10 13 2 7 2</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
-          <_>8 13 3 3 -1</_>
-          <_>8 14 3 1 3</_>
-        </rects>
-        <tilted>0</tilted>
-      </_>
-      <_>
-        <rects>
-          <_>8 15 2 2 -1</_>
-          <_>8 15 1 1 2</_>
-          <_>9 16 1 1 2</_>
+          <_>8 16 3 4 -1</_>
+          <_>9 16 1 4 3</_>
         </rects>
         <tilted>0</tilted>
       </_>
@@ -5434,23 +5464,29 @@
       </_>
       <_>
         <rects>
-          <_>9 3 2 3 -1</_>
-          <_>9 4 2 1 3</_>
+          <_>9 3 2 10 -1</_>
+          <_>10 3 1 10 2</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
-          <_>9 4 2 16 -1</_>
-          <_>9 4 1 8 2</_>
-          <_>10 12 1 8 2</_>
+          <_>9 5 3 11 -1</_>
+          <_>10 5 1 11 3</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
-          <_>9 7 2 4 -1</_>
-          <_>10 7 1 4 2</_>
+          <_>9 5 3 8 -1</_>
+          <_>9 9 3 4 2</_>
+        </rects>
+        <tilted>0</tilted>
+      </_>
+      <_>
+        <rects>
+          <_>9 6 3 13 -1</_>
+          <_>10 6 1 13 3</_>
         </rects>
         <tilted>0</tilted>
       </_>
@@ -5463,36 +5499,8 @@
       </_>
       <_>
         <rects>
-          <_>9 8 3 12 -1</_>
-          <_>10 8 1 12 3</_>
-        </rects>
-        <tilted>0</tilted>
-      </_>
-      <_>
-        <rects>
-          <_>9 8 3 3 -1</_>
-          <_>9 9 3 1 3</_>
-        </rects>
-        <tilted>0</tilted>
-      </_>
-      <_>
-        <rects>
-          <_>9 10 2 7 -1</_>
-          <_>10 10 1 7 2</_>
-        </rects>
-        <tilted>0</tilted>
-      </_>
-      <_>
-        <rects>
-          <_>9 11 2 4 -1</_>
-          <_>10 11 1 4 2</_>
-        </rects>
-        <tilted>0</tilted>
-      </_>
-      <_>
-        <rects>
-          <_>9 11 3 2 -1</_>
-          <_>9 12 3 1 2</_>
+          <_>9 10 3 4 -1</_>
+          <_>9 12 3 2 2</_>
         </rects>
         <tilted>0</tilted>
       </_>
@@ -5505,22 +5513,22 @@
       </_>
       <_>
         <rects>
-          <_>9 14 3 3 -1</_>
-          <_>9 15 3 1 3</_>
+          <_>9 15 2 5 -1</_>
+          <_>10 15 1 5 2</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
-          <_>9 15 3 5 -1</_>
-          <_>10 15 1 5 3</_>
+          <_>9 16 3 4 -1</_>
+          <_>9 18 3 2 2</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
-          <_>9 15 2 2 -1</_>
-          <_>9 16 2 1 2</_>
+          <_>9 17 3 2 -1</_>
+          <_>10 17 1 2 3</_>
         </rects>
         <tilted>0</tilted>
       </_>
@@ -5533,8 +5541,8 @@
       </_>
       <_>
         <rects>
-          <_>10 0 2 7 -1</_>
-          <_>11 0 1 7 2</_>
+          <_>10 0 2 5 -1</_>
+          <_>11 0 1 5 2</_>
         </rects>
         <tilted>0</tilted>
       </_>
@@ -5547,8 +5555,8 @@
       </_>
       <_>
         <rects>
-          <_>10 2 2 15 -1</_>
-          <_>10 7 2 5 3</_>
+          <_>10 3 2 3 -1</_>
+          <_>10 4 2 1 3</_>
         </rects>
         <tilted>0</tilted>
       </_>
@@ -5561,6 +5569,13 @@
       </_>
       <_>
         <rects>
+          <_>10 7 2 2 -1</_>
+          <_>10 8 2 1 2</_>
+        </rects>
+        <tilted>0</tilted>
+      </_>
+      <_>
+        <rects>
           <_>10 7 2 3 -1</_>
           <_>10 8 2 1 3</_>
         </rects>
@@ -5568,22 +5583,16 @@
       </_>
       <_>
         <rects>
-          <_>10 9 1 3 -1</_>
-          <_>10 10 1 1 3</_>
+          <_>10 9 2 6 -1</_>
+          <_>10 11 2 2 3</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
-          <_>10 12 2 3 -1</_>
-          <_>10 13 2 1 3</_>
-        </rects>
-        <tilted>0</tilted>
-      </_>
-      <_>
-        <rects>
-          <_>10 14 2 3 -1</_>
-          <_>10 15 2 1 3</_>
+          <_>10 14 2 4 -1</_>
+          <_>10 14 1 2 2</_>
+          <_>11 16 1 2 2</_>
         </rects>
         <tilted>0</tilted>
       </_>
@@ -5596,22 +5605,15 @@
       </_>
       <_>
         <rects>
+          <_>11 0 1 4 -1</_>
+          <_>11 2 1 2 2</_>
+        </rects>
+        <tilted>0</tilted>
+      </_>
+      <_>
+        <rects>
           <_>11 0 1 6 -1</_>
           <_>11 3 1 3 2</_>
-        </rects>
-        <tilted>0</tilted>
-      </_>
-      <_>
-        <rects>
-          <_>11 0 1 9 -1</_>
-          <_>11 3 1 3 3</_>
-        </rects>
-        <tilted>0</tilted>
-      </_>
-      <_>
-        <rects>
-          <_>11 0 1 18 -1</_>
-          <_>11 6 1 6 3</_>
         </rects>
         <tilted>0</tilted>
       </_>
@@ -5631,15 +5633,15 @@
       </_>
       <_>
         <rects>
-          <_>11 2 1 18 -1</_>
-          <_>11 8 1 6 3</_>
+          <_>11 2 1 12 -1</_>
+          <_>11 8 1 6 2</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
-          <_>11 3 1 12 -1</_>
-          <_>11 9 1 6 2</_>
+          <_>11 2 1 18 -1</_>
+          <_>11 8 1 6 3</_>
         </rects>
         <tilted>0</tilted>
       </_>
@@ -5652,22 +5654,22 @@
       </_>
       <_>
         <rects>
-          <_>11 7 1 9 -1</_>
-          <_>11 10 1 3 3</_>
+          <_>11 5 1 14 -1</_>
+          <_>11 12 1 7 2</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
-          <_>11 8 1 10 -1</_>
-          <_>11 13 1 5 2</_>
+          <_>11 7 1 10 -1</_>
+          <_>11 12 1 5 2</_>
         </rects>
         <tilted>0</tilted>
       </_>
       <_>
         <rects>
-          <_>11 11 1 8 -1</_>
-          <_>11 15 1 4 2</_>
+          <_>11 8 1 3 -1</_>
+          <_>11 9 1 1 3</_>
         </rects>
         <tilted>0</tilted>
       </_>

@@ -219,7 +219,8 @@ class Station:
     def _start_pipeline(self) -> None:
         if self.fps is None:
             self.fps = estimate_fps([m.header.stamp.to_sec() for m in self._probe])
-            log.info("frame rate from image stamps: %.2f fps", self.fps)
+            how = "from image stamps" if len(self._probe) > 1 else "default, too few images"
+            log.info("frame rate %.2f fps (%s)", self.fps, how)
         self.pipeline = ScanPipeline(self.out_dir, fps=self.fps, mode=self.mode,
                                      config=self.config, source=f"ros:{self.topics.image}")
         with self._cond:  # hold queue_s seconds at the real rate

@@ -206,6 +206,7 @@ class ScanPipeline:
         if self._summary is not None:
             raise ConfigError("the scan is closed")
         cfg = self.config
+        self._clip_this_frame: str | None = None
         dets = self._plausible(frame, self.detector.update(frame, moving=moving))
         self._mode_now = str(self.detector.mode_now)
         t = float(frame.t_s)
@@ -297,6 +298,7 @@ class ScanPipeline:
         if limit is None or not len(dets) or frame.units is Units.AGC:
             return dets
         temp_k = to_kelvin(frame).data if frame.units is not Units.KELVIN else frame.data
+        limit_k = np.float32(limit + ZERO_C_K)
         keep = np.ones(len(dets), dtype=bool)
         for i, box in enumerate(dets.boxes_xywh):
             x, y, w, h = (int(round(v)) for v in box)
@@ -309,11 +311,10 @@ class ScanPipeline:
                 m = dets.masks[i][y0 - y : y0 - y + crop.shape[0], x0 - x : x0 - x + crop.shape[1]]
                 if m.shape == crop.shape and m.any():
                     vals = crop[m]
-            median_c = float(np.median(vals)) - ZERO_C_K
-            if median_c > limit:
+            # median above the limit <=> more than half the pixels above it (no sort needed)
+            if np.count_nonzero(vals > limit_k) * 2 > vals.size:
                 keep[i] = False
-                log.debug("frame %d: dropped a %.1f C blob at %s (hotter than a body)", frame.index,
-                          median_c, [x, y, w, h])
+                log.debug("frame %d: dropped a blob hotter than a body at %s", frame.index, [x, y, w, h])
         return dets if keep.all() else dets[keep]
 
     def _estimate(self, st: _VictimState, frame: Frame, new_alarms: list[Alarm]) -> list[dict[str, Any]]:
@@ -359,9 +360,16 @@ class ScanPipeline:
             except ThermscoutError as err:
                 log.debug("no temperatures for alarm box: %s", err)
         v = st.view()
-        media = (lambda i: (f"clips/alarm_{i:04d}.avi", f"clips/alarm_{i:04d}.jpg")) if self.clips else (
-            lambda i: (None, f"clips/alarm_{i:04d}.jpg")
-        )
+        clips = self.clips
+
+        def media(alarm_id: int) -> tuple[str | None, str]:
+            snapshot = f"clips/alarm_{alarm_id:04d}.jpg"
+            if clips is None:
+                return None, snapshot
+            name = clips.joinable() or self._clip_this_frame or f"alarm_{alarm_id:04d}"
+            self._clip_this_frame = name  # alarms of one frame share their clip too
+            return f"clips/{name}.avi", snapshot
+
         row = self.store.add_alarm(
             self.session_id, victim_id=st.victim_id, kind=kind, t_s=frame.t_s, frame=frame.index,
             box=list(st.box), temp_max_c=temp_max_c, temp_mean_c=temp_mean_c,

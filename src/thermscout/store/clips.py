@@ -4,6 +4,7 @@ Frames are kept as cheap items (whatever ``render`` turns into a BGR image) in a
 rendered only when a clip needs them, so a scan without alarms pays nothing. Encoding runs in one
 writer thread. A clip is written to ``<name>.part.avi`` and renamed to ``<name>.avi`` when it is
 complete, so a killed scan loses at most the clip in progress (the alarm row is already committed).
+Alarms close together share one clip (``joinable``), so a crowd costs one encoder, not one per alarm.
 """
 
 from __future__ import annotations
@@ -34,6 +35,7 @@ PART_SUFFIX = ".part.avi"
 class _Clip:
     name: str
     remaining: int  # post-buffer frames still to write
+    written: int = 0
 
 
 class ClipRecorder:
@@ -53,6 +55,7 @@ class ClipRecorder:
         post_s: float = 4.0,
         fourcc: str = "MJPG",
         max_queue: int = 256,
+        max_clip_s: float = 30.0,
     ) -> None:
         if fps <= 0:
             raise ConfigError(f"fps must be positive, got {fps}")
@@ -63,6 +66,7 @@ class ClipRecorder:
         self.render = render
         self.pre_frames = int(round(pre_s * fps))
         self.post_frames = max(1, int(round(post_s * fps)))
+        self.max_clip_frames = max(self.pre_frames + self.post_frames, int(round(max_clip_s * fps)))
         self.fourcc = fourcc
         self._buffer: deque[Any] = deque(maxlen=max(1, self.pre_frames))
         self._active: list[_Clip] = []
@@ -121,20 +125,34 @@ class ClipRecorder:
             for clip in self._active:
                 self._queue.put(("frame", clip.name, img))
                 clip.remaining -= 1
+                clip.written += 1
             for clip in [c for c in self._active if c.remaining <= 0]:
                 self._queue.put(("close", clip.name, None))
             self._active = [c for c in self._active if c.remaining > 0]
         if self.pre_frames:
             self._buffer.append(item)
 
+    def joinable(self) -> str | None:
+        """The clip in progress that a new alarm can extend (one encoder at a time, however many
+        alarms come close together), or None when a new clip must start."""
+        for clip in self._active:
+            if clip.written + self.post_frames <= self.max_clip_frames:
+                return clip.name
+        return None
+
     def start(self, name: str) -> str:
-        """Begin a clip named ``name`` with the pre-buffer; returns its final file name."""
+        """Begin a clip named ``name`` with the pre-buffer, or, if ``name`` is in progress, extend
+        it to cover ``post_s`` from now; returns its final file name."""
         if self._closed:
             raise StoreError("the clip recorder is closed")
+        for clip in self._active:
+            if clip.name == name:
+                clip.remaining = max(clip.remaining, self.post_frames)
+                return f"{name}{CLIP_SUFFIX}"
         self._ensure_thread()
         for item in self._buffer:
             self._queue.put(("frame", name, self.render(item)))
-        self._active.append(_Clip(name, self.post_frames))
+        self._active.append(_Clip(name, self.post_frames, len(self._buffer)))
         return f"{name}{CLIP_SUFFIX}"
 
     @property

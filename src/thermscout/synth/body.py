@@ -119,8 +119,9 @@ def skeleton(
     """The parts and spots of a ``pose`` at gait ``phase`` (cycles) and breath level in [0, 1].
 
     Front view for standing, buried and supine (on the back, seen from above) people; side
-    view (facing +x) for walking, sitting, lying (on the side) and crawling. Breathing lifts the shoulders (front) or pushes the chest wall out
-    (side) by ``breath * chest_excursion_m``.
+    view (facing +x) for walking, sitting, lying (on the side) and crawling. Breathing lifts
+    the shoulders (front) or pushes the chest wall out (side) by ``breath *
+    chest_excursion_m``.
     """
     if pose not in POSES:
         raise ValueError(f"unknown pose {pose!r}")
@@ -128,13 +129,11 @@ def skeleton(
     d = breath * chest_excursion_m
     if pose in ("standing", "buried", "supine"):
         raise_deg = arm_raise_deg if pose == "buried" else 0.0
-        return _front(h, d, phase, raise_deg, elbow_deg if pose == "buried" else 0.0, pose)
+        return _front(h, d, raise_deg, elbow_deg if pose == "buried" else 0.0)
     return _side(h, d, phase, pose)
 
 
-def _front(h: float, d: float, phase: float, arm_raise_deg: float, elbow_deg: float,
-           pose: str) -> Skeleton:
-    sway = 0.0  # postural sway moves the whole body; the scene applies it as a translation
+def _front(h: float, d: float, arm_raise_deg: float, elbow_deg: float) -> Skeleton:
     sh_y = 0.818 * h + d
     sh_x = 0.115 * h
     hip_y, hip_x = 0.50 * h, 0.052 * h
@@ -143,10 +142,10 @@ def _front(h: float, d: float, phase: float, arm_raise_deg: float, elbow_deg: fl
     head_c = np.array([0.0, 0.935 * h + d])
     head_ax = (0.046 * h, 0.066 * h)
     arm_l = [0.186 * h, 0.146 * h]
-    right = _chain((-sh_x, sh_y - 0.015 * h), arm_l, [-8 - sway, -4 - sway])
+    right = _chain((-sh_x, sh_y - 0.015 * h), arm_l, [-8.0, -4.0])
     # a raised arm bends at the elbow (by elbow_deg) so the hand comes back towards the head
     left = _chain((sh_x, sh_y - 0.015 * h), arm_l,
-                  [8 + arm_raise_deg + sway, 4 + arm_raise_deg + sway - elbow_deg])
+                  [8 + arm_raise_deg, 4 + arm_raise_deg - elbow_deg])
     legs = [
         _chain((s * hip_x, hip_y), [0.245 * h, 0.246 * h], [s * 3.0, s * 1.0]) for s in (-1, 1)
     ]
@@ -198,7 +197,6 @@ def _front(h: float, d: float, phase: float, arm_raise_deg: float, elbow_deg: fl
         Spot("radial", tuple(left_hand), 0.0065 * h, "hand_left"),
         Spot("radial", tuple(np.asarray(right_hand)), 0.0065 * h, "hand_right"),
     ]
-    _ = pose
     return Skeleton(parts, spots, "front")
 
 
@@ -402,13 +400,16 @@ def render_body(
     # limb darkening: blend towards ambient near the silhouette
     sigma = max(0.6, 0.02 * px_per_m)
     inner = cv2.GaussianBlur(alpha, (0, 0), sigma)
-    temp -= np.float32(LIMB_DARKENING) * (1.0 - np.clip(inner, 0, 1)) * (temp - np.float32(ambient_k))
+    rim = np.float32(LIMB_DARKENING) * (1.0 - np.clip(inner, 0, 1))
+    temp -= rim * (temp - np.float32(ambient_k))
     spot_weights: dict[str, tuple[int, int, np.ndarray, np.ndarray]] = {}
     for k, spot in enumerate(sk.spots):
         if spot.on not in part_alpha:
             continue
-        centre = to_px(np.asarray(spot.xy))
         sig = spot.sigma_m * px_per_m
+        if sig < 0.5:  # a spot under a pixel wide neither shows nor makes an ROI
+            continue
+        centre = to_px(np.asarray(spot.xy))
         rad = int(np.ceil(3 * sig)) + 1
         ccx, ccy = centre[0] - x0, centre[1] - y0
         ix0, iy0 = max(int(ccx) - rad, 0), max(int(ccy) - rad, 0)
@@ -422,8 +423,8 @@ def render_body(
         oy0, ox0 = max(iy0, psl[0].start), max(ix0, psl[1].start)
         oy1, ox1 = min(iy1, psl[0].stop), min(ix1, psl[1].stop)
         if oy1 > oy0 and ox1 > ox0:
-            on[oy0 - iy0:oy1 - iy0, ox0 - ix0:ox1 - ix0] = pa[oy0 - psl[0].start:oy1 - psl[0].start,
-                                                               ox0 - psl[1].start:ox1 - psl[1].start]
+            py, px = psl[0].start, psl[1].start
+            on[oy0 - iy0:oy1 - iy0, ox0 - ix0:ox1 - ix0] = pa[oy0 - py:oy1 - py, ox0 - px:ox1 - px]
         # the ROI: a box inside the 2-sigma circle (pulse >= 14 % of its peak), wholly on the
         # part's interior, one pixel clear of its edge so sub-pixel motion never brings
         # background into it

@@ -174,7 +174,8 @@ def lamp(temp: np.ndarray, centre: tuple[float, float], radius_px: float, temp_k
     h, w = temp.shape
     cx, cy = centre
     r = int(radius_px * 4) + 2
-    x0, y0, x1, y1 = max(int(cx) - r, 0), max(int(cy) - r, 0), min(int(cx) + r, w), min(int(cy) + r, h)
+    x0, y0 = max(int(cx) - r, 0), max(int(cy) - r, 0)
+    x1, y1 = min(int(cx) + r, w), min(int(cy) + r, h)
     yy, xx = np.mgrid[y0:y1, x0:x1].astype(np.float32)
     d = np.hypot(xx - cx, yy - cy)
     disc = np.clip(radius_px + 0.5 - d, 0, 1)
@@ -183,7 +184,8 @@ def lamp(temp: np.ndarray, centre: tuple[float, float], radius_px: float, temp_k
     temp[sl] += 0.08 * (temp_k - ambient_k) * halo
     temp[sl] += disc * (temp_k - temp[sl])
     r_box = int(np.ceil(radius_px + 0.5))
-    return Negative("lamp", (int(cx) - r_box, int(cy) - r_box, 2 * r_box + 1, 2 * r_box + 1), temp_k)
+    side = 2 * r_box + 1
+    return Negative("lamp", (int(cx) - r_box, int(cy) - r_box, side, side), temp_k)
 
 
 def engine(rng: np.random.Generator, temp: np.ndarray, box_xywh: tuple[int, int, int, int],

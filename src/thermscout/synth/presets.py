@@ -204,8 +204,8 @@ def _surveillance_still(ctx: Ctx) -> SceneSpec:
         env.radiator(rng, bg, (int(ctx.px(0.62, 0)[0]), floor_y - int(0.12 * h), int(0.12 * w),
                                int(0.08 * h)), float(rng.uniform(318.0, 338.0)), amb),
         env.lamp(bg, ctx.px(0.3, 0.06), 0.012 * w, float(rng.uniform(390.0, 470.0)), amb),
-        env.pipe(bg, ctx.px(-0.05, 0.16), ctx.px(1.05, 0.16), 0.01 * h, float(rng.uniform(315, 335)),
-                 amb),
+        env.pipe(bg, ctx.px(-0.05, 0.16), ctx.px(1.05, 0.16), 0.01 * h,
+                 float(rng.uniform(315, 335)), amb),
     ]
     pillar_t = np.zeros(shape, np.float32)
     pillar_a = np.zeros(shape, np.float32)

@@ -19,7 +19,13 @@ from thermscout.synth import body as bodies
 from thermscout.synth.camera import Trajectory
 from thermscout.synth.environment import Layer, Negative
 from thermscout.synth.sensor import Sensor, SensorModel
-from thermscout.synth.truth import MIN_VISIBLE_PX, TRUTH_FORMAT, bbox_xywh, encode_rle
+from thermscout.synth.truth import (
+    MIN_VISIBLE_PX,
+    TRUTH_FORMAT,
+    bbox_xywh,
+    encode_rle,
+    solid_box,
+)
 from thermscout.synth.vitals import (
     Vitals,
     breath_rate_series,
@@ -42,6 +48,8 @@ _STATIC_SPOTS = {
     True: {"canthus": bodies.CANTHUS_K, "nose": bodies.NOSE_TIP_K},
     False: {"canthus": 0.3, "nose": bodies.NOSE_TIP_K / 2},
 }
+# an ROI smaller than this (2 x 2 px) is left out of the truth: too small to average noise
+MIN_ROI_PX = 4
 STATIC_POSES = ("standing", "sitting", "lying", "buried", "supine")
 # Postural sway of the centre of pressure: standing quietly 5-10 mm RMS at 0.1-0.5 Hz (Prieto
 # et al., IEEE TBME 43:956, 1996); seated ~2 mm; lying still only the breath moves the body.
@@ -275,7 +283,7 @@ class Scene:
                 shown = entry
             was_frozen = frozen
             entries.append(entry)
-            yield i, out, entry
+            yield i, (out.copy() if frozen else out), entry
         self._truth = self._truth_doc(entries)
 
     def _render(self, i: int, *, truth: bool = False) -> tuple[np.ndarray, dict[str, Any]]:
@@ -286,6 +294,7 @@ class Scene:
         img = cv2.warpAffine(spec.background_k, m, (w, h), flags=cv2.INTER_LINEAR,
                              borderMode=cv2.BORDER_REPLICATE)
         owner = np.zeros((h, w), np.int16)
+        pure = np.ones((h, w), bool)  # the pixel shows one surface only (no blended edge)
         items: list[tuple[float, Any]] = [(tr.spec.distance_m, tr) for tr in self._tracks]
         items += [(layer.depth_m, layer) for layer in spec.layers]
         items.sort(key=lambda it: -it[0])
@@ -299,16 +308,17 @@ class Scene:
                 img *= 1.0 - la
                 img += lt
                 owner[la > 0.5] = 0
+                pure[(la > 0.01) & (la < 0.99)] = False
                 continue
             layer = self._body_layer(item, i, off)
             if layer is None:
                 continue
             tag = item.spec.id if item.spec.kind == "person" else -item.spec.id
-            if _composite(img, owner, layer, tag):
+            if _composite(img, owner, pure, layer, tag):
                 drawn.append((item, layer))
         entry: dict[str, Any] = {}
         if truth:
-            entry = self._frame_truth(i, off, owner, drawn)
+            entry = self._frame_truth(i, off, owner, pure, drawn)
         return img, entry
 
     def _body_layer(self, tr: _Track, i: int, off: np.ndarray) -> bodies.BodyLayer | None:
@@ -425,11 +435,13 @@ class Scene:
             p["heart_rate_bpm"] = None if tr.hr_bpm is None else round(float(tr.hr_bpm[i]), 3)
             p["breath_rate_bpm"] = None if tr.br_bpm is None else round(float(tr.br_bpm[i]), 3)
 
-    def _frame_truth(self, i: int, off: np.ndarray, owner: np.ndarray,
+    def _frame_truth(self, i: int, off: np.ndarray, owner: np.ndarray, pure: np.ndarray,
                      drawn: list[tuple[_Track, bodies.BodyLayer]]) -> dict[str, Any]:
         w, h = self.size
         people: list[dict[str, Any]] = []
         negatives: list[dict[str, Any]] = []
+        # ROI pixels keep a pixel's distance from any blended edge (edges move sub-pixel)
+        clean = cv2.erode(pure.astype(np.uint8), np.ones((3, 3), np.uint8)) > 0
         for tr, layer in drawn:
             b = tr.spec
             lh, lw = layer.alpha.shape
@@ -473,11 +485,10 @@ class Scene:
                 roi = np.zeros(layer.alpha.shape, bool)
                 gh, gw = g.shape
                 roi[sy0:sy0 + gh, sx0:sx0 + gw] = spot_roi
-                roi_vis = roi[csl] & vis
-                n = int(roi_vis.sum())
-                if n and (name not in best or n > best[name][0]):
-                    rb = bbox_xywh(roi_vis, vx0, vy0)
-                    assert rb is not None
+                roi_vis = roi[csl] & vis & clean[vy0:vy1, vx0:vx1]
+                rb = solid_box(roi_vis, vx0, vy0)  # nothing of an occluder inside the box
+                n = 0 if rb is None else rb[2] * rb[3]
+                if n >= MIN_ROI_PX and (name not in best or n > best[name][0]):
                     best[name] = (n, rb)
             arteries = {k: v[1] for k, v in sorted(best.items()) if k != "nostril"}
             breathing = {"nostril": best["nostril"][1]} if "nostril" in best else {}
@@ -560,8 +571,10 @@ class Scene:
         }
 
 
-def _composite(img: np.ndarray, owner: np.ndarray, layer: bodies.BodyLayer, tag: int) -> bool:
-    """Paint ``layer`` over ``img`` (in place); mark its covered pixels in ``owner``."""
+def _composite(img: np.ndarray, owner: np.ndarray, pure: np.ndarray, layer: bodies.BodyLayer,
+               tag: int) -> bool:
+    """Paint ``layer`` over ``img`` (in place); mark its covered pixels in ``owner`` and its
+    partly covered ones as not ``pure``."""
     h, w = img.shape
     lh, lw = layer.alpha.shape
     x0, y0 = max(layer.x0, 0), max(layer.y0, 0)
@@ -574,6 +587,9 @@ def _composite(img: np.ndarray, owner: np.ndarray, layer: bodies.BodyLayer, tag:
     sl *= 1.0 - a
     sl += layer.pm_k[csl]
     owner[y0:y1, x0:x1][a > 0.5] = tag
+    p = pure[y0:y1, x0:x1]
+    p[(a > 0.01) & (a < 0.99)] = False
+    p[a >= 0.99] = True
     return True
 
 

@@ -51,6 +51,31 @@ def bbox_xywh(mask: np.ndarray, x0: int = 0, y0: int = 0) -> list[int] | None:
             int(rows[-1] - rows[0] + 1)]
 
 
+def solid_box(mask: np.ndarray, x0: int = 0, y0: int = 0) -> list[int] | None:
+    """The bounding box of ``mask``, shrunk side by side until every pixel in it is True
+    (an ROI box that holds nothing but the region); offset by (x0, y0)."""
+    box = bbox_xywh(mask)
+    if box is None:
+        return None
+    bx, by, bw, bh = box
+    l, t, r, b = bx, by, bx + bw, by + bh
+    while r > l and b > t:
+        sub = mask[t:b, l:r]
+        if sub.all():
+            return [int(x0 + l), int(y0 + t), int(r - l), int(b - t)]
+        bad = ((~sub[0]).sum(), (~sub[-1]).sum(), (~sub[:, 0]).sum(), (~sub[:, -1]).sum())
+        k = int(np.argmax(bad))
+        if k == 0:
+            t += 1
+        elif k == 1:
+            b -= 1
+        elif k == 2:
+            l += 1
+        else:
+            r -= 1
+    return None
+
+
 def mot_lines(truth: dict[str, Any]) -> list[str]:
     """MOTChallenge ground truth rows ``frame,id,x,y,w,h,1,-1,-1,-1`` (frame 1-based)."""
     lines = []

@@ -102,12 +102,16 @@ def merge_contained(dets: Detections, *, min_inside: float = 0.65) -> Detections
         return dets
     b = dets.boxes_xywh
     area = b[:, 2] * b[:, 3]
+    iw = np.minimum(b[:, None, 0] + b[:, None, 2], b[None, :, 0] + b[None, :, 2]) - np.maximum(b[:, None, 0], b[None, :, 0])
+    ih = np.minimum(b[:, None, 1] + b[:, None, 3], b[None, :, 1] + b[None, :, 3]) - np.maximum(b[:, None, 1], b[None, :, 1])
+    inside = np.clip(iw, 0, None) * np.clip(ih, 0, None) / np.maximum(area, 1e-9)[:, None]  # [i, j]: i in j
+    candidate = (inside >= min_inside) & (area[None, :] > area[:, None])
+    if not candidate.any():
+        return dets
     owner = np.arange(n)
-    for i in np.argsort(area):  # smallest first
+    for i in np.argsort(area):  # smallest first, each into the largest box containing it
         for j in np.argsort(-area):
-            if j == i or area[j] <= area[i] or owner[j] != j:
-                continue
-            if area[i] > 0 and _intersection(b[i], b[j]) / area[i] >= min_inside:
+            if candidate[i, j] and owner[j] == j:
                 owner[i] = j
                 break
     if (owner == np.arange(n)).all():

@@ -197,7 +197,8 @@ class VitalsMonitor:
         if ox1 > ox0 and oy1 > oy0:
             person[oy0 - y : oy1 - y, ox0 - x : ox1 - x] = m[oy0 - by : oy1 - by, ox0 - bx : ox1 - bx]
         # keep clear of the silhouette, where breathing and vibration move the edge
-        person = cv2.erode(person, np.ones((2 * MASK_ERODE_PX + 1,) * 2, np.uint8))
+        person = cv2.erode(person, np.ones((2 * MASK_ERODE_PX + 1,) * 2, np.uint8),
+                           borderType=cv2.BORDER_CONSTANT, borderValue=0)
         cover = cv2.resize(person, (gw, gh), interpolation=cv2.INTER_AREA).reshape(-1)
         unit = self._unit_k
         return (cover < 0.5) | (grad * unit > EDGE_K_PER_PX)

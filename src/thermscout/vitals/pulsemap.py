@@ -35,13 +35,20 @@ class CellChoice:
 
 
 def fill_gaps(x: np.ndarray) -> np.ndarray:
-    """Rows of NaN (skipped frames) filled by linear interpolation along axis 0, in place."""
+    """Rows of NaN (skipped frames) filled by linear interpolation along axis 0, in place;
+    leading/trailing gaps take the nearest good row."""
     bad = np.isnan(x[:, 0])
-    if bad.any() and not bad.all():
-        t = np.arange(len(x))
-        good = ~bad
-        for j in range(x.shape[1]):
-            x[bad, j] = np.interp(t[bad], t[good], x[good, j])
+    if not bad.any() or bad.all():
+        return x
+    t = np.arange(len(x))
+    good = np.flatnonzero(~bad)
+    tb = t[bad]
+    nxt = np.searchsorted(good, tb)  # first good row after each gap row
+    hi = good[np.minimum(nxt, len(good) - 1)]
+    lo = good[np.maximum(nxt - 1, 0)]
+    span = np.maximum(hi - lo, 1)
+    w = np.clip((tb - lo) / span, 0.0, 1.0)[:, None]
+    x[bad] = x[lo] * (1.0 - w) + x[hi] * w
     return x
 
 

@@ -1,0 +1,152 @@
+"""Detection metrics against hand-computed answers; MOT and COCO truth; the CLI end to end."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from thermscout.cli import main
+from thermscout.errors import ConfigError, SourceError
+from thermscout.evaluate.detection import FramePred, evaluate, iou_matrix, load_pred, load_truth
+
+HIT_UAV = Path(__file__).resolve().parents[2] / ".." / "shared" / "data" / "hit_uav"
+
+
+def _write(path: Path, text: str) -> Path:
+    path.write_text(text)
+    return path
+
+
+def test_iou_matrix():
+    a = np.array([[0, 0, 10, 10], [100, 100, 5, 5]], float)
+    b = np.array([[5, 0, 10, 10]], float)
+    assert iou_matrix(a, b)[:, 0] == pytest.approx([50 / 150, 0.0])
+
+
+def test_counts_rates_and_roc(tmp_path):
+    gt = _write(tmp_path / "gt.txt", "1,1,0,0,10,20,1,-1,-1,-1\n2,1,2,0,10,20,1,-1,-1,-1\n2,2,50,50,10,20,1,-1,-1,-1\n")
+    pred = _write(tmp_path / "pred.txt", "\n".join([
+        "1,-1,0,0,10,20,0.9,-1,-1,-1",   # TP
+        "1,-1,80,80,10,20,0.7,-1,-1,-1",  # FP, above the cut
+        "2,-1,2,1,10,20,0.8,-1,-1,-1",   # TP
+        "2,-1,50,50,10,20,0.3,-1,-1,-1",  # TP, but below the 0.5 cut
+        "2,-1,2,0,10,20,0.6,-1,-1,-1",   # duplicate of a matched person: FP
+        "3,-1,0,0,5,5,0.2,-1,-1,-1",     # FP on a frame without people
+    ]) + "\n")
+    r = evaluate(load_truth(gt), load_pred(pred), iou=0.5, score_min=0.5)
+    assert (r.tp, r.fp, r.fn) == (2, 2, 1)
+    assert r.sensitivity == pytest.approx(2 / 3) and r.precision == pytest.approx(0.5)
+    assert r.f_score == pytest.approx(2 * 2 / (2 * 2 + 2 + 1))
+    # ROC over the 3 false candidates: scores 0.9 T, 0.8 T, 0.7 F, 0.6 F, 0.3 T, 0.2 F
+    assert r.roc_tpr.tolist() == pytest.approx([0, 1 / 3, 2 / 3, 2 / 3, 2 / 3, 1, 1])
+    assert r.roc_fpr.tolist() == pytest.approx([0, 0, 0, 1 / 3, 2 / 3, 2 / 3, 1])
+    assert r.auc == pytest.approx(2 / 3 * 2 / 3 + 1 / 3 * 1)
+    assert r.name == tmp_path.name
+
+
+def test_ignore_regions_do_not_count(tmp_path):
+    gt = _write(tmp_path / "gt.txt", "1,1,0,0,10,20,1,-1,-1,-1\n1,2,40,40,30,30,0,-1,-1,-1\n")
+    pred = {1: FramePred(np.array([[45, 45, 10, 10], [200, 200, 5, 5]], float), np.array([0.9, 0.9]))}
+    r = evaluate(load_truth(gt), pred, iou=0.5)
+    assert (r.tp, r.fp, r.fn) == (0, 1, 1)
+
+
+def test_coco_truth_by_file_name(tmp_path):
+    doc = {
+        "images": [{"id": 7, "filename": "a.jpg"}, {"id": 8, "filename": "b.jpg"}],
+        "annotation": [
+            {"id": 1, "image_id": 7, "category_id": 0, "bbox": [10, 10, 8, 16]},
+            {"id": 2, "image_id": 7, "category_id": 1, "bbox": [50, 50, 40, 20]},
+            {"id": 3, "image_id": 8, "category_id": 4, "bbox": [0, 0, 30, 30]},
+        ],
+        "categories": [{"id": 0, "name": "Person"}, {"id": 1, "name": "Car"}, {"id": 4, "name": "DontCare"}],
+    }
+    gt = _write(tmp_path / "test.json", json.dumps(doc))
+    truth = load_truth(gt)
+    assert truth.keyed_by == "file" and len(truth.frames["a.jpg"].boxes_xywh) == 1
+    pred = _write(tmp_path / "det.json", json.dumps({"frames": [
+        {"frame": 1, "file": "b.jpg", "detections": [{"box_xywh": [2, 2, 8, 8], "score": 0.9}]},
+        {"frame": 2, "file": "a.jpg", "detections": [{"box_xywh": [10, 11, 8, 16], "score": 0.8},
+                                                     {"box_xywh": [50, 50, 40, 20], "score": 0.7}]},
+    ]}))
+    r = evaluate(truth, load_pred(pred))
+    assert (r.tp, r.fp, r.fn) == (1, 1, 0)  # the car is a false positive; DontCare is ignored
+    mot = _write(tmp_path / "pred.txt", "2,-1,10,11,8,16,0.8,-1,-1,-1\n")
+    assert evaluate(truth, load_pred(mot, frame_files=["b.jpg", "a.jpg"])).tp == 1
+    with pytest.raises(ConfigError, match="no prediction frame matches a truth file name"):
+        evaluate(truth, load_pred(mot))
+    assert len(load_truth(gt, category="car").frames["a.jpg"].boxes_xywh) == 1
+
+
+@pytest.mark.parametrize(
+    ("text", "match"),
+    [("1,2,3\n", "at least 6 fields"), ("a,b,c,d,e,f\n", "not a MOT row")],
+)
+def test_bad_mot_files(tmp_path, text, match):
+    with pytest.raises(SourceError, match=match):
+        load_truth(_write(tmp_path / "gt.txt", text))
+
+
+def test_bad_coco_and_missing_files(tmp_path):
+    with pytest.raises(SourceError, match="no such truth file"):
+        load_truth(tmp_path / "none.txt")
+    with pytest.raises(SourceError, match="needs an 'images' list"):
+        load_truth(_write(tmp_path / "x.json", "{}"))
+    with pytest.raises(ConfigError, match="no category named person"):
+        load_truth(_write(tmp_path / "y.json", json.dumps({"images": [], "annotations": [], "categories": []})))
+    with pytest.raises(SourceError, match="not a thermscout detect JSON"):
+        load_pred(_write(tmp_path / "p.json", "{}"))
+
+
+def _walking_person(n: int = 10):
+    """Kelvin frames of a warm ellipse walking 2 px/frame over a room at 20 °C, and its boxes."""
+    rng = np.random.default_rng(0)
+    yy, xx = np.mgrid[0:128, 0:160]
+    frames, boxes = [], []
+    for t in range(n):
+        f = (293.0 + rng.normal(0, 0.05, (128, 160))).astype(np.float32)
+        body = ((xx - 40 - 2 * t) / 6.0) ** 2 + ((yy - 64) / 20.0) ** 2 < 1.0
+        f[body] = 305.0
+        ys, xs = np.nonzero(body)
+        frames.append(f)
+        boxes.append((xs.min(), ys.min(), xs.max() - xs.min() + 1, ys.max() - ys.min() + 1))
+    return frames, boxes
+
+
+def test_detect_and_evaluate_cli(tmp_path, capsys):
+    from thermscout.io import write_frames
+    from thermscout.radiometry import kelvin_to_centikelvin
+
+    frames, boxes = _walking_person()
+    src = tmp_path / "seq"
+    write_frames(src, [kelvin_to_centikelvin(f) for f in frames], fps=30.0, units="centikelvin")
+    gt = _write(tmp_path / "gt.txt", "".join(
+        f"{i + 1},1,{x},{y},{w},{h},1,-1,-1,-1\n" for i, (x, y, w, h) in enumerate(boxes)))
+    pred, js, roc = tmp_path / "pred.txt", tmp_path / "det.json", tmp_path / "roc.png"
+    assert main(["detect", str(src), "--mot", str(pred), "--json", str(js), "--mode", "still"]) == 0
+    rows = [line.split(",") for line in pred.read_text().splitlines()]
+    assert rows and all(len(r) == 10 and r[1] == "-1" for r in rows)
+    assert json.loads(js.read_text())["frames"][0]["file"] == "000001.png"
+    capsys.readouterr()
+    assert main(["evaluate", "detection", "--truth", str(gt), "--pred", str(pred), "--roc", str(roc)]) == 0
+    out = capsys.readouterr().out
+    assert "True positives" in out and "10" in out.split("True positives")[1].split("\n")[0]
+    assert roc.stat().st_size > 1000
+    # a single image cannot show motion
+    one = tmp_path / "one"
+    write_frames(one, [kelvin_to_centikelvin(frames[0])], fps=30.0, units="centikelvin")
+    assert main(["detect", str(one / "000001.png"), "--units", "centikelvin", "--mot", str(pred), "--mode", "moving"]) == 2
+    assert "a single frame shows no motion" in capsys.readouterr().err
+    assert main(["evaluate", "detection", "--truth", str(gt), str(gt), "--pred", str(pred)]) == 2
+
+
+def test_hit_uav_truth_loads():
+    path = HIT_UAV / "annotations" / "test.json"
+    if not path.exists():
+        pytest.skip(f"HIT-UAV not present at {HIT_UAV}")
+    truth = load_truth(path)
+    assert len(truth.frames) == 579
+    assert sum(len(f.boxes_xywh) for f in truth.frames.values()) == 2611  # persons only
