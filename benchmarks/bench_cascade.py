@@ -3,6 +3,8 @@
   speed   training speed: one stage timed at the issue's full size (5,000 positives, 10,000
           negatives), a plain sort-based stump search as the in-process baseline, and the
           extrapolation to a 15-stage cascade; evaluation speed against cv2.CascadeClassifier.
+  sweep   PersonVerifier min_hits against sensitivity/precision/F.
+  parts   head/hand location inside person boxes of synthetic scenes, ms per person.
   verify  person sensitivity / precision / F with and without verification (shipped person
           cascade; HOG + linear SVM baseline trained on the same data) on HIT-UAV test frames
           and synthetic scenes, with ms per frame; window ROC of both classifiers.
@@ -57,33 +59,55 @@ def speed(args) -> None:
     rng = np.random.default_rng(0)
     pos = pos[rng.choice(len(pos), min(5000, len(pos)), replace=False)]
     sampler = NegativeSampler(negs, *rec.size, rng=1, max_share=0.002)
-    t0 = time.perf_counter()
+    if args.full:  # the whole 15-stage training at the issue's size, timed per stage
+        from thermscout.cascade.train import train_cascade
+
+        c0, t0 = time.process_time(), time.perf_counter()
+
+        def show(r):
+            print(f"  stage {r.index:2d}: {r.n_weak:3d} stumps hit {r.hit_rate:.4f} false alarm "
+                  f"{r.false_alarm:.3f} acceptance before {r.acceptance:.2e} {r.seconds:.1f} s wall, "
+                  f"{time.process_time() - c0:.0f} s CPU so far", flush=True)
+
+        res = train_cascade(pos, sampler, stages=15, n_neg=10_000, max_features=args.features,
+                            rng=0, on_stage=show)
+        print(f"full run: {len(res.cascade.stages)} stages ({res.stop_reason}), "
+              f"{(time.perf_counter() - t0) / 60:.1f} min wall, "
+              f"{(time.process_time() - c0) / 60:.1f} min CPU")
+        return
+    t0, c0 = time.perf_counter(), time.process_time()
     neg, _, _ = sampler.collect(None, 10_000)
-    t_sample = time.perf_counter() - t0
+    t_sample, c_sample = time.perf_counter() - t0, time.process_time() - c0
     feats = haar_features(*rec.size, max_features=args.features, rng=0)
-    t0 = time.perf_counter()
+    t0, c0 = time.perf_counter(), time.process_time()
     xp, _ = window_stack_values(pos, feats)
     xn, _ = window_stack_values(neg, feats)
-    t_feat = time.perf_counter() - t0
-    t0 = time.perf_counter()
+    t_feat, c_feat = time.perf_counter() - t0, time.process_time() - c0
+    # setup (binning, sparse one-hot) vs per stump: a 1-stump stage and an N-stump stage
+    t0, c0 = time.perf_counter(), time.process_time()
+    train_stage(xp, xn, max_false_alarm=0.0, max_weak=1)
+    t_one, c_one = time.perf_counter() - t0, time.process_time() - c0
+    t0, c0 = time.perf_counter(), time.process_time()
     res = train_stage(xp, xn, max_false_alarm=0.0, max_weak=args.stumps)  # exactly `stumps` stumps
-    t_stage = time.perf_counter() - t0
-    per_stump = t_stage / res.n_weak
+    t_stage, c_stage = time.perf_counter() - t0, time.process_time() - c0
+    per_stump = (t_stage - t_one) / (res.n_weak - 1)
+    cpu_stump = (c_stage - c_one) / (res.n_weak - 1)
+    print(f"  stage setup {t_one:.1f} s wall / {c_one:.1f} s CPU; per stump {per_stump:.2f} s wall "
+          f"/ {cpu_stump:.2f} s CPU (the machine is shared: CPU time is the unloaded figure)")
     # baseline on a feature subset, scaled to all features
     sub = 200
     x = np.concatenate([xp, xn])[:, :sub].astype(np.float64)
     y = np.r_[np.ones(len(xp)), -np.ones(len(xn))]
     w = np.full(len(y), 1.0 / len(y))
-    t0 = time.perf_counter()
+    c0 = time.process_time()
     _plain_stump_search(x, y, w)
-    t_plain = (time.perf_counter() - t0) * len(feats) / sub
+    c_plain = (time.process_time() - c0) * len(feats) / sub
     print(f"windows {rec.size[0]}x{rec.size[1]}: {len(pos)} positives, {len(neg)} negatives, "
           f"{len(feats)} features")
-    print(f"  negative sampling {t_sample:.1f} s, feature matrices {t_feat:.1f} s")
-    print(f"  stage of {res.n_weak} stumps: {t_stage:.1f} s = {per_stump:.2f} s/stump "
-          f"(binned sparse-histogram search)")
-    print(f"  plain sort-based stump search: {t_plain:.2f} s/stump (extrapolated from {sub} "
-          f"features) -> ratio {t_plain / per_stump:.1f}x")
+    print(f"  negative sampling {t_sample:.1f} s wall / {c_sample:.1f} s CPU, feature matrices "
+          f"{t_feat:.1f} s wall / {c_feat:.1f} s CPU")
+    print(f"  plain sort-based stump search: {c_plain:.2f} s CPU/stump (extrapolated from {sub} "
+          f"features) -> ratio {c_plain / cpu_stump:.1f}x")
     report = REPO / "docs" / "cascade_training.json"
     if report.is_file():
         counts = [s["n_weak"] for s in json.loads(report.read_text())[0]["stages"]]
@@ -92,11 +116,14 @@ def speed(args) -> None:
         while len(counts) < 15:
             counts.append(min(100, counts[-1] + step))
         n_stumps = sum(counts)
-        overhead = t_sample * 3 + t_feat  # later stages sample more windows per kept negative
-        est = n_stumps * per_stump + 15 * overhead
+        # per stage: setup + feature matrices + sampling, the latter counted 3x because late
+        # stages evaluate many more windows per kept negative
+        overhead_cpu = c_one + c_feat + 3 * c_sample
+        est_cpu = n_stumps * cpu_stump + 15 * overhead_cpu
         print(f"  15-stage estimate: {n_stumps} stumps (shipped person cascade's per-stage counts, "
-              f"extended linearly, max 100) -> {est / 60:.1f} min "
-              f"(plain search: {(n_stumps * t_plain + 15 * overhead) / 60:.1f} min)")
+              f"extended linearly, max 100) x {cpu_stump:.2f} s + 15 x {overhead_cpu:.0f} s "
+              f"-> {est_cpu / 60:.1f} min of CPU on one core (plain search: "
+              f"{(n_stumps * c_plain + 15 * overhead_cpu) / 60:.0f} min)")
     # evaluation speed: thermscout scan vs cv2 detectMultiScale on a HIT-UAV frame
     from thermscout.cascade.detect import scan
 
@@ -128,20 +155,25 @@ class HogSvm:
                for w in windows]
         return np.asarray(out, dtype=np.float32)
 
-    def fit(self, pos: np.ndarray, neg: np.ndarray, *, c: float = 0.01) -> None:
+    def fit(self, pos: np.ndarray, neg: np.ndarray) -> None:
+        # linear SVM by averaged SGD (cv2.ml.SVMSGD; libsvm-style SMO is too slow at 10^4 rows)
+        # on standardised HOG features, classes balanced by weighting through repetition
         x = np.concatenate([self.features(pos), self.features(neg)])
-        y = np.r_[np.ones(len(pos)), -np.ones(len(neg))].astype(np.int32)
-        svm = cv2.ml.SVM_create()
-        svm.setType(cv2.ml.SVM_C_SVC)
-        svm.setKernel(cv2.ml.SVM_LINEAR)
-        svm.setC(c)
-        svm.setTermCriteria((cv2.TERM_CRITERIA_MAX_ITER + cv2.TERM_CRITERIA_EPS, 2000, 1e-4))
-        svm.train(x, cv2.ml.ROW_SAMPLE, y)
+        self.mean, self.std = x.mean(0), x.std(0) + 1e-6
+        x = (x - self.mean) / self.std
+        y = np.r_[np.ones(len(pos)), -np.ones(len(neg))].astype(np.float32)
+        reps = max(1, int(round(len(neg) / len(pos))))
+        x = np.concatenate([x] + [x[: len(pos)]] * (reps - 1))
+        y = np.concatenate([y] + [y[: len(pos)]] * (reps - 1)).reshape(-1, 1)
+        svm = cv2.ml.SVMSGD_create()
+        svm.setOptimalParameters(cv2.ml.SVMSGD_ASGD, cv2.ml.SVMSGD_SOFT_MARGIN)
+        svm.setTermCriteria((cv2.TERM_CRITERIA_COUNT + cv2.TERM_CRITERIA_EPS, 10 * len(x), 1e-7))
+        svm.train(x.astype(np.float32), cv2.ml.ROW_SAMPLE, y)
         self.svm = svm
 
     def decision(self, windows: np.ndarray) -> np.ndarray:
-        _, raw = self.svm.predict(self.features(windows), flags=cv2.ml.STAT_MODEL_RAW_OUTPUT)
-        return -raw.ravel()  # OpenCV's raw output is negative for the +1 class
+        w = self.svm.getWeights().ravel()
+        return ((self.features(windows) - self.mean) / self.std) @ w + float(self.svm.getShift())
 
     def verifier(self, size, threshold: float = 0.0):
         def verify(frame, dets):
@@ -183,11 +215,10 @@ def verify(args) -> None:
     t0 = time.perf_counter()
     hog = HogSvm()
     hog.fit(pos, neg)
-    hard = neg[hog.decision(neg) > -0.5]  # one round of hard-negative mining, like bootstrapping
     more, _, _ = sampler.collect(None, 4 * len(pos))
-    more = more[hog.decision(more) > -0.5]
-    hog.fit(pos, np.concatenate([neg, hard, more]))
-    print(f"HOG+SVM trained on {len(pos)} positives, {len(neg) + len(hard) + len(more)} "
+    hard = more[hog.decision(more) > 0][: len(pos)]  # one round of hard-negative mining
+    hog.fit(pos, np.concatenate([neg, hard]))
+    print(f"HOG+SVM trained on {len(pos)} positives, {len(neg) + len(hard)} "
           f"negatives in {time.perf_counter() - t0:.0f} s")
     results = {"window_roc": {}, "frames": {}}
     for key, (hp, hn) in held.items():
@@ -236,18 +267,97 @@ def verify(args) -> None:
     del sums
 
 
+def parts(args) -> None:
+    """Head/hand location inside truth person boxes of synthetic scenes (held-back seeds):
+    a hit when a located box's centre lies in the truth part box (1 px slack)."""
+    from thermscout.cascade import locate_hands, locate_head
+    from thermscout.synth import generate
+
+    hits = {"head": [0, 0], "hand": [0, 0]}
+    t = 0.0
+    n = 0
+    for i, name in enumerate(("victim-rubble", "surveillance-still", "patrol-moving")):
+        scene = generate(name, seed=9000 + i, frames=args.frames)
+        for k, f in enumerate(scene.frames()):
+            if k % 10:
+                continue
+            for p in f.meta["truth"]["people"]:
+                if p["box_xywh"][3] < 20:
+                    continue
+                t0 = time.perf_counter()
+                head = locate_head(f, p["box_xywh"])
+                hands = locate_hands(f, p["box_xywh"])
+                t += time.perf_counter() - t0
+                n += 1
+
+                def inside(b, g):
+                    cx, cy = b[0] + b[2] / 2, b[1] + b[3] / 2
+                    return g[0] - 1 <= cx <= g[0] + g[2] + 1 and g[1] - 1 <= cy <= g[1] + g[3] + 1
+
+                if "head" in p["parts"]:
+                    hits["head"][0] += head is not None and inside(head, p["parts"]["head"])
+                    hits["head"][1] += 1
+                for key in ("hand_left", "hand_right"):
+                    if key in p["parts"]:
+                        hits["hand"][0] += any(inside(b, p["parts"][key]) for b in hands)
+                        hits["hand"][1] += 1
+    for key, (h, m) in hits.items():
+        print(f"{key}: located {h}/{m} = {h / max(m, 1):.2f}")
+    print(f"{1000 * t / max(n, 1):.0f} ms per person box (head + hands), {n} boxes")
+
+
+def sweep(args) -> None:
+    """PersonVerifier's min_hits (windows accepted inside a candidate) against F."""
+    from thermscout.cascade.evaluate import match
+    from thermscout.detect import Detector
+    from thermscout.synth import generate
+
+    ver = PersonVerifier()
+    ks = (1, 2, 4, 8, 16, 32)
+
+    def run(name, pairs, detect):
+        tally = {k: [0, 0, 0] for k in (0,) + ks}
+        for frame, truth in pairs:
+            cand = detect(frame)
+            img8 = to_gray8(frame)
+            hits = np.array([ver.hits(img8, b) for b in cand.boxes_xywh], dtype=int)
+            truth = np.asarray(truth, float).reshape(-1, 4)
+            for k in tally:
+                r = match(truth, cand.boxes_xywh[hits >= k] if k else cand.boxes_xywh, 0.3)
+                tally[k] = [a + b for a, b in zip(tally[k], r)]
+        print(f"{name}:")
+        for k, (tp, fp, fn) in tally.items():
+            sens, prec = tp / max(tp + fn, 1), tp / max(tp + fp, 1)
+            f = 2 * sens * prec / max(sens + prec, 1e-9)
+            print(f"  min_hits {k:2d}{' (off)' if k == 0 else '      '} sens {sens:.3f} "
+                  f"prec {prec:.3f} F {f:.3f} (tp {tp} fp {fp} fn {fn})")
+
+    run("hit_uav_test", _hit_uav_frames(args.frames), lambda f: Detector(mode="single").update(f))
+    for scen in ("patrol-moving", "warm-room"):
+        scene = generate(scen, seed=777, frames=args.synth_frames)
+        det = Detector(mode="auto", fps=scene.fps)
+        pairs = ((f, [p["box_xywh"] for p in f.meta["truth"]["people"]]) for f in scene.frames())
+        run(scen, pairs, det.update)
+
+
 def main() -> int:
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawTextHelpFormatter)
     sub = p.add_subparsers(dest="what", required=True)
     s = sub.add_parser("speed")
     s.add_argument("--stumps", type=int, default=20)
     s.add_argument("--features", type=int, default=6000)
+    s.add_argument("--full", action="store_true", help="train all 15 stages (about 10 min)")
     v = sub.add_parser("verify")
     v.add_argument("--frames", type=int, default=150, help="HIT-UAV test frames")
     v.add_argument("--synth-frames", type=int, default=150, help="frames per synthetic scene")
     v.add_argument("--save", action="store_true", help="write benchmarks/cascade_verify.json")
+    sw = sub.add_parser("sweep")
+    sw.add_argument("--frames", type=int, default=80)
+    sw.add_argument("--synth-frames", type=int, default=100)
+    pa = sub.add_parser("parts")
+    pa.add_argument("--frames", type=int, default=60)
     args = p.parse_args()
-    {"speed": speed, "verify": verify}[args.what](args)
+    {"speed": speed, "verify": verify, "parts": parts, "sweep": sweep}[args.what](args)
     return 0
 
 

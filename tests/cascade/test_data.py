@@ -73,3 +73,19 @@ def test_augment_keeps_originals_and_varies_copies():
 def test_to_gray8_refuses_wide_arrays():
     with pytest.raises(CascadeError, match="uint8"):
         data.to_gray8(np.zeros((4, 4), np.uint16))
+
+
+def test_equalised_kelvin_keeps_a_person_in_a_hot_room_above_the_std_gate():
+    from thermscout.types import Frame, Units
+
+    rng = np.random.default_rng(0)
+    temp_k = (306.0 + rng.normal(0, 0.05, (120, 160))).astype(np.float32)  # 33 C air
+    temp_k[10:30, 10:40] = 360.0  # a radiator sets the linear span
+    temp_k[60:90, 80:92] = 307.5  # a person 1.5 K above the air
+    frame = Frame(temp_k, 0.0, Units.KELVIN)
+    win = (slice(55, 95), slice(74, 98))
+    lo, hi = float(temp_k.min()), float(temp_k.max())
+    linear = data.to_gray8(frame, span_k=(lo, hi))[win]
+    equal = data.to_gray8(frame)[win]
+    assert linear.std() < 10 < equal.std()
+    assert equal[10:30, 8:16].mean() > equal[:4].mean() + 30  # the person is brighter

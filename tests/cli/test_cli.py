@@ -68,6 +68,8 @@ def test_render_one_png_video_and_frames(ck_dir: Path, tmp_path: Path) -> None:
         (["render", "{dir}", "--out", "{tmp}/x.png", "--frame", "99"], "--frame 99"),
         (["render", "{dir}", "--out", "{tmp}/x.gif"], "--out"),
         (["render", "{dir}", "--out", "{tmp}/x.avi", "--span-c", "40,10"], "HI > LO"),
+        (["render", "{dir}", "--out", "{tmp}/x.foo", "--frame", "0"], "cannot write this kind"),
+        (["render", "{dir}", "--out", "{dir}/thermscout.json/pngs"], "cannot create the folder"),
     ],
 )
 def test_errors_are_one_line(ck_dir: Path, tmp_path: Path, args: list[str], needle: str) -> None:

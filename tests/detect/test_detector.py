@@ -175,3 +175,13 @@ def test_k_of_n_alarm():
     assert alarm.hits == 0 and not alarm.update(True)
     with pytest.raises(ConfigError, match="1 <= k <= n"):
         KOfN(4, 3)
+
+
+def test_low_min_score_only_adds_candidates(make_scene):
+    frames, _ = make_scene(10)
+    full = _run(Detector(mode="still", min_score=0.0), frames)
+    operating = _run(Detector(mode="still"), frames)
+    for (a, *_), (b, *_) in zip(full, operating):
+        keep = a.scores >= 0.5
+        assert np.array_equal(a.boxes_xywh[keep], b.boxes_xywh)
+        assert np.allclose(a.scores[keep], b.scores)

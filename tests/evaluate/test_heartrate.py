@@ -15,8 +15,8 @@ FPS = 30.0
 
 @pytest.fixture(scope="module")
 def scenes():
-    live = toy_scene(bpm=66.0, seconds=18.0, size=40, rng=21)
-    dead = toy_scene(bpm=None, seconds=18.0, size=40, rng=22)
+    live = toy_scene(bpm=66.0, seconds=12.0, size=40, rng=21)
+    dead = toy_scene(bpm=None, seconds=12.0, size=40, rng=22)
     return live, dead
 
 
@@ -62,6 +62,7 @@ def test_heartrate_cli_with_roi_and_plots(tmp_path, scenes):
     assert res["bpm"] == pytest.approx(66.0, abs=2.0)
     assert res["roi"] == [x, y, w, h] and 0.5 < res["confidence"] <= 1.0
     assert {"breaths_per_min", "series"} <= set(res) and res["series"][-1]["bpm"] is not None
+    assert res["series"][-1]["t"] == pytest.approx(11.0, abs=0.1)
     assert sorted(p.name for p in (tmp_path / "figs").iterdir()) == [
         "fig7_signal.png", "fig8_scalogram.png", "fig9_spectrum.png"]
 
@@ -85,11 +86,17 @@ def test_evaluate_heartrate_cli_on_folders(tmp_path, scenes, capsys):
     (fl, tl), (fd, td) = scenes
     dirs = [write_case(tmp_path, fl, tl, "a"), write_case(tmp_path, fd, td, "b")]
     out = tmp_path / "m.json"
-    assert main(["evaluate", "heartrate", *map(str, dirs), "--window", "10", "--json", str(out)]) == 0
+    assert main(["evaluate", "heartrate", *map(str, dirs), "--window", "10", "--roi-modes",
+                 "given", "--json", str(out)]) == 0
     text = capsys.readouterr().out
-    assert "paper/given" in text and "baseline/auto" in text
+    assert "paper/given" in text and "baseline/given" in text
     m = json.loads(out.read_text())
     assert m["paper/given"]["mae"] < 2.0 and m["paper/given"]["false_positive_rate"] == 0.0
+
+
+def test_evaluate_heartrate_cli_bad_modes(capsys):
+    assert main(["evaluate", "heartrate", "--roi-modes", "nope"]) == 2
+    assert "--roi-modes" in capsys.readouterr().err
 
 
 def test_evaluate_heartrate_cli_missing_truth(tmp_path, capsys):

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import os
 from pathlib import Path
 
 import cv2
@@ -144,16 +145,43 @@ def test_empty_file(tmp_path: Path) -> None:
         open_source(tmp_path / "e.mp4")
 
 
-def test_corrupt_png_raises_or_is_skipped(tmp_path: Path) -> None:
+def pngs_with_one_truncated(folder: Path, bad: int) -> np.ndarray:
+    """Write the u8 stack as numbered PNGs, frame ``bad`` cut to a third; return the stack."""
     arr = stack("u8")
     for i, img in enumerate(arr):
-        cv2.imwrite(str(tmp_path / f"{i:03d}.png"), img)
-    data = (tmp_path / "002.png").read_bytes()
-    (tmp_path / "002.png").write_bytes(data[: len(data) // 3])  # truncated
+        cv2.imwrite(str(folder / f"{i:03d}.png"), img)
+    path = folder / f"{bad:03d}.png"
+    path.write_bytes(path.read_bytes()[: path.stat().st_size // 3])
+    return arr
+
+
+def test_corrupt_png_raises_or_is_skipped(tmp_path: Path) -> None:
+    pngs_with_one_truncated(tmp_path, 2)
     with pytest.raises(FrameError, match="002.png"):
         read_all(tmp_path)
     frames, src = read_all(tmp_path, on_error="skip")
     assert [f.index for f in frames] == [0, 1, 3, 4, 5] and src.skipped == 1
+
+
+def test_skipped_first_frame_keeps_the_frame_numbers(tmp_path: Path) -> None:
+    arr = pngs_with_one_truncated(tmp_path, 0)
+    frames, src = read_all(tmp_path, on_error="skip")
+    assert [f.index for f in frames] == [1, 2, 3, 4, 5] and src.skipped == 1
+    assert np.array_equal(frames[0].data, arr[1])
+
+
+def test_unreadable_folder_is_a_source_error(tmp_path: Path) -> None:
+    locked = tmp_path / "locked"
+    locked.mkdir()
+    cv2.imwrite(str(locked / "000.png"), stack("u8")[0])
+    locked.chmod(0)
+    try:
+        if os.access(locked, os.R_OK):
+            pytest.skip("running as a user who can read any folder (root)")
+        with pytest.raises(SourceError, match="locked"):
+            open_source(locked)
+    finally:
+        locked.chmod(0o755)
 
 
 def test_truncated_first_frame_is_a_source_error(tmp_path: Path) -> None:

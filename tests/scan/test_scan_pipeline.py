@@ -121,6 +121,9 @@ def test_victims_json_file_matches_the_api_and_the_issue(rubble_run):
         assert VICTIM_KEYS <= set(v)
         assert v["verdict"] in ("alive", "no-vital-signs", "undetermined")
         assert len(v["box"]) == 4 and v["first_seen_s"] <= v["last_seen_s"]
+        fps = rubble_run.pipeline.fps
+        assert v["first_seen_s"] == pytest.approx(v["first_frame"] / fps, abs=1e-3)
+        assert v["last_seen_s"] == pytest.approx(v["last_frame"] / fps, abs=1e-3)
     assert on_disk["frames"] == len(rubble_run.results)
 
 
@@ -248,12 +251,14 @@ def test_agc_frames_scan_without_temperatures(short_frames, tmp_path):
         ({"config": {"max_age_s": 0}}, "max_age_s"),
         ({"fps": 0}, "fps"),
         ({"mode": "sideways"}, "mode"),
+        ({"config": {"clip_pre_s": -1.0}}, "pre_s"),
     ],
 )
 def test_bad_options(tmp_path, kw, match):
     args = {"fps": 30.0, **kw}
     with pytest.raises(ConfigError, match=match):
         ScanPipeline(tmp_path, **args)
+    assert not (tmp_path / "events.sqlite").exists()  # refused before any session was recorded
 
 
 def test_config_from_dataclass_round_trips():

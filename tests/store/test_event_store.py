@@ -112,6 +112,25 @@ def test_not_a_database(tmp_path):
         EventStore(bad)
 
 
+def test_a_closed_store_says_so(tmp_path):
+    st = EventStore(tmp_path / "e.sqlite")
+    sid = st.start_session()
+    st.close()
+    st.close()  # idempotent
+    with pytest.raises(StoreError, match="closed"):
+        st.alarms(sid)
+    with pytest.raises(StoreError, match="closed"):
+        st.ack_alarm(1)
+
+
+def test_a_failed_statement_is_a_store_error_and_rolls_back(tmp_path):
+    with EventStore(tmp_path / "e.sqlite") as st:
+        with pytest.raises(StoreError, match="FOREIGN KEY"):
+            alarm(st, 999)  # no session 999
+        sid = st.start_session()
+        assert alarm(st, sid)["id"] == 1 and len(st.alarms()) == 1
+
+
 def test_unknown_session_fields(tmp_path):
     with EventStore(tmp_path / "e.sqlite") as st:
         sid = st.start_session()

@@ -90,17 +90,17 @@ def test_write_scene_refuses_a_folder_with_frames(tmp_path):
         write_scene(scene, tmp_path)
 
 
-def test_cli_list_and_errors(capsys):
+def test_cli_list_and_errors(capsys, tmp_path):
     assert main(["synth", "--list"]) == 0
     listing = capsys.readouterr().out
     for name in PRESETS:
         assert name in listing
-    assert main(["synth", "no-such-scene", "--out", "/tmp/x"]) == 2
+    assert main(["synth", "no-such-scene", "--out", str(tmp_path / "x")]) == 2
     assert "unknown scenario" in capsys.readouterr().err
     assert main(["synth", "warm-room"]) == 2
     assert "--out" in capsys.readouterr().err
     with pytest.raises(SystemExit):
-        main(["synth", "warm-room", "--out", "/tmp/x", "--size", "big"])
+        main(["synth", "warm-room", "--out", str(tmp_path / "x"), "--size", "big"])
 
 
 @pytest.mark.parametrize(("kwargs", "match"), [

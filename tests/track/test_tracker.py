@@ -170,3 +170,25 @@ def test_merge_contained_keeps_separate_people():
 
     d = dets((0, 0, 50, 100), (40, 0, 50, 100))  # 20 % of each inside the other
     assert len(merge_contained(d)) == 2
+
+
+def test_pieces_whose_masks_touch_are_one_body():
+    from thermscout.track.tracker import join_touching
+
+    body, arm = (21, 59, 160, 170), (181, 95, 55, 138)  # side by side, masks adjacent at x = 180/181
+    masks = (np.ones((170, 160), bool), np.ones((138, 55), bool))
+    joined = join_touching(Detections.from_lists([body, arm], [0.8, 0.9], masks=masks))
+    assert joined.boxes_xywh.tolist() == [[21.0, 59.0, 215.0, 174.0]]
+    m = joined.masks[0]
+    assert m.shape == (174, 215) and m[:170, :160].all() and m[36:, 160:].all() and not m[170:, :160].any()
+    # a one-pixel cold gap is bridged only when asked; a wider one is not
+    gap1 = Detections.from_lists([body, (182, 95, 55, 138)], [1, 1], masks=masks)
+    gap3 = Detections.from_lists([body, (184, 95, 55, 138)], [1, 1], masks=masks)
+    assert len(join_touching(gap1)) == 2  # default: touching only
+    assert len(join_touching(gap1, gap_px=1)) == 1 and len(join_touching(gap3, gap_px=1)) == 2
+    # boxes that overlap while the masks inside do not touch stay apart
+    ring = np.zeros((60, 60), bool)
+    ring[:, :10] = True
+    apart = join_touching(Detections.from_lists([(0, 0, 60, 60), (30, 10, 20, 20)], [1, 1],
+                                                masks=(ring, np.ones((20, 20), bool))))
+    assert len(apart) == 2

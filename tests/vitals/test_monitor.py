@@ -123,3 +123,12 @@ def test_bad_options():
         VitalsMonitor(0.0)
     with pytest.raises(ConfigError, match="window_s"):
         VitalsMonitor(30.0, window_s=0.1)
+
+
+def test_paper_roi_selection_runs_and_rejects_bad_choice(alive):
+    frames, truth = alive
+    mon = run(frames[:200], truth, roi_select="paper")
+    r = mon.refresh()
+    assert r.roi_xywh is not None and r.roi_xywh[2] <= 10
+    with pytest.raises(ConfigError, match="roi_select"):
+        VitalsMonitor(FPS, roi_select="warmest")

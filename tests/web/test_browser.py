@@ -122,7 +122,6 @@ def test_live_view_cursor_temperature_box_and_palette(browser: Any, server: Cons
 
 
 def test_alarm_banner_acknowledge_victims_figures_and_clip(browser: Any, tmp_path: Path) -> None:
-    pytest.importorskip("thermscout.scan")
     from thermscout.scan import ScanPipeline
     from thermscout.synth import generate
 

@@ -16,7 +16,6 @@ import pytest
 
 
 def test_console_command_scans_serves_and_guards_an_exposed_address(tmp_path: Path) -> None:
-    pytest.importorskip("thermscout.scan")
     out = tmp_path / "out"
     cmd = [sys.executable, "-m", "thermscout.cli", "console", "--demo", "--frames", "10", "--fps", "10",
            "--speed", "0", "--host", "127.0.0.2", "--port", "0", "--out", str(out), "--no-clips"]

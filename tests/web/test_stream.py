@@ -183,7 +183,6 @@ def test_agc_frames_show_levels_not_temperatures(server: ConsoleServer) -> None:
 
 def test_a_new_scan_session_resets_the_page_state(server: ConsoleServer, tmp_path) -> None:
     """The source restarting (a new pipeline) is announced; victims and alarms follow the new scan."""
-    pytest.importorskip("thermscout.scan")
     from thermscout.scan import ScanPipeline
     from thermscout.synth import generate
 
@@ -224,9 +223,32 @@ def test_a_new_scan_session_resets_the_page_state(server: ConsoleServer, tmp_pat
             p.store.close()
 
 
+def test_alarms_of_a_closed_store_are_a_clear_http_error(server: ConsoleServer, tmp_path) -> None:
+    """A page asking in the moment a replaced scan's store is closed gets 503, not a crash."""
+    from thermscout.scan import ScanPipeline
+    from thermscout.synth import generate
+
+    frames = list(generate("victim-rubble", seed=1, frames=4, fps=10.0).frames())
+    pipeline = ScanPipeline(tmp_path / "a", fps=10.0, config={"clips": False, "report": False})
+    try:
+        for f in frames:
+            server.publish(pipeline.process(f), pipeline)
+        alarms = httpx.get(server.base_url + "/api/alarms").json()
+        assert alarms
+        pipeline.close()
+        pipeline.store.close()
+        r = httpx.get(server.base_url + "/api/alarms")
+        assert r.status_code == 503 and "closed" in r.json()["detail"]
+        r = httpx.post(server.base_url + f"/api/alarms/{alarms[0]['id']}/ack")
+        assert r.status_code == 503
+    finally:
+        pipeline.close()
+        pipeline.store.close()
+
+
 def test_victims_trend_and_overlay_boxes_from_frame_results(server: ConsoleServer) -> None:
     """What a scan reports per frame becomes the overlay boxes, the list and the heart-rate trend."""
-    results_mod = pytest.importorskip("thermscout.scan.results")
+    import thermscout.scan.results as results_mod
     from thermscout.types import Detections
 
     def result(i: int) -> object:

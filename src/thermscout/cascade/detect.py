@@ -221,10 +221,13 @@ class PartLocator:
         max_parts: int = 1,
         min_neighbors: int = 2,
         min_window_px: float = 6.0,
+        scale_factor: float = 1.15,
+        step: int | None = 2,
         span_k: tuple[float, float] | None = None,
     ):
         self.cascade = load_model(model)
         self.rel_size, self.max_parts = rel_size, max_parts
+        self.scale_factor, self.step = scale_factor, step
         self.min_neighbors = min_neighbors
         self.min_window_px = min_window_px
         self.span_k = span_k
@@ -240,7 +243,7 @@ class PartLocator:
         size = (max(c.width, int(round(reg[2] * up))), max(c.height, int(round(reg[3] * up))))
         region = crop_window(img8, reg, size)
         px_x, px_y = reg[2] / size[0], reg[3] / size[1]
-        boxes, scores = scan(c, region, scale_factor=1.1, step=1,
+        boxes, scores = scan(c, region, scale_factor=self.scale_factor, step=self.step,
                              max_height=max(c.height, self.rel_size[1] * h / px_y))
         boxes, scores = group(boxes, scores, min_neighbors=self.min_neighbors)
         order = np.argsort(-scores)[: self.max_parts]

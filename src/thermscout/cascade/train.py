@@ -13,8 +13,8 @@ import numpy as np
 
 from thermscout.cascade.boost import train_stage
 from thermscout.cascade.errors import CascadeError, ConfigError
-from thermscout.cascade.features import haar_features, integral, window_stack_values
-from thermscout.cascade.model import Cascade, Stage
+from thermscout.cascade.features import haar_features, integral, window_norm, window_stack_values
+from thermscout.cascade.model import THRESHOLD_EPS, Cascade, Stage
 
 log = logging.getLogger(__name__)
 
@@ -129,14 +129,13 @@ class NegativeSampler:
         ys, xs = np.divmod(flat, w - self.width + 1)
         if len(neg.exclude_xywh):
             sx, sy = w0 / w, h0 / h
-            bx = np.stack([xs * sx, ys * sy, self.width * sx + 0 * xs, self.height * sy + 0 * ys], 1)
+            bx = np.stack([xs * sx, ys * sy, np.full(len(xs), self.width * sx),
+                           np.full(len(xs), self.height * sy)], 1)
             keep = ~_overlaps(bx, neg.exclude_xywh, self.exclude_overlap)
             xs, ys = xs[keep], ys[keep]
         ii, sq = integral(img)
         base = ys.astype(np.int64) * (w + 1) + xs
         if cascade is None:
-            from thermscout.cascade.features import window_norm
-
             _, ok = window_norm(ii.reshape(-1), sq.reshape(-1), base, w + 1, self.width, self.height)
         else:
             depth, _ = cascade.evaluate(ii.reshape(-1), sq.reshape(-1), base, w + 1)
@@ -290,8 +289,6 @@ def train_cascade(
 
 
 def _stage_pass(stage: Stage, x: np.ndarray) -> np.ndarray:
-    from thermscout.cascade.model import THRESHOLD_EPS
-
     total = np.zeros(len(x), dtype=np.float32)
     for k in range(len(stage)):
         v = x[:, stage.feature[k]]

@@ -58,3 +58,7 @@ def main(argv: list[str] | None = None) -> int:
         return 130
     except BrokenPipeError:
         return 0
+    except OSError as err:  # a file system refusal (permissions, disk full) the command did not name
+        where = f"{err.filename}: " if err.filename else ""
+        print(f"thermscout: error: {where}{err.strerror or err}", file=sys.stderr)
+        return 2

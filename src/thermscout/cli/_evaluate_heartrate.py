@@ -37,6 +37,8 @@ def register(whats: argparse._SubParsersAction) -> None:
     p.add_argument("--window", type=float, default=20.0, help="analysis window, s (default 20)")
     p.add_argument("--equalize", action="store_true",
                    help="apply the paper's per-frame histogram equalisation (eq. 4-5)")
+    p.add_argument("--roi-modes", default="given,auto",
+                   help="comma list of given (truth artery), auto (pulse map), paper (warmest band)")
     p.add_argument("--json", dest="json_out", default=None, help="also write the metrics here")
     p.set_defaults(func=run)
 
@@ -50,7 +52,13 @@ def run(args: argparse.Namespace) -> int:
         cases = folder_cases(args.dirs)
     else:
         cases = synth_cases(args.scenario, _seeds(args.seeds), frames=args.frames, units=args.units)
-    results = evaluate_cases(cases, window_s=args.window, equalize=args.equalize)
+    from thermscout.evaluate.heartrate import ALL_ROI_MODES
+
+    modes = tuple(m.strip() for m in args.roi_modes.split(",") if m.strip())
+    bad = [m for m in modes if m not in ALL_ROI_MODES]
+    if bad or not modes:
+        raise ConfigError(f"--roi-modes: choose from {', '.join(ALL_ROI_MODES)}, got {args.roi_modes!r}")
+    results = evaluate_cases(cases, window_s=args.window, equalize=args.equalize, roi_modes=modes)
     print(format_table(results))
     if args.json_out:
         with open(args.json_out, "w") as fh:

@@ -3,9 +3,12 @@
 from __future__ import annotations
 
 import argparse
+import signal
 import sys
+import threading
 from collections.abc import Iterable, Iterator
-from typing import TypeVar
+from types import FrameType
+from typing import Any, TypeVar
 
 from thermscout.io import UNITS_CHOICES, FrameSource, open_source
 
@@ -42,3 +45,33 @@ def progress(items: Iterable[T], *, total: int | None, desc: str, unit: str = "f
         items, total=total, desc=desc, unit=unit, file=sys.stderr, disable=not sys.stderr.isatty(),
         dynamic_ncols=True,
     )
+
+
+class StopSignals:
+    """Context manager: SIGINT / SIGTERM set ``event`` (``why`` names the signal), so a loop can
+    finish cleanly at its next step; a second Ctrl-C raises KeyboardInterrupt at once.
+
+    Outside the main thread (where Python cannot catch signals) only callers set ``event``.
+    """
+
+    def __init__(self) -> None:
+        self.event = threading.Event()
+        self.why = ""
+        self._old: dict[int, Any] = {}
+
+    def __enter__(self) -> StopSignals:
+        if threading.current_thread() is threading.main_thread():
+            for sig in (signal.SIGINT, signal.SIGTERM):
+                self._old[sig] = signal.signal(sig, self._handle)
+        return self
+
+    def _handle(self, signum: int, _frame: FrameType | None) -> None:
+        if self.event.is_set() and signum == signal.SIGINT:
+            raise KeyboardInterrupt
+        self.why = signal.Signals(signum).name
+        self.event.set()
+
+    def __exit__(self, *exc: Any) -> None:
+        for sig, handler in self._old.items():
+            signal.signal(sig, handler)
+        self._old.clear()

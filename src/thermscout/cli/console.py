@@ -10,15 +10,12 @@ from __future__ import annotations
 
 import argparse
 import logging
-import signal
 import sys
-import threading
 from collections.abc import Iterable, Iterator
 from pathlib import Path
-from types import FrameType
 from typing import Any
 
-from thermscout.cli.common import add_source_options
+from thermscout.cli.common import StopSignals, add_source_options
 from thermscout.errors import ConfigError
 from thermscout.radiometry.palette import PALETTES
 from thermscout.types import Frame
@@ -71,28 +68,6 @@ class DemoFrames:
         return None
 
 
-class _Stop:
-    """SIGINT / SIGTERM set ``event``; a second Ctrl-C aborts at once."""
-
-    def __init__(self) -> None:
-        self.event = threading.Event()
-        self._old: dict[int, Any] = {}
-
-    def __enter__(self) -> _Stop:
-        for sig in (signal.SIGINT, signal.SIGTERM):
-            self._old[sig] = signal.signal(sig, self._handle)
-        return self
-
-    def _handle(self, signum: int, _frame: FrameType | None) -> None:
-        if self.event.is_set() and signum == signal.SIGINT:
-            raise KeyboardInterrupt
-        self.event.set()
-
-    def __exit__(self, *exc: Any) -> None:
-        for sig, handler in self._old.items():
-            signal.signal(sig, handler)
-
-
 def run(args: argparse.Namespace) -> int:
     from thermscout.io import open_source
     from thermscout.scan import ScanPipeline
@@ -138,7 +113,7 @@ def run(args: argparse.Namespace) -> int:
         print(f"thermscout console: access token {server.token} (give it as ?token= or 'Authorization: Bearer')", flush=True)
     last: list[Any] = []
     try:
-        with _Stop() as stop:
+        with StopSignals() as stop:
             n = run_console(server, open_frames, make_pipeline, speed=args.speed, loop=args.loop, stop=stop.event,
                             last=last)
             print(f"thermscout console: {n} frames scanned; results in {out}", flush=True)

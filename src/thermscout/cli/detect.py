@@ -24,7 +24,10 @@ def register(sub: argparse._SubParsersAction, parent: argparse.ArgumentParser) -
                    help="write candidates from this score (default 0.1, so a ROC can be swept; 0.5 is the operating point)")
     p.add_argument("--paper-fusion", action="store_true", help="the paper's AND/OR fusion (drops people who keep still)")
     p.add_argument("--background-frac", type=float, default=None,
-                   help="local background window for the heat threshold, as a fraction of the shorter side")
+                   help="local background window of the heat threshold, fraction of the shorter side "
+                        "(default: local 0.25 for radiometric frames, frame-wide for 8-bit as in the paper)")
+    p.add_argument("--min-area-frac", type=float, default=None,
+                   help="smallest blob as a fraction of the image area (default 1/4000, paper's B_min)")
     p.add_argument("--palette", default="iron", help="palette of --render")
     p.set_defaults(func=run)
 
@@ -43,8 +46,11 @@ def run(args: argparse.Namespace) -> int:
     with open_from_args(args) as src:
         if src.count == 1 and args.mode in ("still", "moving"):
             raise DetectError(f"{args.source}: a single frame shows no motion; use --mode single or auto")
+        extra = {} if args.min_area_frac is None else {"min_area_frac": args.min_area_frac}
         det = Detector(mode=args.mode, fps=src.fps, min_score=args.min_score,
-                       paper_fusion=args.paper_fusion, background_frac=args.background_frac)
+                       paper_fusion=args.paper_fusion,
+                       background_frac="auto" if args.background_frac is None else args.background_frac,
+                       **extra)
         n = 0
         for frame in progress(src, total=src.count, desc="detect"):
             n += 1

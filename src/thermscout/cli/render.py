@@ -65,6 +65,15 @@ def _stretch(counts: np.ndarray) -> np.ndarray:
     return np.clip((counts.astype(np.float32) - lo) * (255.0 / max(hi - lo, 1.0)), 0, 255).astype(np.uint8)
 
 
+def _write_image(path: Path, img: np.ndarray) -> None:
+    try:
+        ok = cv2.imwrite(str(path), img)
+    except cv2.error as err:  # OpenCV raises for a suffix it has no encoder for
+        raise ConfigError(f"{path}: cannot write this kind of image ({path.suffix})") from err
+    if not ok:
+        raise SourceError(f"{path}: could not write")
+
+
 def run(args: argparse.Namespace) -> int:
     out = Path(args.out)
     fixed = parse_span(args.span_c)
@@ -74,8 +83,7 @@ def run(args: argparse.Namespace) -> int:
             for frame in src:
                 if frame.index == args.frame:
                     img = _frame_image(frame, args, fixed or smooth(frame))
-                    if not cv2.imwrite(str(out if out.suffix else out.with_suffix(".png")), img):
-                        raise SourceError(f"{out}: could not write")
+                    _write_image(out if out.suffix else out.with_suffix(".png"), img)
                     return 0
             raise ConfigError(f"--frame {args.frame}: the source has frames 0..{frame.index}")
         suffix = out.suffix.lower()
@@ -83,7 +91,10 @@ def run(args: argparse.Namespace) -> int:
         if suffix and suffix not in VIDEO_CODECS:
             raise ConfigError(f"--out {out}: use .mp4, .avi, .mkv, a directory, or --frame N with .png")
         if not suffix:
-            out.mkdir(parents=True, exist_ok=True)
+            try:
+                out.mkdir(parents=True, exist_ok=True)
+            except OSError as err:
+                raise SourceError(f"{out}: cannot create the folder: {err.strerror or err}") from err
         n = 0
         try:
             for frame in progress(src, total=src.count, desc="render"):
@@ -97,7 +108,7 @@ def run(args: argparse.Namespace) -> int:
                             raise SourceError(f"{out}: cannot open a video writer")
                     writer.write(img)
                 else:
-                    cv2.imwrite(str(out / f"{n + 1:06d}.png"), img)
+                    _write_image(out / f"{n + 1:06d}.png", img)
                 n += 1
         finally:
             if writer is not None:

@@ -138,11 +138,10 @@ def _search_module(args: argparse.Namespace) -> int:
         raise ConfigError(f"--rate must be positive, got {args.rate}")
     if args.publish_odom and not args.source.startswith("synth:"):
         raise ConfigError("--publish-odom needs a synth:SCENARIO source (a robot has its own /odom)")
-    make, fps, live = _frames_of(args)
-    rate = args.rate if args.rate is not None else (None if live else fps)
-
     if args.max_frames is not None and args.max_frames <= 0:
         raise ConfigError(f"--max-frames must be positive, got {args.max_frames}")
+    make, fps, live = _frames_of(args)
+    rate = args.rate if args.rate is not None else (None if live else fps)
 
     def stream():  # type: ignore[no-untyped-def]
         index = 0

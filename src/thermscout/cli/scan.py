@@ -10,16 +10,14 @@ from __future__ import annotations
 import argparse
 import logging
 import queue
-import signal
 import sys
 import threading
 import time
 from collections.abc import Iterator
 from pathlib import Path
-from types import FrameType
 from typing import Any
 
-from thermscout.cli.common import add_source_options, progress
+from thermscout.cli.common import StopSignals, add_source_options, progress
 from thermscout.errors import ConfigError, FrameError, SourceError, ThermscoutError
 from thermscout.io import open_source
 from thermscout.radiometry.palette import PALETTES
@@ -52,44 +50,25 @@ def register(sub: argparse._SubParsersAction, parent: argparse.ArgumentParser) -
     p.set_defaults(func=run)
 
 
-class _Stop:
-    """SIGINT / SIGTERM set a flag; the loop finishes at the next frame. A second Ctrl-C aborts."""
-
-    def __init__(self) -> None:
-        self.event = threading.Event()
-        self.why = ""
-        self._old: dict[int, Any] = {}
-
-    def __enter__(self) -> _Stop:
-        for sig in (signal.SIGINT, signal.SIGTERM):
-            self._old[sig] = signal.signal(sig, self._handle)
-        return self
-
-    def _handle(self, signum: int, _frame: FrameType | None) -> None:
-        if self.event.is_set() and signum == signal.SIGINT:
-            raise KeyboardInterrupt
-        self.why = signal.Signals(signum).name
-        self.event.set()
-
-    def __exit__(self, *exc: Any) -> None:
-        for sig, handler in self._old.items():
-            signal.signal(sig, handler)
+def _put(q: queue.Queue, item: Any, stop: threading.Event) -> bool:
+    """Hand ``item`` over unless the consumer has stopped; False once it has."""
+    while not stop.is_set():
+        try:
+            q.put(item, timeout=0.2)
+            return True
+        except queue.Full:
+            continue
+    return False
 
 
 def _reader(frames: Any, q: queue.Queue, stop: threading.Event) -> None:
     try:
         for frame in frames:
-            while not stop.is_set():
-                try:
-                    q.put(frame, timeout=0.2)
-                    break
-                except queue.Full:
-                    continue
-            if stop.is_set():
+            if not _put(q, frame, stop):
                 return
-        q.put(_END)
+        _put(q, _END, stop)
     except BaseException as err:  # handed to the main thread, which logs it and finishes
-        q.put(err)
+        _put(q, err, stop)
 
 
 def _open(args: argparse.Namespace) -> tuple[Any, float, int | None, str, bool, Any]:
@@ -168,7 +147,7 @@ def scan_frames(
             pipeline.note_skipped(n - skipped_seen)
             skipped_seen = n
 
-    with _Stop() as stop:
+    with StopSignals() as stop:
         thread = threading.Thread(target=_reader, args=(frames, q, reader_stop), name="thermscout-reader", daemon=True)
         thread.start()
 
@@ -222,6 +201,9 @@ def scan_frames(
             log.warning("interrupted twice: finishing now")
         finally:
             reader_stop.set()
+            # Let the reader leave the source before the caller closes it (a read that blocks
+            # on a stalled live source is abandoned: the thread is a daemon).
+            thread.join(timeout=2.0)
             carry_skipped()
             if dropped:
                 log.info("--realtime dropped %d frames the pipeline could not keep up with", dropped)

@@ -16,9 +16,10 @@ from thermscout.detect.motion import ModeSwitch, ShiftEstimator, compensate, val
 from thermscout.detect.static import (
     BACKGROUND_FRAC,
     MIN_AREA_FRAC,
-    kelvin_threshold,
+    kelvin_masks,
     min_area_px,
     paper_threshold,
+    soft_mask,
     static_blobs,
     tie_kernel,
 )
@@ -42,7 +43,8 @@ class Detector:
     as a fraction of the shorter side, or None for the frame-wide level; "auto" = local
     (``static.BACKGROUND_FRAC``) for radiometric frames, frame-wide (the paper) for AGC.  ``verifier(frame, detections)`` is
     applied last (e.g. a Haar-cascade check).  ``split``: cut blobs of people standing side by
-    side (``split.py``).
+    side (``split.py``).  ``grow``: hysteresis, blobs grow from their warm core into connected
+    pixels past half the threshold (``static.grow``).
     """
 
     def __init__(
@@ -60,6 +62,7 @@ class Detector:
         mu_hard: float = MU_HARD,
         flow_scale: float = 0.5,
         split: bool = True,
+        grow: bool = True,
     ) -> None:
         if mode not in MODES:
             raise ConfigError(f"mode must be one of {', '.join(MODES)}, got {mode!r}")
@@ -67,6 +70,8 @@ class Detector:
             raise ConfigError(f"fps must be positive, got {fps}")
         if not 0.0 <= min_score <= 1.0:
             raise ConfigError(f"min_score must be in [0, 1], got {min_score}")
+        if not 0.0 < min_area_frac < 0.5:
+            raise ConfigError(f"min_area_frac must be in (0, 0.5), got {min_area_frac}")
         if not 0.0 < flow_scale <= 1.0:
             raise ConfigError(f"flow_scale must be in (0, 1], got {flow_scale}")
         if background_frac != "auto" and background_frac is not None and not (
@@ -86,6 +91,7 @@ class Detector:
         self.mu_soft, self.mu_hard = mu_soft, mu_hard
         self.flow_scale = flow_scale
         self.split = split
+        self.grow = grow
         # Subtract the frame one paper frame interval (1/5 s) back, so θ = 20 sees the motion
         # the paper's 5 fps camera saw, at any frame rate.
         self.diff_lag = max(1, int(round(self.fps / PAPER_FPS)))
@@ -115,12 +121,15 @@ class Detector:
         if frame.units is Units.AGC:
             bf = None if self.background_frac == "auto" else self.background_frac
             mask, contrast, hot = paper_threshold(img, background_frac=bf)
+            soft = soft_mask(contrast) if self.grow else None
         else:
             bf = BACKGROUND_FRAC if self.background_frac == "auto" else self.background_frac
-            mask, contrast, hot = kelvin_threshold(img, background_frac=bf)
+            mask, soft, contrast, hot = kelvin_masks(img, background_frac=bf)
+            soft = soft if self.grow else None
         ties = tie_kernel(shape)
         exclude = mask
-        st = static_blobs(mask.copy(), contrast, hot, min_area=min_area_px(shape, min_area_frac=self.min_area_frac), ties=ties)
+        st = static_blobs(mask.copy(), contrast, hot, min_area=min_area_px(shape, min_area_frac=self.min_area_frac),
+                          ties=ties, soft=soft)
         if self.mode == "single":
             self.camera_shift = None
             return self._finish(frame, fuse(st, None, kind="static", min_score=self.min_score))
@@ -140,8 +149,8 @@ class Detector:
             if motion is None:
                 blobs = fuse(st, None, kind="static", min_score=self.min_score)
             elif not self.paper_fusion and self.min_score >= 0.5:
-                # Spots without heat score below 0.5 and the union only trims shapes: the
-                # subtraction result is needed as evidence only (a ROC sweep keeps the rest).
+                # Spots without heat score below 0.5: at this min_score the subtraction result
+                # is needed as evidence only (same blobs as the full path, which a ROC sweep uses).
                 blobs = fuse(st, motion, kind="evidence", min_score=self.min_score)
             else:
                 dl = cv2.connectedComponentsWithStatsWithAlgorithm(motion, 8, cv2.CV_32S, cv2.CCL_BBDT)

@@ -7,10 +7,9 @@ The paper's rules (``paper=True``):
   subtraction spot is kept.
 
 The default (``paper=False``) keeps every static blob, because a victim lying still does not
-move: motion raises a blob's score, it never removes it.  Subtraction spots that touch a static
-blob are merged into it (they add the moving limbs that fall under the heat threshold); spots
-with no heat behind them are kept below the 0.5 operating point, so they count only in a ROC
-sweep.  Flow blobs without heat are never detections: after camera-motion compensation what is
+move: motion raises a blob's score, it never removes it, and the blob keeps its own shape (at
+30 fps a subtraction spot is only the leading edge of a walking body).  Spots with no heat behind
+them are kept below the 0.5 operating point, so they count only in a ROC sweep.  Flow blobs without heat are never detections: after camera-motion compensation what is
 left of them is mostly parallax and compensation error.
 
 Scores in [0, 1]: a static blob just at the threshold scores ``STATIC_MIN``; contrast and size
@@ -31,11 +30,12 @@ from thermscout.detect.split import split_columns
 from thermscout.detect.static import StaticResult
 
 MOTION_FULL_FRAC = 0.1
-# Heat alone scores STATIC_MIN…STATIC_MAX; motion lifts a blob above it.  A blob of 4·B_min
+# Heat alone scores STATIC_MIN…STATIC_MAX; motion lifts a blob above it.  A blob of 2·B_min
 # pixels reaches 0.5 at a mean contrast 1.4× the threshold (excess 0.4).
 STATIC_MIN = 0.3
 STATIC_MAX = 0.8
 EXCESS_FULL = 1.0
+AREA_FULL = 2.0  # size counts fully from this many B_min
 # Paper eq. (7) "a sufficient amount of pixels in movement": this fraction of the blob.
 PAPER_MIN_MOTION_FRAC = 0.02
 # Blobs below B_min down to this fraction of it stay as low-score candidates (ROC sweep only).
@@ -75,7 +75,7 @@ def _union_box(boxes: list[np.ndarray]) -> tuple[int, int, int, int]:
 
 def static_quality(excess: np.ndarray, area: np.ndarray, min_area: int) -> np.ndarray:
     """0…1: contrast (mean excess over the threshold, full at ``EXCESS_FULL``) × size."""
-    return np.clip(excess / EXCESS_FULL, 0.0, 1.0) * np.sqrt(np.clip(area / (4.0 * min_area), 0.0, 1.0))
+    return np.clip(excess / EXCESS_FULL, 0.0, 1.0) * np.sqrt(np.clip(area / (AREA_FULL * min_area), 0.0, 1.0))
 
 
 def static_score(excess: np.ndarray, area: np.ndarray, min_area: int) -> np.ndarray:
@@ -112,7 +112,8 @@ def fuse(
     s_static = static_score(st.excess, area, st.min_area)
     # A filled rectangle (window, screen, radiator, pipe) is not a person's silhouette.
     bw, bh = stats[:, 2].astype(np.float64), stats[:, 3].astype(np.float64)
-    rect = (area >= RECT_FILL * bw * bh) & (np.minimum(bw, bh) >= RECT_MIN_SIDE_PX)
+    fill = area / np.maximum(bw * bh, 1.0) if st.fill is None else st.fill  # grown blobs: their seed's
+    rect = (fill >= RECT_FILL) & (np.minimum(bw, bh) >= RECT_MIN_SIDE_PX)
     s_static[rect] = np.minimum(s_static[rect], RECT_CAP)
     sub = (~st.keep) & (area >= SUB_AREA_FRAC * st.min_area)
     sub[0] = False
@@ -143,14 +144,12 @@ def fuse(
             if len(spots) == 0:
                 box, m = _crop(labels, [int(i)], tuple(stats[i, :4]))
             else:
-                # Paper eq. (8): the subtraction spot replaces the blob; default: their union.
+                # Paper eq. (8): the subtraction spot replaces the blob.  The default keeps the
+                # static blob's shape: at 30 fps the spot is only the leading edge of the body.
                 if paper:
                     box, m = _crop(dlab, spots.tolist(), _union_box([dstats[j, :4] for j in spots]))
                 else:
-                    joint = _union_box([stats[i, :4]] + [dstats[j, :4] for j in spots])
-                    x, y, w, h = joint
-                    mm = (labels[y:y + h, x:x + w] == i) | np.isin(dlab[y:y + h, x:x + w], spots)
-                    box, m = _tight(joint, mm)
+                    box, m = _crop(labels, [int(i)], tuple(stats[i, :4]))
             if score[i] >= min_score:
                 blobs.append(Blob(box, m, float(score[i]), float(frac[i])))
         min_area = st.min_area

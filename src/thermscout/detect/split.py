@@ -11,10 +11,11 @@ from __future__ import annotations
 
 import numpy as np
 
-DIP_FRAC = 0.2
+DIP_FRAC = 0.08
 PEAK_FRAC = 0.25
 MIN_PART_FRAC = 0.2  # of the blob height: the narrowest part a cut may leave
 MIN_HEIGHT_PX = 16
+VALLEY_FRAC = 1.0
 
 
 def split_columns(mask: np.ndarray) -> list[int]:
@@ -43,7 +44,7 @@ def split_columns(mask: np.ndarray) -> list[int]:
         if not (high[start:c].any() and high[c:].any()):
             break
         dip = min(left.max(), right.max()) - top[c]
-        valley = count[c] < 0.8 * min(count[start:c].max(), count[c:].max())
+        valley = count[c] < VALLEY_FRAC * min(count[start:c].max(), count[c:].max())
         if dip < DIP_FRAC * h or not valley:
             break
         cuts.append(c)

@@ -19,6 +19,7 @@ from dataclasses import dataclass
 
 import cv2
 import numpy as np
+from scipy import ndimage
 
 from thermscout.detect.working import GAMMA
 
@@ -41,6 +42,11 @@ HALO_FRAC = 0.06
 # Paper 001 §3.2.1 "ties" joining a head or legs split from the body: vertical closing over
 # this fraction of the image height.
 TIE_FRAC = 1.0 / 64.0
+# Hysteresis (the paper's hard-in-soft check of §3.2.2 applied to temperature): a blob seeded by
+# pixels past the threshold grows into connected pixels past this fraction of it, so cooler
+# clothing, limbs or a cooling body join the warm core it belongs to.
+SOFT_FRAC = 0.5
+SEED_ERODE_PX = 1
 
 
 @dataclass(frozen=True)
@@ -60,6 +66,7 @@ class StaticResult:
     keep: np.ndarray
     min_area: int
     hot: np.ndarray
+    fill: np.ndarray | None = None  # (N+1,) seed area / seed box area (None: from ``stats``)
 
 
 def min_area_px(shape: tuple[int, int], *, min_area_frac: float = MIN_AREA_FRAC) -> int:
@@ -106,6 +113,11 @@ def paper_threshold(
     return mask, (norm - np.float32(gamma)) * scale, hot
 
 
+def soft_mask(contrast: np.ndarray, *, soft_frac: float = SOFT_FRAC) -> np.ndarray:
+    """uint8 0/255 mask of pixels past ``soft_frac`` × the threshold (contrast image = 1 there)."""
+    return cv2.threshold(contrast, soft_frac, 255, cv2.THRESH_BINARY)[1].astype(np.uint8)
+
+
 def _robust_level(sample: np.ndarray) -> tuple[float, float]:
     """(level, spread) of the background: median and MAD×1.4826, once more without the warm tail."""
     med = float(np.median(sample))
@@ -134,7 +146,13 @@ def local_background(img: np.ndarray, level: float, band: float, frac: float) ->
     return cv2.resize(out, (w, h), interpolation=cv2.INTER_LINEAR)
 
 
-def kelvin_threshold(
+def kelvin_threshold(temp_k: np.ndarray, **kwargs: float | None) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """(mask, contrast, hot) of ``kelvin_masks`` (without the soft mask)."""
+    mask, _, contrast, hot = kelvin_masks(temp_k, **kwargs)  # type: ignore[arg-type]
+    return mask, contrast, hot
+
+
+def kelvin_masks(
     temp_k: np.ndarray,
     *,
     max_person_k: float = MAX_PERSON_K,
@@ -142,7 +160,8 @@ def kelvin_threshold(
     min_contrast_k: float = MIN_CONTRAST_K,
     contrast_sigmas: float = CONTRAST_SIGMAS,
     background_frac: float | None = BACKGROUND_FRAC,
-) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    soft_frac: float = SOFT_FRAC,
+) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
     """Kelvin variant of eq. (1)–(5): (mask uint8 0/255, contrast image, hot mask).
 
     The background is a local mean over background-like pixels (within a few spreads of the
@@ -150,7 +169,8 @@ def kelvin_threshold(
     frame level).  A pixel is a candidate when it differs from it by more than
     max(``min_contrast_k``, ``contrast_sigmas`` × the residual's robust spread): warmer, or, in a
     room hotter than clothed people (``min_person_k`` ≤ T), cooler.  The contrast image is
-    |T − background| in units of that threshold, so 1 at the threshold.
+    |T − background| in units of that threshold, so 1 at the threshold.  Returns (mask, soft
+    mask at ``soft_frac`` × the threshold with the same sign rule, contrast, hot).
     """
     hot = temp_k > np.float32(max_person_k)
     step = max(1, min(temp_k.shape) // 32)
@@ -175,10 +195,12 @@ def kelvin_threshold(
     contrast_k = max(min_contrast_k, contrast_sigmas * r_spread)
     rel = resid * np.float32(1.0 / contrast_k)
     mask = cv2.threshold(rel, 1.0, 255, cv2.THRESH_BINARY)[1].astype(np.uint8)
+    soft = cv2.threshold(rel, soft_frac, 255, cv2.THRESH_BINARY)[1].astype(np.uint8)
     if level + band > min_person_k:  # a room warm enough for people to look cool in it
-        cold = (rel < -1.0) & (t >= np.float32(min_person_k))
-        mask[cold] = 255
-    return mask, np.abs(rel), hot
+        person_range = t >= np.float32(min_person_k)
+        mask[(rel < -1.0) & person_range] = 255
+        soft[(rel < -soft_frac) & person_range] = 255
+    return mask, soft, np.abs(rel), hot
 
 
 def static_blobs(
@@ -189,14 +211,36 @@ def static_blobs(
     min_area: int,
     ties: np.ndarray | None,
     halo_frac: float = HALO_FRAC,
+    soft: np.ndarray | None = None,
 ) -> StaticResult:
-    """Blobs of a threshold mask (paper's B_r): ties, halos of hot spots removed, B_min."""
+    """Blobs of a threshold mask (paper's B_r): ties, halos of hot spots removed, B_min.
+
+    With ``soft`` (the soft-threshold mask) each blob grows into the soft pixels connected to it
+    (``grow``); its contrast (``excess``) stays that of its seed pixels.
+    """
     if ties is not None:
         mask = cv2.morphologyEx(mask, cv2.MORPH_CLOSE, ties)
+    hard = mask
+    if soft is not None and SEED_ERODE_PX > 0:
+        # Thin bridges between two bodies (a hand touching a leg) break before the seeds grow back.
+        soft = np.maximum(soft, mask)
+        k = 2 * SEED_ERODE_PX + 1
+        mask = cv2.erode(mask, cv2.getStructuringElement(cv2.MORPH_ELLIPSE, (k, k)))
     n, labels, stats, _ = cv2.connectedComponentsWithStatsWithAlgorithm(mask, 8, cv2.CV_32S, cv2.CCL_BBDT)
     area = stats[:, cv2.CC_STAT_AREA].astype(np.float64)
     sums = np.bincount(labels.ravel(), weights=contrast.ravel(), minlength=n)
     excess = sums / np.maximum(area, 1.0) - 1.0
+    fill = None
+    if soft is not None and n > 1:
+        fill = area / np.maximum(stats[:, 2].astype(np.float64) * stats[:, 3], 1.0)
+        labels, stats = grow(labels, stats, soft, contrast, min_seed=max(1, min_area // 4))
+        area = stats[:, cv2.CC_STAT_AREA].astype(np.float64)
+        # Contrast of each grown blob over its pixels past the threshold (not the eroded core).
+        on = hard > 0
+        lab_on = labels[on]
+        cnt = np.bincount(lab_on, minlength=n)[:n]
+        sums = np.bincount(lab_on, weights=contrast[on], minlength=n)[:n]
+        excess = np.where(cnt > 0, sums / np.maximum(cnt, 1) - 1.0, 0.0)
     keep = area >= min_area
     keep[0] = False
     if n > 1 and hot.any():
@@ -210,4 +254,38 @@ def static_blobs(
         keep &= ~halo
         stats = stats.copy()
         stats[halo, cv2.CC_STAT_AREA] = 0
-    return StaticResult(labels, stats, excess, keep, min_area, hot)
+    return StaticResult(labels, stats, excess, keep, min_area, hot, fill)
+
+
+def grow(
+    labels: np.ndarray, stats: np.ndarray, soft: np.ndarray, contrast: np.ndarray, *, min_seed: int
+) -> tuple[np.ndarray, np.ndarray]:
+    """Grow seed blobs (``labels``) into the connected pixels of ``soft``: (labels, stats).
+
+    Seeds of at least ``min_seed`` pixels compete for the soft pixels by a watershed flood over
+    the contrast gradient (``cv2.watershed``), so two bodies joined only by soft pixels stay two.
+    Seeds too small to grow keep their pixels.
+    """
+    n = len(stats)
+    seed_ok = stats[:, cv2.CC_STAT_AREA] >= min_seed
+    seed_ok[0] = False
+    if not seed_ok.any():
+        return labels, stats
+    markers = np.where(seed_ok[labels], labels, 0).astype(np.int32)
+    outside = (soft == 0) & (markers == 0)
+    markers[outside] = n  # one more label: the background
+    # Flood over the contrast gradient: a cooler body next to a warm one is reached from its own
+    # seed across its flat interior before the warm body's front climbs the edge between them.
+    c = cv2.GaussianBlur(contrast, (3, 3), 0)
+    grad = cv2.magnitude(cv2.Sobel(c, cv2.CV_32F, 1, 0, ksize=3), cv2.Sobel(c, cv2.CV_32F, 0, 1, ksize=3))
+    level = np.clip(grad * np.float32(32.0), 0, 255).astype(np.uint8)
+    cv2.watershed(cv2.merge([level, level, level]), markers)
+    markers[(markers == n) | (markers < 0)] = 0
+    small = (labels > 0) & ~seed_ok[labels]
+    markers[small] = labels[small]
+    out = np.zeros_like(stats)
+    out[:, cv2.CC_STAT_AREA] = np.bincount(markers.ravel(), minlength=n)[:n]
+    for i, sl in enumerate(ndimage.find_objects(markers, max_label=n - 1), start=1):
+        if sl is not None:
+            out[i, :4] = sl[1].start, sl[0].start, sl[1].stop - sl[1].start, sl[0].stop - sl[0].start
+    return markers, out

@@ -4,7 +4,8 @@ A case is a sequence of frames and a truth dict in the ``thermscout-synth-truth/
 (per-frame people with ``box_xywh``, ``mask``, ``arteries`` and ``heart_rate_bpm``). Every
 living person is followed by one ``VitalsMonitor`` per (method, ROI mode): ``given`` reads the
 truth artery box of the first frame (carotid, else temporal, else radial), ``auto`` gets only
-the person's box and mask, as from a detector. Each once-a-second estimate made over a full
+the person's box and mask, as from a detector (``paper``: the same, with the ROI picked by the
+paper's warmest-band threshold instead of the pulse map). Each once-a-second estimate made over a full
 window is compared with the mean true rate over the samples it used. Dead people and warm
 objects must give null: their share of non-null estimates is the false-positive rate.
 """
@@ -25,6 +26,7 @@ from thermscout.vitals.rate import pow2_length
 
 METHODS = ("paper", "baseline")
 ROI_MODES = ("given", "auto")
+ALL_ROI_MODES = ("given", "auto", "paper")  # paper: §III-B threshold ROI on the located parts
 ARTERY_ORDER = ("carotid", "temporal", "radial")
 
 
@@ -128,7 +130,8 @@ def _run_case(case, tallies, methods, roi_modes, window_s, equalize) -> None:
                             continue
                         monitors[key] = VitalsMonitor(
                             fps, window_s=window_s, method=method, equalize=equalize,
-                            roi_xywh=roi if mode == "given" else None, keep_debug=False)
+                            roi_xywh=roi if mode == "given" else None, keep_debug=False,
+                            roi_select="paper" if mode == "paper" else "pulse-map")
                     mon = monitors[key]
                     before = len(mon.series)
                     mon.update(frame, box, mask)
@@ -198,3 +201,76 @@ def format_table(results: dict[str, dict]) -> str:
             f"{m['pearson_r']:6.3f} {m['within_5']:7.2f} {m['mae_ungated']:7.2f} "
             f"{m['negatives']:5d} {m['false_positive_rate']:6.3f}")
     return "\n".join(lines)
+
+
+def evaluate_parts(cases: Iterable[Case], *, every: int = 30) -> dict[str, dict]:
+    """Body-part locator against truth part boxes, every ``every``-th frame: per part the share
+    of located boxes whose centre falls in the true box (``hit``) and of true parts that were
+    located at all (``found``). Hands match either true hand."""
+    from thermscout.roi.parts import locate_parts
+    from thermscout.vitals.signal import working_image
+
+    names = ("head", "neck", "chest", "hand")
+    tally = {n: {"true": 0, "found": 0, "hit": 0} for n in names}
+    for case in cases:
+        for frame in case.frames:
+            if frame.index % every:
+                continue
+            img = working_image(frame)
+            for p in case.truth["frames"][frame.index].get("people", []):
+                truth_parts = p.get("parts", {})
+                got = locate_parts(img, p["box_xywh"], _decode_mask(p)).as_dict()
+                for n in names:
+                    tb = [v for k, v in truth_parts.items() if k == n or (n == "hand" and
+                          k.startswith("hand"))]
+                    pb = [v for k, v in got.items() if k == n or (n == "hand" and
+                          k.startswith("hand"))]
+                    if not tb:
+                        continue
+                    tally[n]["true"] += len(tb)
+                    tally[n]["found"] += min(len(pb), len(tb))
+                    for b in pb[: len(tb)]:
+                        cx, cy = b[0] + b[2] / 2, b[1] + b[3] / 2
+                        tally[n]["hit"] += any(t[0] <= cx <= t[0] + t[2] and t[1] <= cy <= t[1] + t[3]
+                                               for t in tb)
+    return {n: {"true": v["true"], "found": v["found"] / v["true"] if v["true"] else float("nan"),
+                "hit": v["hit"] / v["true"] if v["true"] else float("nan")}
+            for n, v in tally.items()}
+
+
+def compare_equalisation(cases: Iterable[Case], *, arteries=("carotid", "temporal"),
+                         window_s: float = 20.0) -> list[dict]:
+    """Pulse SNR and peak error of the plain mean vs. the equalised mean (paper eq. 4-5) in the
+    truth artery ROIs of each living person, over the last window of each case."""
+    rows = []
+    for case in cases:
+        frames = list(case.frames)
+        truth = case.truth
+        fps = float(truth["fps"])
+        for pid, person in truth.get("people", {}).items():
+            if not person.get("alive") or person.get("heart_rate_bpm") is None:
+                continue
+            first = next((p for f in truth["frames"] for p in f["people"] if str(p["id"]) == pid), None)
+            if first is None:
+                continue
+            for name in arteries:
+                roi = first.get("arteries", {}).get(name)
+                if roi is None:
+                    continue
+                row = {"case": case.name, "person": pid, "artery": name}
+                for eq in (False, True):
+                    mon = VitalsMonitor(fps, window_s=window_s, roi_xywh=roi, equalize=eq,
+                                        keep_debug=False)
+                    for fr in frames:
+                        p = next((q for q in truth["frames"][fr.index]["people"]
+                                  if str(q["id"]) == pid), None)
+                        if p is not None:
+                            mon.update(fr, p["box_xywh"])
+                    mon.refresh()
+                    h = mon.last_heart
+                    true = float(np.mean(np.asarray(person["heart_rate_bpm"])[-h.n_samples:]))
+                    key = "equalised" if eq else "plain"
+                    row[f"{key}_snr_db"] = h.snr_db
+                    row[f"{key}_err_bpm"] = abs(h.peak_per_min - true) if h.peak_per_min else None
+                rows.append(row)
+    return rows

@@ -9,7 +9,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from thermscout.errors import SourceError
+from thermscout.errors import SourceError, ThermscoutError
 from thermscout.io.arrays import NumpySource, TiffStackSource
 from thermscout.io.base import DEFAULT_FPS, FrameSource
 from thermscout.io.camera import CameraSource, parse_camera
@@ -42,6 +42,15 @@ def open_source(
     ``units`` says what pixel values mean (see ``thermscout.io.units``); ``topic`` picks a bag's
     image topic; ``on_error="skip"`` logs and skips unreadable frames instead of raising.
     """
+    try:
+        return _open(spec, fps=fps, units=units, topic=topic, on_error=on_error)
+    except ThermscoutError:
+        raise
+    except OSError as err:  # e.g. a folder or file we may not read
+        raise SourceError(f"{spec}: {err.strerror or err}") from err
+
+
+def _open(spec: str | Path, *, fps: float | None, units: str, topic: str | None, on_error: str) -> FrameSource:
     text = str(spec)
     if text.startswith("cam:"):
         return CameraSource(parse_camera(text), fps=fps, units=units)

@@ -82,7 +82,7 @@ class FrameSource(ABC):
             yield first
         else:
             raw, first = self._raw(), None
-        index = 1 if first is not None else 0
+        index = first.index + 1 if first is not None else 0  # the peek may have skipped bad frames
         shape = self._first.shape if self._first is not None else None
         for item in raw:
             frame = self._to_frame(item, index, shape)

@@ -42,8 +42,12 @@ class CameraSource(FrameSource):
         self._cap.set(cv2.CAP_PROP_CONVERT_RGB, 0)
         dev_fps = self._cap.get(cv2.CAP_PROP_FPS)
         self._t0 = time.monotonic()
-        super().__init__(f"cam:{device}", fps=fps or (dev_fps if dev_fps > 0 else None), units=units,
-                         on_error=on_error)
+        try:
+            super().__init__(f"cam:{device}", fps=fps or (dev_fps if dev_fps > 0 else None), units=units,
+                             on_error=on_error)
+        except BaseException:
+            self.close()  # a bad option or no first frame: release the device
+            raise
 
     def _raw(self) -> Iterator[RawItem]:
         misses = 0

@@ -47,10 +47,8 @@ def apparent_temperature_k(
     """Eq. (1): the blackbody temperature the camera sees for an object at ``object_k``."""
     _check_fraction(emissivity, "emissivity")
     _check_fraction(transmittance, "transmittance")
-    w = (
-        emissivity * transmittance * exitance(object_k)
-        + (1.0 - emissivity) * transmittance * exitance(reflected_k)
-        + (1.0 - transmittance) * exitance(atmosphere_k)
+    w = emissivity * transmittance * exitance(object_k) + _surroundings_w(
+        emissivity, transmittance, reflected_k, atmosphere_k
     )
     return np.asarray((w / SIGMA) ** 0.25)
 
@@ -67,11 +65,18 @@ def object_temperature_k(
     _check_fraction(emissivity, "emissivity", allow_zero=False)
     _check_fraction(transmittance, "transmittance", allow_zero=False)
     w_obj = (
-        exitance(apparent_k)
-        - (1.0 - emissivity) * transmittance * exitance(reflected_k)
-        - (1.0 - transmittance) * exitance(atmosphere_k)
+        exitance(apparent_k) - _surroundings_w(emissivity, transmittance, reflected_k, atmosphere_k)
     ) / (emissivity * transmittance)
     return np.asarray(np.maximum(w_obj, 0.0) / SIGMA) ** 0.25
+
+
+def _surroundings_w(
+    emissivity: float, transmittance: float, reflected_k: float, atmosphere_k: float
+) -> np.ndarray:
+    """The reflected and atmospheric terms of eq. (1): (1 − ε) τ W_refl + (1 − τ) W_atm."""
+    return (1.0 - emissivity) * transmittance * exitance(reflected_k) + (
+        1.0 - transmittance
+    ) * exitance(atmosphere_k)
 
 
 def _check_fraction(value: float, name: str, *, allow_zero: bool = True) -> None:

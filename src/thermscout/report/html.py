@@ -40,6 +40,10 @@ def _fmt(v: Any, digits: int = 1, unit: str = "") -> str:
     return html.escape(f"{v}{unit}")
 
 
+def _box_txt(box: list[float] | None) -> str:
+    return "—" if box is None else "[" + ", ".join(f"{b:.0f}" for b in box) + "]"
+
+
 def build_report(store: EventStore, session_id: int, out_dir: str | Path, *, min_confidence: float = 0.5) -> str:
     """The HTML text of the report of ``session_id``."""
     out_dir = Path(out_dir)
@@ -82,8 +86,7 @@ def build_report(store: EventStore, session_id: int, out_dir: str | Path, *, min
             "<th>peak skin (°C)</th><th>box [x, y, w, h]</th><th>evidence</th></tr>"
         )
         for v in victims:
-            box = v["box"]
-            box_txt = "—" if box is None else "[" + ", ".join(f"{b:.0f}" for b in box) + "]"
+            box_txt = _box_txt(v["box"])
             ev = v["evidence"] or {}
             thumb = _img(store.thumbnail(session_id, v["victim_id"]), cls="thumb", alt=f"victim {v['victim_id']}")
             parts.append(
@@ -116,8 +119,7 @@ def build_report(store: EventStore, session_id: int, out_dir: str | Path, *, min
             "<th>raised (UTC)</th><th>acknowledged</th><th>snapshot</th><th>clip</th></tr>"
         )
         for a in alarms:
-            box = a["box"]
-            box_txt = "—" if box is None else "[" + ", ".join(f"{b:.0f}" for b in box) + "]"
+            box_txt = _box_txt(a["box"])
             snap = None
             if a["snapshot"] and (out_dir / a["snapshot"]).is_file():
                 snap = (out_dir / a["snapshot"]).read_bytes()

@@ -173,10 +173,6 @@ class ScanPipeline:
         self._VitalsMonitor = VitalsMonitor
         self.detector = Detector(mode=mode, fps=self.fps, **cfg.detector)
         self.tracker = Tracker(lambda: KOfN(k=cfg.alarm_k, n=cfg.alarm_n), max_age_s=cfg.max_age_s)
-        self.store = EventStore(self.out_dir / "events.sqlite")
-        cfg_json = asdict(cfg)
-        self.session_id = self.store.start_session(source=str(source), fps=self.fps, mode=mode, config=cfg_json)
-        self.source = str(source)
         self.clips = (
             ClipRecorder(
                 self.out_dir / "clips", fps=self.fps, render=self.render,
@@ -185,7 +181,17 @@ class ScanPipeline:
             if cfg.clips
             else None
         )
+        self.store = EventStore(self.out_dir / "events.sqlite")
+        try:
+            self.session_id = self.store.start_session(
+                source=str(source), fps=self.fps, mode=mode, config=asdict(cfg)
+            )
+        except BaseException:
+            self.store.close()
+            raise
+        self.source = str(source)
         self._victims: dict[int, _VictimState] = {}
+        self._first_frame: dict[int, int] = {}
         self.frames = 0
         self.skipped_frames = 0
         self.dropped_frames = 0  # frames a paced (--realtime) run could not keep up with
@@ -217,6 +223,10 @@ class ScanPipeline:
         self._t_last_s = t
         self.frames += 1
         upd = self.tracker.update(dets, t_s=t, camera_shift=self.detector.camera_shift)
+        for tr in upd.active:  # frame each track was first seen, for its victim's first_frame
+            self._first_frame.setdefault(tr.key, frame.index)
+        for tr in upd.ended:
+            self._first_frame.pop(tr.key, None)
         events: list[dict[str, Any]] = []
         new_alarms: list[Alarm] = []
 
@@ -230,7 +240,8 @@ class ScanPipeline:
                     self.fps, min_confidence=cfg.min_confidence, confirm_readings=cfg.confirm_readings,
                     absent_after_s=cfg.absent_after_s, min_window_s=cfg.min_window_s,
                 ),
-                first_seen_s=tr.first_seen_s, first_frame=frame.index, last_seen_s=t,
+                first_seen_s=tr.first_seen_s, first_frame=self._first_frame.get(tr.key, frame.index),
+                last_seen_s=t,
                 last_frame=frame.index, box=np.array(box, dtype=np.float64),
                 # Stagger estimates of different victims so their CWTs do not share a frame.
                 next_estimate_s=t + cfg.estimate_every_s * (1.0 + 0.17 * (tr.victim_id % 6)),
@@ -421,7 +432,8 @@ class ScanPipeline:
 
     # -- views ---------------------------------------------------------------------------------
     def victims(self) -> list[Victim]:
-        return [st.view() for st in self._victims.values()]
+        # list(): a console thread may call this while process() adds a victim
+        return [st.view() for st in list(self._victims.values())]
 
     def victims_json(self) -> dict[str, Any]:
         """The content of victims.json (also valid before close)."""

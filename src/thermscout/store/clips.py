@@ -88,11 +88,16 @@ class ClipRecorder:
 
     def _writer(self) -> None:
         writers: dict[str, cv2.VideoWriter] = {}
+        broken: set[str] = set()  # clips that failed: their later frames are dropped, not restarted
         while True:
             op, name, payload = self._queue.get()
             if op == "stop":
+                for vw in writers.values():  # clips never closed: release, leave them as .part
+                    vw.release()
                 break
             part = self.clip_dir / f"{name}{PART_SUFFIX}"
+            if name in broken:
+                continue
             try:
                 if op == "frame":
                     vw = writers.get(name)
@@ -111,7 +116,10 @@ class ClipRecorder:
                         os.replace(part, final)
                         self.finished.append(final)
             except (OSError, cv2.error) as err:
-                writers.pop(name, None)
+                failed = writers.pop(name, None)
+                if failed is not None:
+                    failed.release()
+                broken.add(name)
                 self._errors.append(f"{name}: {err}")
                 log.warning("clip %s not written: %s", name, err)
 

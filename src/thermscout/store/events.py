@@ -10,7 +10,9 @@ the scan thread writes.
 
 from __future__ import annotations
 
+import contextlib
 import json
+import logging
 import sqlite3
 import threading
 import time
@@ -20,6 +22,8 @@ from pathlib import Path
 from typing import Any
 
 from thermscout.store.errors import StoreError
+
+log = logging.getLogger("thermscout.store")
 
 SCHEMA_VERSION = 1
 
@@ -165,9 +169,17 @@ class EventStore:
                     "INSERT OR IGNORE INTO meta(key, value) VALUES ('schema_version', ?)",
                     (str(SCHEMA_VERSION),),
                 )
-        except sqlite3.DatabaseError as err:
-            raise StoreError(f"{self.path}: not a usable event database ({err})") from err
-        except OSError as err:
+        except (sqlite3.Error, OSError, StoreError) as err:
+            db = getattr(self, "_db", None)
+            if db is not None:
+                db.close()
+                self._db = None  # type: ignore[assignment]
+            if isinstance(err, StoreError) and err.__cause__ is not None:
+                err = err.__cause__
+            if isinstance(err, StoreError):
+                raise
+            if isinstance(err, sqlite3.DatabaseError):
+                raise StoreError(f"{self.path}: not a usable event database ({err})") from err
             raise StoreError(f"{self.path}: cannot open the event database ({err})") from err
 
     # -- plumbing ------------------------------------------------------------------------------
@@ -178,32 +190,57 @@ class EventStore:
         def __enter__(self) -> sqlite3.Connection:
             self.store._lock.acquire()
             try:
-                self.store._db.execute("BEGIN IMMEDIATE")
+                db = self.store._open_db()
+                db.execute("BEGIN IMMEDIATE")
+            except sqlite3.Error as err:
+                self.store._lock.release()
+                raise StoreError(f"{self.store.path}: {err}") from err
             except BaseException:
                 self.store._lock.release()
                 raise
-            return self.store._db
+            return db
 
         def __exit__(self, exc_type: Any, exc: Any, tb: Any) -> None:
             try:
-                self.store._db.execute("COMMIT" if exc_type is None else "ROLLBACK")
+                db = self.store._db
+                try:
+                    db.execute("COMMIT" if exc_type is None else "ROLLBACK")
+                except sqlite3.Error as err:
+                    if exc_type is None:
+                        with contextlib.suppress(sqlite3.Error):
+                            db.execute("ROLLBACK")
+                        raise StoreError(f"{self.store.path}: cannot commit ({err})") from err
+                    log.debug("rollback failed: %s", err)
+                if isinstance(exc, sqlite3.Error):
+                    raise StoreError(f"{self.store.path}: {exc}") from exc
             finally:
                 self.store._lock.release()
 
     def _tx(self) -> EventStore._Tx:
         return EventStore._Tx(self)
 
+    def _open_db(self) -> sqlite3.Connection:
+        db = getattr(self, "_db", None)
+        if db is None:
+            raise StoreError(f"{self.path}: the event store is closed")
+        return db
+
     def _query(self, sql: str, params: Sequence[Any] = ()) -> list[sqlite3.Row]:
         with self._lock:
-            return list(self._db.execute(sql, params).fetchall())
+            try:
+                return list(self._open_db().execute(sql, params).fetchall())
+            except sqlite3.Error as err:
+                raise StoreError(f"{self.path}: {err}") from err
 
     def close(self) -> None:
         with self._lock:
             if getattr(self, "_db", None) is None:
                 return
-            self.flush()
-            self._db.close()
-            self._db = None  # type: ignore[assignment]
+            try:
+                self.flush()
+            finally:
+                self._db.close()
+                self._db = None  # type: ignore[assignment]
 
     def __enter__(self) -> EventStore:
         return self

@@ -13,6 +13,8 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
+import math
+
 import cv2
 import numpy as np
 
@@ -346,15 +348,16 @@ def render_body(
     ex = to_px(np.asarray([[0.0, 0.0], [1.0, 0.0]]))
     ell_deg = float(np.degrees(np.arctan2(ex[1, 1] - ex[0, 1], ex[1, 0] - ex[0, 0])))
     n_parts = len(sk.parts)
-    b = np.empty((n_parts, 4))
-    b[:, :2], b[:, 2:] = np.inf, -np.inf
-    for i, _, k, n, (r0, r1) in shapes:
-        q = pp[k:k + n]
-        r = max(r0, r1) + 2.0
-        b[i, 0] = min(b[i, 0], q[:, 0].min() - r)
-        b[i, 1] = min(b[i, 1], q[:, 1].min() - r)
-        b[i, 2] = max(b[i, 2], q[:, 0].max() + r)
-        b[i, 3] = max(b[i, 3], q[:, 1].max() + r)
+    # per-shape then per-part bounds, vectorised (shapes are listed part by part)
+    starts = np.fromiter((k for _, _, k, _, _ in shapes), np.intp, len(shapes))
+    reach = np.fromiter((max(r) + 2.0 for *_, r in shapes), np.float64, len(shapes))[:, None]
+    lo = np.minimum.reduceat(pp, starts, axis=0) - reach
+    hi = np.maximum.reduceat(pp, starts, axis=0) + reach
+    owner = np.fromiter((i for i, *_ in shapes), np.intp, len(shapes))
+    first = np.flatnonzero(np.r_[True, owner[1:] != owner[:-1]])
+    b = np.full((n_parts, 4), np.nan)
+    b[owner[first], :2] = np.minimum.reduceat(lo, first, axis=0)
+    b[owner[first], 2:] = np.maximum.reduceat(hi, first, axis=0)
     margin = 3
     x0 = int(np.floor(b[:, 0].min())) - margin
     y0 = int(np.floor(b[:, 1].min())) - margin
@@ -379,15 +382,19 @@ def render_body(
     by_part: dict[int, list] = {}
     for item in shapes:
         by_part.setdefault(item[0], []).append(item)
+    bi = b.tolist()
     for i, part in enumerate(sk.parts):
-        px0, py0 = max(int(b[i, 0]) - x0, 0), max(int(b[i, 1]) - y0, 0)
-        px1, py1 = min(int(np.ceil(b[i, 2])) - x0 + 1, w), min(int(np.ceil(b[i, 3])) - y0 + 1, h)
+        if i not in by_part:
+            continue
+        bx0, by0, bx1, by1 = bi[i]
+        px0, py0 = max(int(bx0) - x0, 0), max(int(by0) - y0, 0)
+        px1, py1 = min(int(np.ceil(bx1)) - x0 + 1, w), min(int(np.ceil(by1)) - y0 + 1, h)
         if px1 <= px0 or py1 <= py0:
             continue
         cov = np.zeros((py1 - py0, px1 - px0), np.uint8)
-        off = np.array([x0 + px0, y0 + py0], dtype=np.float64)
-        for _, kind, k, n, radii in by_part.get(i, ()):
-            _draw(cov, kind, pp[k:k + n] - off, radii, ell_deg)
+        local = ((pp - (x0 + px0, y0 + py0)) * _ONE).tolist()  # fixed-point canvas coordinates
+        for _, kind, k, n, radii in by_part[i]:
+            _draw(cov, kind, local[k:k + n], radii, ell_deg)
         a = cov.astype(np.float32) * np.float32(1.0 / 255.0)
         sl = np.s_[py0:py1, px0:px1]
         t_part = np.float32(temps_k[part.material] + part.offset_k)
@@ -471,38 +478,35 @@ def _full_area(shapes, pp: np.ndarray, ell_deg: float, box: tuple[int, int, int,
     x0, y0, x1, y1 = box
     scale = min(1.0, 96.0 / max(x1 - x0, y1 - y0, 1))
     w, h = int(np.ceil((x1 - x0) * scale)) + 2, int(np.ceil((y1 - y0) * scale)) + 2
-    small = (pp - np.array([x0, y0])) * scale
+    small = ((pp - np.array([x0, y0])) * scale * _ONE).tolist()
     canvas = np.zeros((h, w), np.uint8)
     for _, kind, k, n, (r0, r1) in shapes:
         _draw(canvas, kind, small[k:k + n], (r0 * scale, r1 * scale), ell_deg)
     return float(np.count_nonzero(canvas > 127)) / (scale * scale)
 
 
-def _draw(canvas: np.ndarray, kind: str, p: np.ndarray, radii: tuple[float, float],
+def _draw(canvas: np.ndarray, kind: str, p: list, radii: tuple[float, float],
           ell_deg: float) -> None:
-    """Draw one shape (points ``p`` and radii in canvas pixels) with coverage 255."""
+    """Draw one shape with coverage 255: points ``p`` in fixed-point (x 16) canvas
+    coordinates, radii in pixels. Plain floats: these shapes are a handful of points."""
     if kind == "capsule":
-        r0, r1 = radii
-        v = p[1] - p[0]
-        n = np.array([-v[1], v[0]]) / max(float(np.hypot(v[0], v[1])), 1e-9)
-        quad = np.array([p[0] + n * r0, p[1] + n * r1, p[1] - n * r1, p[0] - n * r0])
-        cv2.fillConvexPoly(canvas, _fix(quad), 255, cv2.LINE_AA, SHIFT)
-        q = _fix(p)
-        cv2.circle(canvas, (int(q[0, 0]), int(q[0, 1])), int(round(r0 * _ONE)), 255, -1,
-                   cv2.LINE_AA, SHIFT)
-        cv2.circle(canvas, (int(q[1, 0]), int(q[1, 1])), int(round(r1 * _ONE)), 255, -1,
-                   cv2.LINE_AA, SHIFT)
+        (ax, ay), (bx, by) = p
+        r0, r1 = radii[0] * _ONE, radii[1] * _ONE
+        vx, vy = bx - ax, by - ay
+        norm = max(math.hypot(vx, vy), 1e-9)
+        nx, ny = -vy / norm, vx / norm
+        quad = np.array([[ax + nx * r0, ay + ny * r0], [bx + nx * r1, by + ny * r1],
+                         [bx - nx * r1, by - ny * r1], [ax - nx * r0, ay - ny * r0]])
+        cv2.fillConvexPoly(canvas, np.rint(quad).astype(np.int32), 255, cv2.LINE_AA, SHIFT)
+        cv2.circle(canvas, (round(ax), round(ay)), round(r0), 255, -1, cv2.LINE_AA, SHIFT)
+        cv2.circle(canvas, (round(bx), round(by)), round(r1), 255, -1, cv2.LINE_AA, SHIFT)
     elif kind == "ellipse":
-        q = _fix(p[0])
-        axes = (int(round(radii[0] * _ONE)), int(round(radii[1] * _ONE)))
-        cv2.ellipse(canvas, (int(q[0]), int(q[1])), axes, ell_deg, 0, 360, 255, -1, cv2.LINE_AA,
+        (cx, cy), = p
+        axes = (round(radii[0] * _ONE), round(radii[1] * _ONE))
+        cv2.ellipse(canvas, (round(cx), round(cy)), axes, ell_deg, 0, 360, 255, -1, cv2.LINE_AA,
                     SHIFT)
     else:
-        cv2.fillPoly(canvas, [_fix(p)], 255, cv2.LINE_AA, SHIFT)
-
-
-def _fix(p: np.ndarray) -> np.ndarray:
-    return np.round(np.asarray(p) * _ONE).astype(np.int32)
+        cv2.fillPoly(canvas, [np.rint(np.asarray(p)).astype(np.int32)], 255, cv2.LINE_AA, SHIFT)
 
 
 def animal_skeleton(length_m: float, *, phase: float = 0.0) -> Skeleton:

@@ -182,7 +182,8 @@ class Scene:
     @property
     def truth(self) -> dict[str, Any]:
         if self._truth is None:
-            for _ in self._run():
+            # the truth needs the renderer, but the camera only for the AGC span it records
+            for _ in self._run(expose=self.units == "agc"):
                 pass
         assert self._truth is not None
         return self._truth
@@ -247,19 +248,19 @@ class Scene:
 
     # ---- rendering --------------------------------------------------------------------------
 
-    def _run(self) -> Iterator[tuple[int, np.ndarray, dict[str, Any]]]:
-        """Render, expose and describe every frame; caches the truth after a full pass."""
+    def _run(self, *, expose: bool = True) -> Iterator[tuple[int, Any, dict[str, Any]]]:
+        """Render, expose and describe every frame (output None when not ``expose``);
+        caches the truth after a full pass."""
         spec = self.spec
         w, h = self.size
         sensor = Sensor(spec.sensor, (h, w), self.fps, self.units,
                         np.random.default_rng([self.seed, 202]))
         entries: list[dict[str, Any]] = []
         out = shown = None
-        shown_offset = spec.trajectory.offsets_xy[0]
-        prev_offset = shown_offset
+        prev_offset = spec.trajectory.offsets_xy[0]
         was_frozen = False
         for i in range(self.n_frames):
-            frozen = i in self._frozen and out is not None
+            frozen = i in self._frozen and shown is not None
             if frozen:
                 assert shown is not None
                 entry = copy.deepcopy(shown)
@@ -272,7 +273,8 @@ class Scene:
                 if was_frozen:
                     sensor.flat_field()
                 scene, entry = self._render(i, truth=True)
-                _, out = sensor.expose(scene)
+                if expose:
+                    _, out = sensor.expose(scene)
                 off = spec.trajectory.offsets_xy[i]
                 d = -(off - prev_offset)
                 entry["shift_xy"] = [round(float(d[0]), 4), round(float(d[1]), 4)]
@@ -283,7 +285,7 @@ class Scene:
                 shown = entry
             was_frozen = frozen
             entries.append(entry)
-            yield i, (out.copy() if frozen else out), entry
+            yield i, (out.copy() if frozen and out is not None else out), entry
         self._truth = self._truth_doc(entries)
 
     def _render(self, i: int, *, truth: bool = False) -> tuple[np.ndarray, dict[str, Any]]:

@@ -12,6 +12,7 @@ from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import Protocol
 
+import cv2
 import numpy as np
 from scipy.optimize import linear_sum_assignment
 
@@ -128,6 +129,67 @@ def merge_contained(dets: Detections, *, min_inside: float = 0.65) -> Detections
     return Detections.from_lists(boxes, scores, dets.ids[keep], tuple(masks) if dets.masks is not None else None)
 
 
+def _mask_canvas(dets: Detections, i: int, x0: int, y0: int, w: int, h: int) -> np.ndarray:
+    """Detection ``i``'s mask on the window (x0, y0, w, h) of the image."""
+    out = np.zeros((h, w), dtype=bool)
+    assert dets.masks is not None
+    m = dets.masks[i]
+    bx, by = int(round(dets.boxes_xywh[i, 0])), int(round(dets.boxes_xywh[i, 1]))
+    ox0, oy0 = max(bx, x0), max(by, y0)
+    ox1, oy1 = min(bx + m.shape[1], x0 + w), min(by + m.shape[0], y0 + h)
+    if ox1 > ox0 and oy1 > oy0:
+        out[oy0 - y0 : oy1 - y0, ox0 - x0 : ox1 - x0] = m[oy0 - by : oy1 - by, ox0 - bx : ox1 - bx]
+    return out
+
+
+def join_touching(dets: Detections, *, gap_px: int = 0) -> Detections:
+    """Join detections whose masks touch (8-connected, or with at most ``gap_px`` empty pixels between).
+
+    One connected warm region is one body, the blob convention of paper 001 §3.1; a detector that
+    cuts it (an arm raised over rubble, a cold belt) would otherwise make two victims of one
+    person. People in contact are joined too: a thermal silhouette cannot tell them apart.
+    """
+    n = len(dets)
+    if n < 2 or dets.masks is None:
+        return dets
+    b = dets.boxes_xywh
+    parent = list(range(n))
+
+    def root(i: int) -> int:
+        while parent[i] != i:
+            i = parent[i]
+        return i
+
+    kernel = np.ones((2 * gap_px + 3, 2 * gap_px + 3), np.uint8)  # reach gap_px + 1
+    for i in range(n):
+        for j in range(i + 1, n):
+            x0 = int(np.floor(max(b[i, 0], b[j, 0]))) - gap_px - 1
+            y0 = int(np.floor(max(b[i, 1], b[j, 1]))) - gap_px - 1
+            x1 = int(np.ceil(min(b[i, 0] + b[i, 2], b[j, 0] + b[j, 2]))) + gap_px + 1
+            y1 = int(np.ceil(min(b[i, 1] + b[i, 3], b[j, 1] + b[j, 3]))) + gap_px + 1
+            if x1 <= x0 or y1 <= y0 or root(i) == root(j):
+                continue  # boxes too far apart to touch, or already joined
+            mi = _mask_canvas(dets, i, x0, y0, x1 - x0, y1 - y0)
+            mj = _mask_canvas(dets, j, x0, y0, x1 - x0, y1 - y0)
+            if mi.any() and mj.any() and (cv2.dilate(mi.view(np.uint8), kernel).view(bool) & mj).any():
+                parent[root(j)] = root(i)
+    groups: dict[int, list[int]] = {}
+    for i in range(n):
+        groups.setdefault(root(i), []).append(i)
+    if len(groups) == n:
+        return dets
+    boxes, scores, masks, ids = [], [], [], []
+    for rows in sorted(groups.values()):
+        bb = b[rows]
+        x0f, y0f = bb[:, 0].min(), bb[:, 1].min()
+        w, h = (bb[:, 0] + bb[:, 2]).max() - x0f, (bb[:, 1] + bb[:, 3]).max() - y0f
+        boxes.append([x0f, y0f, w, h])
+        scores.append(float(dets.scores[rows].max()))
+        masks.append(_union_mask(dets, rows, x0f, y0f, w, h))
+        ids.append(int(dets.ids[rows[0]]))
+    return Detections.from_lists(boxes, scores, ids, tuple(masks))
+
+
 def _centres(xywh: np.ndarray) -> np.ndarray:
     return xywh[:, :2] + 0.5 * xywh[:, 2:4]
 
@@ -155,6 +217,7 @@ class Tracker:
         fragment_cover: float = 0.8,
         split_area_frac: float = 0.85,
         merge_inside: float | None = 0.65,
+        join_gap_px: int | None = 0,
     ) -> None:
         if max_age_s <= 0:
             raise ConfigError(f"max_age_s must be positive, got {max_age_s}")
@@ -175,6 +238,7 @@ class Tracker:
         self.fragment_cover = fragment_cover
         self.split_area_frac = split_area_frac
         self.merge_inside = merge_inside
+        self.join_gap_px = join_gap_px
         self.tracks: list[Track] = []
         self.offset_px = np.zeros(2)  # accumulated camera shift: image = scene + offset
         self._next_key = 1
@@ -234,6 +298,8 @@ class Tracker:
             if np.isfinite(shift).all():
                 self.offset_px += shift
         self._last_t_s = t_s
+        if self.join_gap_px is not None:
+            detections = join_touching(detections, gap_px=self.join_gap_px)
         if self.merge_inside is not None:
             detections = merge_contained(detections, min_inside=self.merge_inside)
         n_det = len(detections)

@@ -10,6 +10,9 @@ import cv2
 import numpy as np
 
 from thermscout.errors import ConfigError
+from thermscout.roi.extract import (
+    BAND_K, BAND_UNITS_8BIT, MAX_AREA_PX, MIN_AREA_PX, ROI_SIZES_PX, extract_rois,
+)
 from thermscout.roi.parts import BodyParts, PartLocator, locate_parts, person_mask
 from thermscout.types import Frame, Units
 from thermscout.vitals.breathing import (
@@ -94,6 +97,7 @@ class VitalsMonitor:
         breath_band_per_min: tuple[float, float] = BREATH_BAND_PER_MIN,
         selection_margin_db: float = SELECTION_MARGIN_DB,
         keep_debug: bool = True,
+        roi_select: str = "pulse-map",
     ) -> None:
         if not fps > 0:
             raise ConfigError(f"fps must be > 0, got {fps}")
@@ -117,6 +121,10 @@ class VitalsMonitor:
         self.breath_band = breath_band_per_min
         self.selection_margin_db = float(selection_margin_db)
         self.keep_debug = keep_debug
+        if roi_select not in ("pulse-map", "paper"):
+            raise ConfigError(f"roi_select must be 'pulse-map' or 'paper', got {roi_select!r}")
+        self.roi_select = roi_select
+        self._given_roi = self.fixed_roi
         self._cap = int(round(window_s * fps))
         self.series: list[tuple[float, float | None]] = []  # (t_s, bpm) per estimate
         self.reset()
@@ -135,6 +143,7 @@ class VitalsMonitor:
         self._last_t: float | None = None
         self._last_est_t: float | None = None
         self.parts: BodyParts | None = None
+        self.fixed_roi = self._given_roi if hasattr(self, "_given_roi") else self.fixed_roi
         self._peak_skin_k: float | None = None
         self._reading = VitalsReading(None, 0.0, "no samples yet", None, 0.0, "no samples yet",
                                       self.fixed_roi, None, 0)
@@ -148,9 +157,11 @@ class VitalsMonitor:
         self._shifts.clear()
         self._ref_box = box
         h, w = img.shape
+        if self._given_roi is None and self.roi_select == "paper":
+            self.parts = self.part_locator(img, box, mask)
+            self.fixed_roi = _paper_roi(img, self.parts, box, self._unit_k)
         if self.fixed_roi is not None:
             region = self.fixed_roi
-            self.parts = None
         else:
             self.parts = self.part_locator(img, box, mask)
             p = self.parts
@@ -302,6 +313,8 @@ class VitalsMonitor:
             hr.rate_per_min, hr.confidence, hr.reason, br.rate_per_min, br.confidence, br.reason,
             roi, self._peak_skin_k, n,
         )
+        if self.series and self.series[-1][0] == self._times[-1]:
+            self.series.pop()  # re-estimated at the same instant (refresh)
         self.series.append((self._times[-1], hr.rate_per_min))
         if self.keep_debug:
             self._debug = self._make_debug(hr_sig, hr, br_sig, br, score_map, band_hz, m)
@@ -371,6 +384,29 @@ def _grow(b, px: int, shape_hw) -> tuple[int, int, int, int]:
     x0, y0 = max(b[0] - px, 0), max(b[1] - px, 0)
     x1, y1 = min(b[0] + b[2] + px, w), min(b[1] + b[3] + px, h)
     return (x0, y0, x1 - x0, y1 - y0)
+
+
+def _paper_roi(img: np.ndarray, parts: BodyParts, box, unit_k: float) -> tuple[int, int, int, int]:
+    """Paper 000 §III-B on the neck, then the head, then the hands: 5x5 Gaussian, the warmest
+    [T2 - 5 units, T2] band, regions of 100-1500 px (scaled down for small parts), NMS at 65 %,
+    a 10 px ROI on the warmest pixel of the best region; the part's centre if none qualifies."""
+    band = BAND_K / unit_k if unit_k == 1.0 else BAND_UNITS_8BIT
+    for part in (parts.neck, parts.head, parts.hand_left, parts.hand_right):
+        if part is None:
+            continue
+        x, y, w, h = part
+        crop = img[max(y, 0) : y + h, max(x, 0) : x + w]
+        if crop.size < 25:
+            continue
+        area = crop.size
+        rois = extract_rois(crop, band=band, min_area_px=max(4, min(MIN_AREA_PX, area // 10)),
+                            max_area_px=max(MAX_AREA_PX, area), size_px=ROI_SIZES_PX[0])
+        if rois:
+            rx, ry, rw, rh = rois[0]
+            return (max(x, 0) + rx, max(y, 0) + ry, rw, rh)
+    x, y, w, h = parts.neck or parts.head or box
+    s = min(ROI_SIZES_PX[0], w, h)
+    return (x + (w - s) // 2, y + (h - s) // 2, s, s)
 
 
 def _intersect(a, b) -> tuple[int, int, int, int] | None:

@@ -9,12 +9,17 @@ part of the reconstruction is the band-limited signal.
 
 from __future__ import annotations
 
+import os
 from dataclasses import dataclass
 from functools import lru_cache
 
-import numpy as np
-from ssqueezepy import Wavelet, cwt
-from ssqueezepy.utils import adm_ssq
+# A 512-sample transform is too small to gain from ssqueezepy's thread pool; on shared cores the
+# fan-out costs more than it saves. The caller can still export SSQ_PARALLEL=1.
+os.environ.setdefault("SSQ_PARALLEL", "0")
+
+import numpy as np  # noqa: E402
+from ssqueezepy import Wavelet, cwt  # noqa: E402
+from ssqueezepy.utils import adm_ssq  # noqa: E402
 
 from thermscout.vitals.errors import VitalsConfigError
 

@@ -21,6 +21,7 @@ from fastapi.staticfiles import StaticFiles
 
 from thermscout.radiometry import ZERO_C_K
 from thermscout.radiometry.palette import LUTS, PALETTES, render_frame
+from thermscout.store.errors import StoreError
 from thermscout.web.auth import AccessMiddleware
 from thermscout.web.clips import ClipCache, ClipError, PathEscape, clip_relative, safe_path
 from thermscout.web.state import Client, ConsoleState, clean_json
@@ -131,7 +132,11 @@ def create_app(state: ConsoleState, *, token: str | None = None) -> FastAPI:
         if store is None:
             return []
         session_id = None if all_sessions else getattr(state.pipeline, "session_id", None)
-        return [with_clip_url(a, state.out_dir) for a in clean_json(store.alarms(session_id, unacked=unacked))]
+        try:
+            rows = store.alarms(session_id, unacked=unacked)
+        except StoreError as err:  # the scan was just replaced by a new one and its store closed
+            raise HTTPException(503, f"alarms unavailable: {err}") from err
+        return [with_clip_url(a, state.out_dir) for a in clean_json(rows)]
 
     @app.post("/api/alarms/{alarm_id}/ack")
     def ack(alarm_id: int) -> dict[str, Any]:
@@ -139,11 +144,14 @@ def create_app(state: ConsoleState, *, token: str | None = None) -> FastAPI:
         store = getattr(state.pipeline, "store", None)
         if store is None:
             raise HTTPException(404, "no scan is running, so there are no alarms")
-        known = {int(a["id"]): a for a in store.alarms()}
-        if alarm_id not in known:
-            raise HTTPException(404, f"no alarm {alarm_id}")
-        changed = bool(store.ack_alarm(alarm_id))
-        entry = next(a for a in store.alarms() if int(a["id"]) == alarm_id)
+        try:
+            known = {int(a["id"]): a for a in store.alarms()}
+            if alarm_id not in known:
+                raise HTTPException(404, f"no alarm {alarm_id}")
+            changed = bool(store.ack_alarm(alarm_id))
+            entry = next(a for a in store.alarms() if int(a["id"]) == alarm_id)
+        except StoreError as err:  # the scan was just replaced by a new one and its store closed
+            raise HTTPException(503, f"alarm {alarm_id} not acknowledged: {err}") from err
         if changed:
             state.note_ack(alarm_id, entry.get("acked_at"))
         return {"id": alarm_id, "acked": True, "acked_at": entry.get("acked_at"), "changed": changed}
