@@ -3,8 +3,11 @@
 Warm people who overlap in the image form one blob.  Upright people show it in the blob's top
 outline: a head at each person, with a dip between them.  A blob is cut at a column where the
 outline dips by at least ``DIP_FRAC`` of the blob height between two peaks that both reach the
-upper ``PEAK_FRAC`` of it, and where the column's pixel count is a valley too.  Lying or
-crawling people (wider than tall) are left whole.
+upper ``PEAK_FRAC`` of it (crown to shoulder is about 0.18 of a person's height; overlap and blur
+leave about half of that), and only when every part is shaped like an upright person (no wider
+than ``PART_ASPECT`` × its height: a lying body with a raised arm is not cut).  People who overlap
+fill every column, so the column's pixel count need not be a valley (``VALLEY_FRAC`` = 1).
+Lying or crawling people (wider than tall) are left whole.
 """
 
 from __future__ import annotations
@@ -16,6 +19,8 @@ PEAK_FRAC = 0.25
 MIN_PART_FRAC = 0.2  # of the blob height: the narrowest part a cut may leave
 MIN_HEIGHT_PX = 16
 VALLEY_FRAC = 1.0
+# An upright person (arms down, legs apart) is at most this wide for its height.
+PART_ASPECT = 0.8
 
 
 def split_columns(mask: np.ndarray) -> list[int]:
@@ -51,4 +56,16 @@ def split_columns(mask: np.ndarray) -> list[int]:
         start = c
         if len(cuts) >= 4:
             break
+    if cuts and not _upright_parts(mask, cuts):
+        return []
     return cuts
+
+
+def _upright_parts(mask: np.ndarray, cuts: list[int]) -> bool:
+    """Is every part between the cuts shaped like an upright person (no wider than PART_ASPECT × tall)?"""
+    edges = [0, *cuts, mask.shape[1]]
+    for c0, c1 in zip(edges[:-1], edges[1:]):
+        rows = np.flatnonzero(mask[:, c0:c1].any(axis=1))
+        if len(rows) == 0 or (c1 - c0) > PART_ASPECT * (rows[-1] - rows[0] + 1):
+            return False
+    return True

@@ -46,7 +46,15 @@ TIE_FRAC = 1.0 / 64.0
 # pixels past the threshold grows into connected pixels past this fraction of it, so cooler
 # clothing, limbs or a cooling body join the warm core it belongs to.
 SOFT_FRAC = 0.5
+# Only seeds of at least this fraction of B_min grow (smaller ones are texture and noise specks).
+SEED_MIN_FRAC = 1.0
+# Seeds are eroded by this many pixels before they grow, so thin bridges between two bodies break.
 SEED_ERODE_PX = 1
+ERODE_MIN_AREA = 1.5
+# Glow round an incandescent spot: the band of this width next to it is not a body; a blob whose
+# contrast near the spot is this many times that farther out is glow.
+GLOW_BAND_PX = 3
+GLOW_DECAY = 1.3
 
 
 @dataclass(frozen=True)
@@ -220,20 +228,38 @@ def static_blobs(
     """
     if ties is not None:
         mask = cv2.morphologyEx(mask, cv2.MORPH_CLOSE, ties)
+    dist = None
+    if GLOW_BAND_PX > 0 and hot.any():
+        # Distance to the nearest incandescent pixel; the glow band right next to one is dropped,
+        # so a person in front of a hot object is not joined to it by that band.
+        dist = cv2.distanceTransform((~hot).view(np.uint8), cv2.DIST_L2, 3)
+        mask = np.where(dist <= GLOW_BAND_PX, np.uint8(0), mask)
+        if soft is not None:
+            soft = np.where(dist <= GLOW_BAND_PX, np.uint8(0), soft)
     hard = mask
+    if soft is not None:
+        soft = np.maximum(soft, mask)
     if soft is not None and SEED_ERODE_PX > 0:
         # Thin bridges between two bodies (a hand touching a leg) break before the seeds grow back.
-        soft = np.maximum(soft, mask)
+        # Blobs under ERODE_MIN_AREA × B_min (one small or distant person) are not eroded: the
+        # erosion would shrink them under B_min.
         k = 2 * SEED_ERODE_PX + 1
-        mask = cv2.erode(mask, cv2.getStructuringElement(cv2.MORPH_ELLIPSE, (k, k)))
+        eroded = cv2.erode(mask, cv2.getStructuringElement(cv2.MORPH_ELLIPSE, (k, k)))
+        n0, lab0, st0, _ = cv2.connectedComponentsWithStatsWithAlgorithm(mask, 8, cv2.CV_32S, cv2.CCL_BBDT)
+        small = st0[:, cv2.CC_STAT_AREA] < ERODE_MIN_AREA * min_area
+        small[0] = False
+        if small.any():
+            eroded = np.where(small[lab0], mask, eroded)
+        mask = eroded
     n, labels, stats, _ = cv2.connectedComponentsWithStatsWithAlgorithm(mask, 8, cv2.CV_32S, cv2.CCL_BBDT)
     area = stats[:, cv2.CC_STAT_AREA].astype(np.float64)
-    sums = np.bincount(labels.ravel(), weights=contrast.ravel(), minlength=n)
-    excess = sums / np.maximum(area, 1.0) - 1.0
     fill = None
-    if soft is not None and n > 1:
+    if soft is None or n <= 1:
+        sums = np.bincount(labels.ravel(), weights=contrast.ravel(), minlength=n)
+        excess = sums / np.maximum(area, 1.0) - 1.0
+    else:
         fill = area / np.maximum(stats[:, 2].astype(np.float64) * stats[:, 3], 1.0)
-        labels, stats = grow(labels, stats, soft, contrast, min_seed=max(1, min_area // 4))
+        labels, stats = grow(labels, stats, soft, contrast, min_seed=max(1, int(min_area * SEED_MIN_FRAC)))
         area = stats[:, cv2.CC_STAT_AREA].astype(np.float64)
         # Contrast of each grown blob over its pixels past the threshold (not the eroded core).
         on = hard > 0
@@ -246,10 +272,11 @@ def static_blobs(
     if n > 1 and hot.any():
         # The optics blur an incandescent spot into a glow that passes through the person range:
         # a blob lying mostly within the glow's reach is that halo.
-        k = 2 * max(1, int(round(min(mask.shape) * halo_frac))) + 1
-        rim = cv2.dilate(hot.view(np.uint8), cv2.getStructuringElement(cv2.MORPH_ELLIPSE, (k, k))) > 0
-        in_rim = np.bincount(labels[rim], minlength=n)
+        rim = _rim(hot, halo_frac) if dist is None else dist <= max(1, int(round(min(hot.shape) * halo_frac)))
+        in_rim = np.bincount(labels[rim], minlength=n)[:n]
         halo = in_rim >= 0.5 * area
+        if dist is not None and halo[1:].any():
+            halo &= _glow_like(labels, contrast, dist, n)
         halo[0] = False
         keep &= ~halo
         stats = stats.copy()
@@ -257,8 +284,31 @@ def static_blobs(
     return StaticResult(labels, stats, excess, keep, min_area, hot, fill)
 
 
+def _glow_like(labels: np.ndarray, contrast: np.ndarray, dist: np.ndarray, n: int) -> np.ndarray:
+    """Per blob: does its contrast fall off away from the hot spot, as a glow does (a body's is flat)?"""
+    on = labels > 0
+    lab, c, d = labels[on], contrast[on], dist[on]
+    cnt = np.maximum(np.bincount(lab, minlength=n)[:n], 1)
+    mean_d = np.bincount(lab, weights=d, minlength=n)[:n] / cnt
+    near = d <= mean_d[lab]
+    c_near = np.bincount(lab[near], weights=c[near], minlength=n)[:n] / np.maximum(np.bincount(lab[near], minlength=n)[:n], 1)
+    c_far = np.bincount(lab[~near], weights=c[~near], minlength=n)[:n] / np.maximum(np.bincount(lab[~near], minlength=n)[:n], 1)
+    return c_near >= GLOW_DECAY * c_far
+
+
+def _rim(hot: np.ndarray, halo_frac: float) -> np.ndarray:
+    """Pixels within ``halo_frac`` × the shorter side of an incandescent pixel (its glow's reach)."""
+    k = 2 * max(1, int(round(min(hot.shape) * halo_frac))) + 1
+    return cv2.dilate(hot.view(np.uint8), cv2.getStructuringElement(cv2.MORPH_ELLIPSE, (k, k))) > 0
+
+
 def grow(
-    labels: np.ndarray, stats: np.ndarray, soft: np.ndarray, contrast: np.ndarray, *, min_seed: int
+    labels: np.ndarray,
+    stats: np.ndarray,
+    soft: np.ndarray,
+    contrast: np.ndarray,
+    *,
+    min_seed: int,
 ) -> tuple[np.ndarray, np.ndarray]:
     """Grow seed blobs (``labels``) into the connected pixels of ``soft``: (labels, stats).
 
@@ -271,18 +321,19 @@ def grow(
     seed_ok[0] = False
     if not seed_ok.any():
         return labels, stats
-    markers = np.where(seed_ok[labels], labels, 0).astype(np.int32)
-    outside = (soft == 0) & (markers == 0)
-    markers[outside] = n  # one more label: the background
+    ids = np.arange(n, dtype=np.int32)
+    markers = np.where(seed_ok, ids, 0).astype(np.int32)[labels]
+    markers[soft == 0] = n  # one more label: the background (seeds lie inside ``soft``)
     # Flood over the contrast gradient: a cooler body next to a warm one is reached from its own
     # seed across its flat interior before the warm body's front climbs the edge between them.
-    c = cv2.GaussianBlur(contrast, (3, 3), 0)
-    grad = cv2.magnitude(cv2.Sobel(c, cv2.CV_32F, 1, 0, ksize=3), cv2.Sobel(c, cv2.CV_32F, 0, 1, ksize=3))
-    level = np.clip(grad * np.float32(32.0), 0, 255).astype(np.uint8)
-    cv2.watershed(cv2.merge([level, level, level]), markers)
-    markers[(markers == n) | (markers < 0)] = 0
-    small = (labels > 0) & ~seed_ok[labels]
-    markers[small] = labels[small]
+    grad = cv2.magnitude(cv2.Sobel(contrast, cv2.CV_32F, 1, 0, ksize=3), cv2.Sobel(contrast, cv2.CV_32F, 0, 1, ksize=3))
+    level = cv2.convertScaleAbs(grad, alpha=32.0)
+    cv2.watershed(cv2.cvtColor(level, cv2.COLOR_GRAY2BGR), markers)
+    markers[markers == n] = 0
+    np.maximum(markers, 0, out=markers)
+    if not seed_ok[1:].all():  # seeds too small to grow keep their own pixels
+        small = np.where(seed_ok, 0, ids).astype(np.int32)[labels]
+        markers = np.where(small > 0, small, markers)
     out = np.zeros_like(stats)
     out[:, cv2.CC_STAT_AREA] = np.bincount(markers.ravel(), minlength=n)[:n]
     for i, sl in enumerate(ndimage.find_objects(markers, max_label=n - 1), start=1):

@@ -19,7 +19,7 @@ from thermscout.vitals.breathing import (
     BREATH_BAND_PER_MIN, BREATH_MIN_DURATION_S, best_breathing_rate,
 )
 from thermscout.vitals.pulsemap import (
-    SELECTION_MARGIN_DB, breath_dominated, cell_spectra, choose_cells, fill_gaps, inverse_variance_signal,
+    SELECTION_MARGIN_DB, breath_dominated, cell_fft, choose_cells, fill_gaps, inverse_variance_signal,
 )
 from thermscout.vitals.rate import HR_BAND_BPM, RateEstimate, heart_rate, pow2_length
 from thermscout.vitals.signal import PatchFollower, equalize, is_frozen, working_image
@@ -145,9 +145,12 @@ class VitalsMonitor:
         self.parts: BodyParts | None = None
         self.fixed_roi = self._given_roi if hasattr(self, "_given_roi") else self.fixed_roi
         self._peak_skin_k: float | None = None
+        self._peak_args: tuple | None = None  # (img, box, mask) of the latest sample, read lazily
         self._reading = VitalsReading(None, 0.0, "no samples yet", None, 0.0, "no samples yet",
                                       self.fixed_roi, None, 0)
-        self._debug: dict = {}
+        # inputs of debug() for the latest estimate, and (inputs, dict) once debug() built it
+        self._debug_args: tuple | None = None
+        self._debug_built: tuple[tuple, dict] | None = None
         self.last_heart: RateEstimate | None = None
         self.last_breath: RateEstimate | None = None
 
@@ -252,7 +255,8 @@ class VitalsMonitor:
             self._times.append(t)
             self._shifts.append(shift)
             if frame.units is not Units.AGC and not self.equalize:
-                self._peak_skin_k = _peak(img, box, mask)
+                # only the latest sample's peak is ever reported: computed when an estimate reads it
+                self._peak_args = (img, box, mask)
         if self._last_est_t is None or t - self._last_est_t >= self.update_period_s - 1e-9:
             self._estimate_now()
             self._last_est_t = t
@@ -269,6 +273,9 @@ class VitalsMonitor:
 
     # -- estimation --------------------------------------------------------------------------
     def _estimate_now(self) -> None:
+        if self._peak_args is not None:
+            self._peak_skin_k = _peak(*self._peak_args)
+            self._peak_args = None
         n = len(self._rows)
         hr_min = max(5.0 * self.fps, 16)
         if n < hr_min:
@@ -282,18 +289,19 @@ class VitalsMonitor:
         band_hz = (self.band_bpm[0] / 60.0, self.band_bpm[1] / 60.0)
         br_hz = (self.breath_band[0] / 60.0, self.breath_band[1] / 60.0)
         score_map = None
+        spectra = cell_fft(xh, self.fps)  # one FFT for the pulse and the breathing band
         if self.fixed_roi is not None:
-            _, p = cell_spectra(xh, self.fps, band_hz)
+            _, p = spectra.band(band_hz)
             hr_sig, margin, roi = inverse_variance_signal(xh, p), 0.0, self._roi_now()
-            _, pb = cell_spectra(xh, self.fps, br_hz)
+            _, pb = spectra.band(br_hz)
             br_sig = inverse_variance_signal(xh, pb)
         else:
             busy = np.zeros(xh.shape[1], bool)
             bad = busy | self._exclude if self._exclude is not None else busy
-            choice, hr_sig = choose_cells(xh, self.fps, band_hz, self._grid, exclude=bad)
+            choice, hr_sig = choose_cells(xh, self.fps, band_hz, self._grid, exclude=bad, spectra=spectra)
             margin, roi = self.selection_margin_db, self._cells_roi(choice.index)
             score_map = choice.score_map
-            _, br_sig = choose_cells(xh, self.fps, br_hz, self._grid)
+            _, br_sig = choose_cells(xh, self.fps, br_hz, self._grid, spectra=spectra)
         bins = (band_hz[1] - band_hz[0]) * m / self.fps
         hr = heart_rate(hr_sig, self.fps, band_bpm=self.band_bpm, method=self.method,
                         min_snr_db=snr_gate_db(bins) + margin)
@@ -317,10 +325,11 @@ class VitalsMonitor:
             self.series.pop()  # re-estimated at the same instant (refresh)
         self.series.append((self._times[-1], hr.rate_per_min))
         if self.keep_debug:
-            self._debug = self._make_debug(hr_sig, hr, br_sig, br, score_map, band_hz, m)
+            # the wide scalogram of debug() costs a CWT: built on the first debug() call only
+            t = np.asarray(self._times, dtype=np.float64)[-m:]
+            self._debug_args = (t, hr_sig, hr, br_sig, br, score_map, band_hz)
 
-    def _make_debug(self, hr_sig, hr, br_sig, br, score_map, band_hz, m) -> dict:
-        t = np.asarray(self._times, dtype=np.float64)[-m:]
+    def _make_debug(self, t, hr_sig, hr, br_sig, br, score_map, band_hz) -> dict:
         wide = cwt_bandpass(hr_sig - hr_sig.mean(), self.fps, band_hz, margin_octaves=1.0)
         mag = np.abs(wide.scalogram)
         d = {
@@ -372,11 +381,15 @@ class VitalsMonitor:
 
     def debug(self) -> dict:
         """Arrays behind the latest estimate, for paper 000 figures 7-9 (see docs/vitals.md)."""
-        if not self._debug:
+        args, built = self._debug_args, self._debug_built
+        if args is None:
             return {"fps": self.fps, **{k: np.zeros(0) for k in (
                 "t_s", "raw", "filtered", "scalogram", "scalogram_selected", "scalogram_freqs_hz",
                 "spectrum", "spectrum_freqs_hz", "breath_raw", "breath_filtered")}, "bpm": np.nan}
-        return dict(self._debug)
+        if built is None or built[0] is not args:
+            built = (args, self._make_debug(*args))
+            self._debug_built = built
+        return dict(built[1])
 
 
 def _grow(b, px: int, shape_hw) -> tuple[int, int, int, int]:

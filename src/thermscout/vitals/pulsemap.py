@@ -52,10 +52,22 @@ def fill_gaps(x: np.ndarray) -> np.ndarray:
     return x
 
 
-def cell_spectra(
-    cells: np.ndarray, fps: float, band_hz: tuple[float, float]
-) -> tuple[np.ndarray, np.ndarray]:
-    """In-band frequencies (F,) and Hann-windowed power (F, P) of each detrended cell series."""
+@dataclass(frozen=True, eq=False)
+class CellSpectra:
+    """Hann-windowed power ``power`` (P, F) of each detrended cell series at ``freqs_hz`` (F,),
+    all frequencies to Nyquist: the pulse and breathing bands are cut from one FFT."""
+
+    freqs_hz: np.ndarray
+    power: np.ndarray
+
+    def band(self, band_hz: tuple[float, float]) -> tuple[np.ndarray, np.ndarray]:
+        """In-band frequencies (F,) and power (F, P)."""
+        inband = (self.freqs_hz >= band_hz[0]) & (self.freqs_hz <= band_hz[1])
+        return self.freqs_hz[inband], self.power[:, inband].T
+
+
+def cell_fft(cells: np.ndarray, fps: float) -> CellSpectra:
+    """Spectra of the cell series ``cells`` (N, P), each detrended and Hann-windowed."""
     n = len(cells)
     x = np.ascontiguousarray(np.asarray(cells, dtype=np.float64).T)  # (P, N): FFT on the fast axis
     # remove each cell's mean and linear trend (least squares against a centred ramp)
@@ -63,10 +75,15 @@ def cell_spectra(
     x -= x.mean(axis=1, keepdims=True)
     x -= np.outer(x @ ramp / (ramp @ ramp), ramp)
     nfft = 1 << int(np.ceil(np.log2(n)))
-    freqs = np.fft.rfftfreq(nfft, 1.0 / fps)
-    inband = (freqs >= band_hz[0]) & (freqs <= band_hz[1])
-    spec = sfft.rfft((x * np.hanning(n)).astype(np.float32), nfft, axis=1)[:, inband]
-    return freqs[inband], (spec.real**2 + spec.imag**2).T
+    spec = sfft.rfft((x * np.hanning(n)).astype(np.float32), nfft, axis=1)
+    return CellSpectra(np.fft.rfftfreq(nfft, 1.0 / fps), spec.real**2 + spec.imag**2)
+
+
+def cell_spectra(
+    cells: np.ndarray, fps: float, band_hz: tuple[float, float]
+) -> tuple[np.ndarray, np.ndarray]:
+    """In-band frequencies (F,) and Hann-windowed power (F, P) of each detrended cell series."""
+    return cell_fft(cells, fps).band(band_hz)
 
 
 def inverse_variance_signal(cells: np.ndarray, band_power: np.ndarray) -> np.ndarray:
@@ -86,19 +103,20 @@ def breath_dominated(
     """Cells whose breathing-band power exceeds ``ratio`` x their pulse-band power: nostrils,
     mouth and edges that the breath moves. Their breathing harmonics reach into the pulse band
     (a 12 /min breath has its 4th harmonic at 48 bpm), so they must not be read for a pulse."""
-    _, pb = cell_spectra(cells, fps, breath_hz)
-    _, ph = cell_spectra(cells, fps, pulse_hz)
+    spectra = cell_fft(cells, fps)
+    _, pb = spectra.band(breath_hz)
+    _, ph = spectra.band(pulse_hz)
     return pb.sum(axis=0) > ratio * np.maximum(ph.sum(axis=0), 1e-30)
 
 
 def choose_cells(
     cells: np.ndarray, fps: float, band_hz: tuple[float, float], grid_hw: tuple[int, int],
-    *, top: int = TOP_CELLS, exclude: np.ndarray | None = None,
+    *, top: int = TOP_CELLS, exclude: np.ndarray | None = None, spectra: CellSpectra | None = None,
 ) -> tuple[CellChoice, np.ndarray]:
     """The ``top`` cells with the most power at the band peak of the cells' averaged
     normalised spectra, and their inverse-variance weighted mean signal. ``exclude`` (P,) bool
-    marks cells not to choose."""
-    freqs, p = cell_spectra(cells, fps, band_hz)
+    marks cells not to choose; ``spectra`` is ``cell_fft(cells, fps)`` if already computed."""
+    freqs, p = (spectra if spectra is not None else cell_fft(cells, fps)).band(band_hz)
     pn = p / np.maximum(np.median(p, axis=0, keepdims=True), 1e-30)
     if exclude is not None and not exclude.all():
         pn[:, exclude] = 0.0

@@ -1,0 +1,77 @@
+"""Hysteresis growth, bridge breaking, side-by-side split and hot-object glow, on crafted scenes."""
+
+from __future__ import annotations
+
+import cv2
+import numpy as np
+
+from thermscout.detect import Detector
+from thermscout.detect.split import split_columns
+from thermscout.types import Frame, Units
+
+AMBIENT_K = 293.0
+H, W = 256, 320
+
+
+def _room(seed: int = 0) -> np.ndarray:
+    rng = np.random.default_rng(seed)
+    return (AMBIENT_K + rng.normal(0, 0.05, (H, W))).astype(np.float32)
+
+
+def _ellipse(cx: float, cy: float, rx: float, ry: float) -> np.ndarray:
+    yy, xx = np.mgrid[0:H, 0:W]
+    return ((xx - cx) / rx) ** 2 + ((yy - cy) / ry) ** 2 < 1.0
+
+
+def _single(t: np.ndarray, **kw: object) -> np.ndarray:
+    det = Detector(mode="single", **kw)
+    return det.update(Frame(t, 0.0, Units.KELVIN)).boxes_xywh
+
+
+def test_blob_grows_over_the_blurred_edge_of_the_body():
+    t = _room()
+    body = np.zeros((H, W), np.float32)
+    body[_ellipse(100, 120, 10, 40)] = 2.0  # a body 2 K over the room, edges blurred by the optics
+    t += cv2.GaussianBlur(body, (0, 0), 3.0)
+    grown = _single(t)
+    plain = _single(t, grow=False)
+    assert len(grown) == 1 and len(plain) == 1
+    assert grown[0][2] > plain[0][2] and grown[0][3] >= plain[0][3]
+    x, y, w, h = grown[0]
+    assert x <= 90 and y <= 82 and x + w >= 110 and y + h >= 159  # the sharp body (90…110, 80…160)
+
+
+def test_a_thin_bridge_does_not_join_two_bodies():
+    t = _room()
+    t[_ellipse(80, 120, 10, 35)] = AMBIENT_K + 6.0
+    t[_ellipse(130, 120, 10, 35)] = AMBIENT_K + 6.0
+    t[120, 88:123] = AMBIENT_K + 6.0  # one-pixel arm touching the other body
+    assert len(_single(t, split=False)) == 2
+    assert len(_single(t, split=False, grow=False)) == 1
+
+
+def test_side_by_side_people_are_split_at_the_dip_between_heads():
+    m = np.zeros((80, 44), bool)
+    m[12:80, 2:42] = True  # two shoulders-to-feet bodies overlapping: every column full
+    m[0:12, 6:16] = True  # head of the left person
+    m[0:12, 28:38] = True  # head of the right person
+    cuts = split_columns(m.astype(np.uint8))
+    assert len(cuts) == 1 and 16 <= cuts[0] <= 28
+    one = np.zeros((80, 30), bool)
+    one[12:80, 2:28] = True
+    one[0:12, 10:20] = True  # one head: nothing to cut
+    assert split_columns(one.astype(np.uint8)) == []
+
+
+def test_person_in_front_of_a_hot_object_is_found_and_the_glow_is_not():
+    t = _room()
+    t[60:110, 150:250] = 340.0  # a hot screen
+    t[59:61, 149:251] = AMBIENT_K + 3.0  # its blurred rim
+    t[109:111, 149:251] = AMBIENT_K + 3.0
+    body = _ellipse(160, 120, 10, 35)
+    t[body] = AMBIENT_K + 8.0  # a person standing just in front of its lower edge
+    boxes = _single(t)
+    assert len(boxes) == 1
+    x, y, w, h = boxes[0]
+    # The band next to the hot pixels is taken for glow: the box loses a few rows at the top.
+    assert abs(x - 150) <= 2 and abs(y - 85) <= 6 and h >= 60
