@@ -102,6 +102,39 @@ def test_debug_arrays_line_up(alive):
     assert f * 60 == pytest.approx(84.0, abs=2.0)
 
 
+def test_debug_is_built_on_demand_once_per_estimate(alive):
+    frames, truth = alive
+    p = truth["frames"][0]["people"][0]
+    mon = VitalsMonitor(FPS)
+    fs = list(toy_frames(frames, FPS))
+    for f in fs[:400]:
+        mon.update(f, p["box_xywh"], _decode_mask(p))
+    d1, d2 = mon.debug(), mon.debug()
+    assert d1["scalogram"] is d2["scalogram"]  # the CWT of debug() ran once for this estimate
+    for f in fs[400:]:
+        mon.update(f, p["box_xywh"], _decode_mask(p))
+    d3 = mon.debug()
+    assert d3["t_s"][-1] > d1["t_s"][-1] and d3["t_s"][-1] == mon.series[-1][0]
+
+
+def test_warm_up_builds_every_filter_bank_and_changes_nothing(alive):
+    from thermscout.vitals import wavelet
+
+    frames, truth = alive
+    cold = run(frames, truth, keep_debug=False).refresh()
+    wavelet._bank.cache_clear()
+    mon = VitalsMonitor(FPS, keep_debug=False)
+    mon.warm_up()
+    built = wavelet._bank.cache_info().misses
+    assert built >= 2  # pulse and breathing banks
+    p = truth["frames"][0]["people"][0]
+    for f in toy_frames(frames, FPS):
+        mon.update(f, p["box_xywh"], _decode_mask(p))
+    warm = mon.refresh()
+    assert wavelet._bank.cache_info().misses == built  # no bank built mid-stream
+    assert warm == cold
+
+
 def test_frozen_frames_are_gaps_not_samples(alive):
     frames, truth = alive
     mon = run(frames[:300], truth, roi_xywh=truth["frames"][0]["people"][0]["arteries"]["carotid"])

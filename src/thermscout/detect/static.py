@@ -11,6 +11,10 @@ Radiometric frames arrive in kelvin.  A ratio threshold on kelvin has no meaning
 is at least ``min_contrast_k`` (and ``contrast_sigmas`` robust standard deviations) warmer than
 the scene background.  Pixels hotter than ``max_person_k`` (45 °C, hotter than living skin) play
 the part of the paper's incandescent points and are replaced by the background.
+
+Blobs then grow by hysteresis (``grow``): seeds past the threshold take the neighbouring pixels
+past half of it that the background does not reach first, so a blob covers its body's blurred
+rim and two bodies touching through cooler pixels stay two.
 """
 
 from __future__ import annotations
@@ -50,6 +54,7 @@ SOFT_FRAC = 0.5
 SEED_MIN_FRAC = 1.0
 # Seeds are eroded by this many pixels before they grow, so thin bridges between two bodies break.
 SEED_ERODE_PX = 1
+GROW_MARGIN_PX = 8
 ERODE_MIN_AREA = 1.5
 # Glow round an incandescent spot: the band of this width next to it is not a body; a blob whose
 # contrast near the spot is this many times that farther out is glow.
@@ -223,8 +228,11 @@ def static_blobs(
 ) -> StaticResult:
     """Blobs of a threshold mask (paper's B_r): ties, halos of hot spots removed, B_min.
 
-    With ``soft`` (the soft-threshold mask) each blob grows into the soft pixels connected to it
-    (``grow``); its contrast (``excess``) stays that of its seed pixels.
+    With ``soft`` (the soft-threshold mask) the blobs are eroded by ``SEED_ERODE_PX`` (not those
+    under ``ERODE_MIN_AREA`` × B_min) and grow into the soft pixels (``grow``); a blob's contrast
+    (``excess``) stays that of its pixels past the threshold, and ``fill`` that of its seed.
+    Pixels within ``GLOW_BAND_PX`` of an incandescent one are dropped; a blob mostly within the
+    glow's reach whose contrast falls off away from the spot is its halo.
     """
     if ties is not None:
         mask = cv2.morphologyEx(mask, cv2.MORPH_CLOSE, ties)
@@ -245,7 +253,7 @@ def static_blobs(
         # erosion would shrink them under B_min.
         k = 2 * SEED_ERODE_PX + 1
         eroded = cv2.erode(mask, cv2.getStructuringElement(cv2.MORPH_ELLIPSE, (k, k)))
-        n0, lab0, st0, _ = cv2.connectedComponentsWithStatsWithAlgorithm(mask, 8, cv2.CV_32S, cv2.CCL_BBDT)
+        _, lab0, st0, _ = cv2.connectedComponentsWithStatsWithAlgorithm(mask, 8, cv2.CV_32S, cv2.CCL_BBDT)
         small = st0[:, cv2.CC_STAT_AREA] < ERODE_MIN_AREA * min_area
         small[0] = False
         if small.any():
@@ -321,22 +329,38 @@ def grow(
     seed_ok[0] = False
     if not seed_ok.any():
         return labels, stats
-    ids = np.arange(n, dtype=np.int32)
-    markers = np.where(seed_ok, ids, 0).astype(np.int32)[labels]
-    markers[soft == 0] = n  # one more label: the background (seeds lie inside ``soft``)
+    # Work in the box round the growing seeds (growth reaches at most GROW_MARGIN_PX beyond them
+    # in practice: the background floods the rest); elsewhere the labels stay as they are.
+    big = stats[seed_ok]
+    hh, ww = labels.shape
+    x0, y0 = max(0, int(big[:, 0].min()) - GROW_MARGIN_PX), max(0, int(big[:, 1].min()) - GROW_MARGIN_PX)
+    x1 = min(ww, int((big[:, 0] + big[:, 2]).max()) + GROW_MARGIN_PX)
+    y1 = min(hh, int((big[:, 1] + big[:, 3]).max()) + GROW_MARGIN_PX)
+    lab = labels[y0:y1, x0:x1]
+    # Background (label n) outside ``soft`` and on the box's border, then the seeds that grow.
+    markers = np.where(soft[y0:y1, x0:x1] == 0, np.int32(n), np.int32(0))
+    markers[[0, -1], :] = n
+    markers[:, [0, -1]] = n
+    for i in np.flatnonzero(seed_ok):
+        x, y, w, h = stats[i, :4]
+        sub = markers[y - y0:y - y0 + h, x - x0:x - x0 + w]
+        sub[lab[y - y0:y - y0 + h, x - x0:x - x0 + w] == i] = i
     # Flood over the contrast gradient: a cooler body next to a warm one is reached from its own
     # seed across its flat interior before the warm body's front climbs the edge between them.
-    grad = cv2.magnitude(cv2.Sobel(contrast, cv2.CV_32F, 1, 0, ksize=3), cv2.Sobel(contrast, cv2.CV_32F, 0, 1, ksize=3))
+    c = contrast[y0:y1, x0:x1]
+    grad = cv2.magnitude(cv2.Sobel(c, cv2.CV_32F, 1, 0, ksize=3), cv2.Sobel(c, cv2.CV_32F, 0, 1, ksize=3))
     level = cv2.convertScaleAbs(grad, alpha=32.0)
     cv2.watershed(cv2.cvtColor(level, cv2.COLOR_GRAY2BGR), markers)
     markers[markers == n] = 0
-    np.maximum(markers, 0, out=markers)
-    if not seed_ok[1:].all():  # seeds too small to grow keep their own pixels
-        small = np.where(seed_ok, 0, ids).astype(np.int32)[labels]
-        markers = np.where(small > 0, small, markers)
-    out = np.zeros_like(stats)
-    out[:, cv2.CC_STAT_AREA] = np.bincount(markers.ravel(), minlength=n)[:n]
-    for i, sl in enumerate(ndimage.find_objects(markers, max_label=n - 1), start=1):
-        if sl is not None:
-            out[i, :4] = sl[1].start, sl[0].start, sl[1].stop - sl[1].start, sl[0].stop - sl[0].start
+    # Seeds too small to grow keep their own pixels (boundaries, -1, go back to their label or 0).
+    new = np.where(markers > 0, markers, lab)
+    # Stats change only inside the box: areas by the difference of counts there, boxes afresh.
+    out = stats.copy()
+    out[:, cv2.CC_STAT_AREA] += np.bincount(new.ravel(), minlength=n)[:n] - np.bincount(lab.ravel(), minlength=n)[:n]
+    for i, sl in enumerate(ndimage.find_objects(new, max_label=n - 1), start=1):
+        sx, sy, sw, sh = stats[i, :4]
+        if sl is not None and x0 <= sx and sx + sw <= x1 and y0 <= sy and sy + sh <= y1:
+            out[i, :4] = sl[1].start + x0, sl[0].start + y0, sl[1].stop - sl[1].start, sl[0].stop - sl[0].start
+    markers = labels.copy()
+    markers[y0:y1, x0:x1] = new
     return markers, out

@@ -21,7 +21,7 @@ from thermscout.vitals.breathing import (
 from thermscout.vitals.pulsemap import (
     SELECTION_MARGIN_DB, breath_dominated, cell_fft, choose_cells, fill_gaps, inverse_variance_signal,
 )
-from thermscout.vitals.rate import HR_BAND_BPM, RateEstimate, heart_rate, pow2_length
+from thermscout.vitals.rate import HR_BAND_BPM, MIN_DURATION_S, RateEstimate, heart_rate, pow2_length
 from thermscout.vitals.signal import PatchFollower, equalize, is_frozen, working_image
 from thermscout.vitals.spectrum import snr_gate_db
 from thermscout.vitals.wavelet import cwt_bandpass
@@ -367,6 +367,21 @@ class VitalsMonitor:
         r, c = rows[near], cols[near]
         return (int(x + c.min() * cw), int(y + r.min() * ch),
                 int(np.ceil((c.max() - c.min() + 1) * cw)), int(np.ceil((r.max() - r.min() + 1) * ch)))
+
+    def warm_up(self) -> None:
+        """Build now the wavelet filter banks this monitor's estimates will use (numba loading
+        and one bank per window length and band: ~0.1-0.3 s once per process), so the first
+        estimates of a live stream do not stall it. Readings are not affected."""
+        if self.method != "paper":
+            return
+        noise = np.random.default_rng(0).standard_normal(self._cap)
+        bands = ((self.band_bpm, MIN_DURATION_S), (self.breath_band, BREATH_MIN_DURATION_S))
+        m = pow2_length(self._cap)
+        while m >= 16:  # the 2^k windows an estimate can use (see _estimate_now)
+            for band, min_s in bands:
+                if m >= min_s * self.fps:
+                    cwt_bandpass(noise[:m], self.fps, (band[0] / 60.0, band[1] / 60.0))
+            m //= 2
 
     # -- results -----------------------------------------------------------------------------
     def refresh(self) -> VitalsReading:
