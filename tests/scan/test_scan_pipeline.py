@@ -186,6 +186,21 @@ def test_render_draws_victims_in_their_verdict_colour(rubble_run):
     x, y, bw, bh = (int(round(b)) for b in v.box_xywh)
     edge = img[min(y + bh, h - 1), x + bw // 2]
     assert tuple(int(c) for c in edge) == VERDICT_BGR[v.verdict]
+    # the same result rendered again (the clip writer and a shell both do) is drawn once, and
+    # each caller gets its own array
+    drawn = []
+    draw = p._draw
+    p._draw = lambda res, palette: drawn.append(palette) or draw(res, palette)
+    try:
+        again = p.render(r)
+        img[:] = 0
+        third = p.render(r)
+        other = p.render(r, palette="white-hot")
+    finally:
+        del p._draw
+    assert drawn == ["white-hot"]
+    assert again is not third and np.array_equal(again, third) and again.any()
+    assert not np.array_equal(other, again)
 
 
 def test_rerun_on_same_out_starts_a_new_session(short_frames, tmp_path):

@@ -93,3 +93,32 @@ def test_alarms_close_together_share_one_clip(tmp_path):
     assert names == ["clip10.avi", "clip10.avi", "clip22.avi", "clip22.avi"]
     assert read_levels(tmp_path / "clip10.avi") == list(range(5, 25))
     assert read_levels(tmp_path / "clip22.avi") == list(range(17, 40))
+
+
+def test_rendering_runs_in_the_writer_once_per_frame_and_a_failure_spoils_one_clip(tmp_path):
+    import threading
+
+    threads, calls = set(), []
+
+    def picky(i):
+        threads.add(threading.current_thread().name)
+        calls.append(i)
+        if i == 3:
+            raise ValueError("cannot draw frame 3")
+        return render(i)
+
+    rec = ClipRecorder(tmp_path, fps=FPS, render=picky, pre_s=0.5, post_s=1.0)
+    for i in range(30):
+        if i == 2:
+            rec.start("a")  # frames 0-11; frame 3 cannot be drawn
+        if i == 12:
+            rec.start("b")  # frames 7-21
+        if i == 18:
+            rec.start("c")  # frames 13-27: 18-21 are recorded with b
+        rec.push(i)
+    rec.close()
+    assert threads == {"thermscout-clips"}  # never on the caller's thread
+    assert not (tmp_path / "a.avi").exists() and any("frame 3" in e for e in rec.errors)
+    assert read_levels(tmp_path / "b.avi") == list(range(7, 22))
+    assert read_levels(tmp_path / "c.avi") == list(range(13, 28))
+    assert [calls.count(i) for i in range(18, 22)] == [1, 1, 1, 1]  # shared frames drawn once

@@ -176,3 +176,26 @@ def test_kill_9_loses_no_reported_alarm(tmp_path):
     raw.close()
     assert set(reported) <= stored
     json.dumps(reported)  # ids are plain ints
+
+
+def test_upsert_victims_writes_all_in_one_transaction(tmp_path):
+    def victim(i, **kw):
+        return {"id": i, "verdict": "undetermined", "bpm": None, "breaths_per_min": None, "confidence": 0.0,
+                "first_seen_s": 1.0, "last_seen_s": 2.0, "box": [1, 2, 3, 4], "peak_skin_c": 34.0,
+                "evidence": {"reason": "x"}, **kw}
+
+    with EventStore(tmp_path / "a.sqlite") as a, EventStore(tmp_path / "b.sqlite") as b:
+        sa, sb = a.start_session(), b.start_session()
+        rows = [(victim(1), b"png1"), (victim(2, verdict="alive", bpm=80.0), None)]
+        for v, thumb in rows:
+            a.upsert_victim(sa, v, thumb_png=thumb)
+        statements = []
+        b._db.set_trace_callback(statements.append)
+        b.upsert_victims(sb, rows)
+        b._db.set_trace_callback(None)
+        assert sum(s.strip().upper() == "COMMIT" for s in statements) == 1
+        strip = lambda vs: [{k: x for k, x in v.items() if k != "session_id"} for v in vs]  # noqa: E731
+        assert strip(b.victims(sb)) == strip(a.victims(sa))
+        assert b.thumbnail(sb, 1) == b"png1" and b.thumbnail(sb, 2) is None
+        b.upsert_victims(sb, [(victim(1, last_seen_s=9.0), None)])  # no thumbnail given: the old one stays
+        assert b.thumbnail(sb, 1) == b"png1" and b.victims(sb)[0]["last_seen_s"] == 9.0

@@ -192,3 +192,19 @@ def test_pieces_whose_masks_touch_are_one_body():
     apart = join_touching(Detections.from_lists([(0, 0, 60, 60), (30, 10, 20, 20)], [1, 1],
                                                 masks=(ring, np.ones((20, 20), bool))))
     assert len(apart) == 2
+
+
+def test_merge_contained_part_sticking_out_of_the_larger_box():
+    """A head box mostly inside the body box but poking out above and left of it (crowd-night
+    seed 0 frame 410 raised a broadcast error here): merged, its mask cropped to the body box."""
+    from thermscout.track.tracker import merge_contained
+
+    body, head = np.ones((40, 20), bool), np.ones((10, 10), bool)
+    d = Detections.from_lists([[10, 20, 20, 40], [9, 18, 10, 10]], [0.9, 0.8], None, (body, head))
+    m = merge_contained(d)
+    assert len(m) == 1 and m.boxes_xywh[0].tolist() == [10, 20, 20, 40]
+    assert m.masks[0].shape == (40, 20) and m.masks[0].all()
+    # the part inside the body box is the head's lower right: 8 rows x 9 columns
+    body[:] = False
+    m = merge_contained(Detections.from_lists([[10, 20, 20, 40], [9, 18, 10, 10]], [0.9, 0.8], None, (body, head)))
+    assert m.masks[0].sum() == 8 * 9 and m.masks[0][:8, :9].all()

@@ -128,7 +128,7 @@ class Detector:
             soft = soft if self.grow else None
         ties = tie_kernel(shape)
         exclude = mask
-        st = static_blobs(mask.copy(), contrast, hot, min_area=min_area_px(shape, min_area_frac=self.min_area_frac),
+        st = static_blobs(mask, contrast, hot, min_area=min_area_px(shape, min_area_frac=self.min_area_frac),
                           ties=ties, soft=soft)
         if self.mode == "single":
             self.camera_shift = None

@@ -14,6 +14,8 @@ from __future__ import annotations
 import cv2
 import numpy as np
 
+from thermscout.detect.working import median
+
 # Paper 001 §3.2.1: θ = 20 grey levels on the normalised 8-bit scale.
 DIFF_THRESHOLD = 20.0
 # Camera shake tolerated by the differencing, pixels.
@@ -36,17 +38,22 @@ def moving_mask(
     """
     diff = cv2.subtract(cur, prev)  # eq. (6), signed: the ghost side is negative
     # A change of the whole image (flat-field correction, gain or offset drift) is no motion.
-    offset = float(np.median(diff[::8, ::8]))
+    offset = median(diff[::8, ::8])
     if abs(offset) > 0.5:
         diff -= np.float32(offset)
-    if jitter_px > 0:
+    mask = cv2.compare(diff, theta, cv2.CMP_GT)
+    x, y, w, h = cv2.boundingRect(mask)
+    if jitter_px > 0 and w > 0:
         # A sub-pixel shake of the camera changes a pixel by about |∇I|·shift at an edge; only a
-        # change larger than that (and than θ) is an object arriving.
-        gx = cv2.Sobel(cur, cv2.CV_32F, 1, 0, ksize=3, scale=0.125)
-        gy = cv2.Sobel(cur, cv2.CV_32F, 0, 1, ksize=3, scale=0.125)
-        diff -= cv2.magnitude(gx, gy) * np.float32(jitter_px)
-    _, mask = cv2.threshold(diff, theta, 255, cv2.THRESH_BINARY)
-    mask = mask.astype(np.uint8)
+        # change larger than that (and than θ) is an object arriving.  It can only remove pixels
+        # past θ: computed in their box (1 px more for the 3×3 kernel).
+        hh, ww = cur.shape
+        x0, y0, x1, y1 = max(0, x - 1), max(0, y - 1), min(ww, x + w + 1), min(hh, y + h + 1)
+        c = cur[y0:y1, x0:x1]
+        gx = cv2.Sobel(c, cv2.CV_32F, 1, 0, ksize=3, scale=0.125)
+        gy = cv2.Sobel(c, cv2.CV_32F, 0, 1, ksize=3, scale=0.125)
+        d = diff[y0:y1, x0:x1] - cv2.magnitude(gx, gy) * np.float32(jitter_px)
+        mask[y0:y1, x0:x1] = cv2.compare(d, theta, cv2.CMP_GT)
     if valid is not None:
         mask = cv2.bitwise_and(mask, valid)
     if ties is not None:

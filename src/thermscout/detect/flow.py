@@ -18,6 +18,8 @@ from __future__ import annotations
 import cv2
 import numpy as np
 
+from thermscout.detect.working import median
+
 # Paper 001 §3.2.2: moments soft and hard thresholds.
 MU_SOFT = 10.0
 MU_HARD = 25.0
@@ -43,7 +45,7 @@ def noise_sigma(img: np.ndarray) -> float:
     The kernel cancels smooth structure; on white noise its response has 6σ spread.
     """
     lap = cv2.filter2D(img[::2, ::2] if min(img.shape) > 128 else img, cv2.CV_32F, _NOISE_KERNEL)
-    return 1.4826 * float(np.median(np.abs(lap))) / 6.0
+    return 1.4826 * median(np.abs(lap)) / 6.0
 
 
 def lucas_kanade(
@@ -104,7 +106,7 @@ def refined_moments(
     valid: np.ndarray | None = None,
 ) -> np.ndarray:
     """M_r (uint8 0/255): opened soft-threshold blobs that hold a hard-threshold pixel."""
-    soft = np.where(moments > mu_soft, np.uint8(255), np.uint8(0))
+    soft = cv2.compare(moments, mu_soft, cv2.CMP_GT)
     if valid is not None:
         soft = cv2.bitwise_and(soft, valid)
     if open_size > 1:
@@ -114,4 +116,6 @@ def refined_moments(
         return soft
     has_hard = np.bincount(labels[moments > mu_hard], minlength=n) > 0
     has_hard[0] = False
+    if has_hard[1:].all():
+        return soft
     return np.where(has_hard[labels], np.uint8(255), np.uint8(0))

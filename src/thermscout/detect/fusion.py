@@ -24,6 +24,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+import cv2
 import numpy as np
 
 from thermscout.detect.split import split_columns
@@ -103,7 +104,9 @@ def fuse(
     n = len(stats)
     area = stats[:, 4].astype(np.float64)
     if motion is not None:
-        moving_px = np.bincount(labels[motion > 0], minlength=n).astype(np.float64)
+        x, y, w, h = cv2.boundingRect(motion)  # only the box of the moving pixels
+        box = np.s_[y:y + h, x:x + w]
+        moving_px = np.bincount(labels[box][motion[box] > 0], minlength=n).astype(np.float64)
         frac = moving_px / np.maximum(area, 1.0)
     else:
         frac = np.zeros(n)

@@ -15,6 +15,8 @@ from dataclasses import dataclass, field
 import cv2
 import numpy as np
 
+from thermscout.detect.working import median
+
 # Mode hysteresis: enter "moving" above ENTER px/frame, leave below LEAVE px/frame; each change
 # needs the condition on this many consecutive frames.
 MOVING_ENTER_PX = 0.5
@@ -47,7 +49,7 @@ class ShiftEstimator:
             ex = cv2.dilate(ex, np.ones((5, 5), np.uint8)) > 0
             if (~ex).any():
                 small = small.copy()
-                small[ex] = float(np.median(small[~ex][::7]))
+                small[ex] = median(small[~ex][::7])
         if self._window is None or self._window.shape != small.shape:
             self._window = cv2.createHanningWindow((small.shape[1], small.shape[0]), cv2.CV_32F)
         return small
@@ -73,7 +75,11 @@ def refine_shift(prev: np.ndarray, cur: np.ndarray, dx: float, dy: float, *, ste
     gy = cv2.Scharr(cur, cv2.CV_32F, 0, 1, scale=1.0 / 32.0)[inner]
     a = np.array([[float((gx * gx).sum()), float((gx * gy).sum())],
                   [float((gx * gy).sum()), float((gy * gy).sum())]])
-    if np.linalg.cond(a) > 1e6:
+    # Condition number of the symmetric 2×2 normal matrix from its eigenvalues (np.linalg.cond's
+    # SVD costs more than the rest of this step).
+    half_tr, det = 0.5 * (a[0, 0] + a[1, 1]), a[0, 0] * a[1, 1] - a[0, 1] * a[1, 0]
+    root = float(np.sqrt(max(half_tr * half_tr - det, 0.0)))
+    if half_tr - root <= 0.0 or (half_tr + root) / (half_tr - root) > 1e6:
         return dx, dy
     for _ in range(steps):
         warped = compensate(prev, dx, dy)[inner]

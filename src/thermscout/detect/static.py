@@ -25,7 +25,7 @@ import cv2
 import numpy as np
 from scipy import ndimage
 
-from thermscout.detect.working import GAMMA
+from thermscout.detect.working import GAMMA, median
 
 # Paper 001 eq. (2): θ_i = 3 × (5/4) γ; eq. (4): θ_h = (5/4)(γ + σ).
 INCANDESCENT_FACTOR = 3.0 * 5.0 / 4.0
@@ -133,12 +133,12 @@ def soft_mask(contrast: np.ndarray, *, soft_frac: float = SOFT_FRAC) -> np.ndarr
 
 def _robust_level(sample: np.ndarray) -> tuple[float, float]:
     """(level, spread) of the background: median and MAD×1.4826, once more without the warm tail."""
-    med = float(np.median(sample))
-    mad = 1.4826 * float(np.median(np.abs(sample - med)))
+    med = median(sample)
+    mad = 1.4826 * median(np.abs(sample - med))
     low = sample[sample < med + 2.0 * mad] if mad > 0 else sample
     if low.size >= 16:
-        med = float(np.median(low))
-        mad = 1.4826 * float(np.median(np.abs(low - med)))
+        med = median(low)
+        mad = 1.4826 * median(np.abs(low - med))
     return med, mad
 
 
@@ -199,16 +199,17 @@ def kelvin_masks(
         t[hot] = level  # eq. (3), kelvin form: incandescent pixels take the background level
     band = 3.0 * spread + 0.5
     if background_frac is not None:
-        resid = t - local_background(t, level, band, background_frac)
+        resid = cv2.subtract(t, local_background(t, level, band, background_frac))
     else:
         resid = t - np.float32(level)
     rs = resid[::step, ::step]
     r = rs[np.abs(t[::step, ::step] - np.float32(level)) < np.float32(band)]
-    r_spread = 1.4826 * float(np.median(np.abs(r - np.median(r)))) if r.size >= 16 else spread
+    r_spread = 1.4826 * median(np.abs(r - median(r))) if r.size >= 16 else spread
     contrast_k = max(min_contrast_k, contrast_sigmas * r_spread)
-    rel = resid * np.float32(1.0 / contrast_k)
-    mask = cv2.threshold(rel, 1.0, 255, cv2.THRESH_BINARY)[1].astype(np.uint8)
-    soft = cv2.threshold(rel, soft_frac, 255, cv2.THRESH_BINARY)[1].astype(np.uint8)
+    rel = resid
+    rel *= np.float32(1.0 / contrast_k)
+    mask = cv2.compare(rel, 1.0, cv2.CMP_GT)
+    soft = cv2.compare(rel, soft_frac, cv2.CMP_GT)
     if level + band > min_person_k:  # a room warm enough for people to look cool in it
         person_range = t >= np.float32(min_person_k)
         mask[(rel < -1.0) & person_range] = 255
@@ -246,20 +247,22 @@ def static_blobs(
             soft = np.where(dist <= GLOW_BAND_PX, np.uint8(0), soft)
     hard = mask
     if soft is not None:
-        soft = np.maximum(soft, mask)
+        soft = cv2.max(soft, mask)
     if soft is not None and SEED_ERODE_PX > 0:
         # Thin bridges between two bodies (a hand touching a leg) break before the seeds grow back.
         # Blobs under ERODE_MIN_AREA × B_min (one small or distant person) are not eroded: the
         # erosion would shrink them under B_min.
         k = 2 * SEED_ERODE_PX + 1
         eroded = cv2.erode(mask, cv2.getStructuringElement(cv2.MORPH_ELLIPSE, (k, k)))
-        _, lab0, st0, _ = cv2.connectedComponentsWithStatsWithAlgorithm(mask, 8, cv2.CV_32S, cv2.CCL_BBDT)
+        _, lab0, st0, bx, by = _components_box(mask)
         small = st0[:, cv2.CC_STAT_AREA] < ERODE_MIN_AREA * min_area
         small[0] = False
-        if small.any():
-            eroded = np.where(small[lab0], mask, eroded)
+        for i in np.flatnonzero(small):  # per box: a full-frame label lookup costs more
+            x, y, w, h = st0[i, :4]
+            sub = eroded[by + y:by + y + h, bx + x:bx + x + w]
+            sub[lab0[y:y + h, x:x + w] == i] = 255
         mask = eroded
-    n, labels, stats, _ = cv2.connectedComponentsWithStatsWithAlgorithm(mask, 8, cv2.CV_32S, cv2.CCL_BBDT)
+    n, labels, stats = components(mask)
     area = stats[:, cv2.CC_STAT_AREA].astype(np.float64)
     fill = None
     if soft is None or n <= 1:
@@ -270,10 +273,12 @@ def static_blobs(
         labels, stats = grow(labels, stats, soft, contrast, min_seed=max(1, int(min_area * SEED_MIN_FRAC)))
         area = stats[:, cv2.CC_STAT_AREA].astype(np.float64)
         # Contrast of each grown blob over its pixels past the threshold (not the eroded core).
-        on = hard > 0
-        lab_on = labels[on]
+        x, y, w, h = cv2.boundingRect(hard)  # (same pixels in the same order as the full frame)
+        box = np.s_[y:y + h, x:x + w]
+        on = hard[box] > 0
+        lab_on = labels[box][on]
         cnt = np.bincount(lab_on, minlength=n)[:n]
-        sums = np.bincount(lab_on, weights=contrast[on], minlength=n)[:n]
+        sums = np.bincount(lab_on, weights=contrast[box][on], minlength=n)[:n]
         excess = np.where(cnt > 0, sums / np.maximum(cnt, 1) - 1.0, 0.0)
     keep = area >= min_area
     keep[0] = False
@@ -290,6 +295,31 @@ def static_blobs(
         stats = stats.copy()
         stats[halo, cv2.CC_STAT_AREA] = 0
     return StaticResult(labels, stats, excess, keep, min_area, hot, fill)
+
+
+def _components_box(mask: np.ndarray) -> tuple[int, np.ndarray, np.ndarray, int, int]:
+    """(n, labels, stats, x0, y0): connected components of the box of ``mask``'s nonzero pixels,
+    whose corner is (x0, y0); labels and stats in box coordinates."""
+    x, y, w, h = cv2.boundingRect(mask)
+    if w == 0:
+        return 1, np.zeros((0, 0), np.int32), np.zeros((1, 5), np.int32), 0, 0
+    x0, y0 = x & ~1, y & ~1  # even corner: BBDT's 2×2 blocks, so labels come in the same order
+    n, lab, stats, _ = cv2.connectedComponentsWithStatsWithAlgorithm(
+        mask[y0:y + h, x0:x + w], 8, cv2.CV_32S, cv2.CCL_BBDT)
+    return n, lab, stats, x0, y0
+
+
+def components(mask: np.ndarray) -> tuple[int, np.ndarray, np.ndarray]:
+    """(n, labels, stats) of ``cv2.connectedComponentsWithStats`` (8-connected), computed on the
+    box of the nonzero pixels only; row 0 (background) has the frame as its box."""
+    hh, ww = mask.shape
+    n, lab, stats, x0, y0 = _components_box(mask)
+    labels = np.zeros((hh, ww), np.int32)
+    labels[y0:y0 + lab.shape[0], x0:x0 + lab.shape[1]] = lab
+    stats[1:, 0] += x0
+    stats[1:, 1] += y0
+    stats[0] = 0, 0, ww, hh, hh * ww - int(stats[1:, 4].sum())
+    return n, labels, stats
 
 
 def _glow_like(labels: np.ndarray, contrast: np.ndarray, dist: np.ndarray, n: int) -> np.ndarray:
@@ -318,7 +348,8 @@ def grow(
     *,
     min_seed: int,
 ) -> tuple[np.ndarray, np.ndarray]:
-    """Grow seed blobs (``labels``) into the connected pixels of ``soft``: (labels, stats).
+    """Grow seed blobs (``labels``, updated in place) into the connected pixels of ``soft``:
+    (labels, stats).
 
     Seeds of at least ``min_seed`` pixels compete for the soft pixels by a watershed flood over
     the contrast gradient (``cv2.watershed``), so two bodies joined only by soft pixels stay two.
@@ -351,16 +382,18 @@ def grow(
     grad = cv2.magnitude(cv2.Sobel(c, cv2.CV_32F, 1, 0, ksize=3), cv2.Sobel(c, cv2.CV_32F, 0, 1, ksize=3))
     level = cv2.convertScaleAbs(grad, alpha=32.0)
     cv2.watershed(cv2.cvtColor(level, cv2.COLOR_GRAY2BGR), markers)
-    markers[markers == n] = 0
-    # Seeds too small to grow keep their own pixels (boundaries, -1, go back to their label or 0).
-    new = np.where(markers > 0, markers, lab)
+    # Pixels a growing seed took (boundaries, -1, and the background, n, keep their label or 0;
+    # so do seeds too small to grow).
+    d = (markers > 0) & (markers < n) & (markers != lab)
     # Stats change only inside the box: areas by the difference of counts there, boxes afresh.
     out = stats.copy()
-    out[:, cv2.CC_STAT_AREA] += np.bincount(new.ravel(), minlength=n)[:n] - np.bincount(lab.ravel(), minlength=n)[:n]
+    taken = markers[d]
+    out[:, cv2.CC_STAT_AREA] += np.bincount(taken, minlength=n)[:n] - np.bincount(lab[d], minlength=n)[:n]
+    new = lab.copy()
+    new[d] = taken
     for i, sl in enumerate(ndimage.find_objects(new, max_label=n - 1), start=1):
         sx, sy, sw, sh = stats[i, :4]
         if sl is not None and x0 <= sx and sx + sw <= x1 and y0 <= sy and sy + sh <= y1:
             out[i, :4] = sl[1].start + x0, sl[0].start + y0, sl[1].stop - sl[1].start, sl[0].stop - sl[0].start
-    markers = labels.copy()
-    markers[y0:y1, x0:x1] = new
-    return markers, out
+    labels[y0:y1, x0:x1] = new
+    return labels, out

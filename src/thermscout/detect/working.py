@@ -41,6 +41,17 @@ def check_frame(frame: object) -> Frame:
     return frame
 
 
+def median(a: np.ndarray) -> float:
+    """``float(np.median(a))`` for a finite array, without np.median's overhead (several calls
+    per frame on small samples, where that overhead dominates)."""
+    flat = a.ravel()
+    k = flat.size // 2
+    if flat.size % 2:
+        return float(np.partition(flat, k)[k])
+    p = np.partition(flat, (k - 1, k))
+    return float((p[k - 1] + p[k]) / 2)
+
+
 def kelvin_of(frame: Frame) -> np.ndarray:
     """Kelvin float32 of a radiometric frame."""
     if frame.units is Units.KELVIN:

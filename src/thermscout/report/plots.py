@@ -22,7 +22,9 @@ def _pyplot() -> Any:
 
 def _png(fig: Any) -> bytes:
     buf = io.BytesIO()
-    fig.savefig(buf, format="png", dpi=90, bbox_inches="tight")
+    # fixed margins (set by each plot) instead of bbox_inches="tight", which draws the figure
+    # twice: a report with many victims is written in about two thirds of the time
+    fig.savefig(buf, format="png", dpi=90)
     _pyplot().close(fig)
     return buf.getvalue()
 
@@ -31,6 +33,7 @@ def rates_plot(measurements: Sequence[dict[str, Any]], *, min_confidence: float,
     """Heart rate (and breathing) over time of one victim; confident estimates are filled."""
     plt = _pyplot()
     fig, ax = plt.subplots(figsize=(4.6, 2.2))
+    fig.subplots_adjust(left=0.14, right=0.98, bottom=0.2, top=0.88)
     t = [m["t_s"] for m in measurements if m["bpm"] is not None]
     bpm = [m["bpm"] for m in measurements if m["bpm"] is not None]
     good = [(m["bpm_confidence"] or 0) >= min_confidence for m in measurements if m["bpm"] is not None]
@@ -59,6 +62,7 @@ def counts_plot(counts: Sequence[dict[str, Any]]) -> bytes:
     """Detections and tracked victims per frame, averaged over each counting interval."""
     plt = _pyplot()
     fig, ax = plt.subplots(figsize=(7.5, 2.2))
+    fig.subplots_adjust(left=0.075, right=0.99, bottom=0.2, top=0.96)
     t = [c["t_s"] for c in counts]
     det = [c["detections"] / max(1, c["frames"]) for c in counts]
     vic = [c["victims"] / max(1, c["frames"]) for c in counts]

@@ -105,6 +105,7 @@ class _VictimState:
     thumb_score: float = -1.0
     thumb_png: bytes | None = None
     thumb_dirty: bool = False
+    thumb_saved: bytes | None = None  # the thumbnail last written to the store
 
     def view(self) -> Victim:
         v = self.judge.verdict
@@ -171,6 +172,8 @@ class ScanPipeline:
             raise ConfigError(f"cannot create the output directory {self.out_dir}: {err}") from err
         self.on_event = on_event
         self._VitalsMonitor = VitalsMonitor
+        # wavelet banks built now (once per process) rather than at a victim's first estimates
+        VitalsMonitor(self.fps, window_s=cfg.vitals_window_s, **cfg.vitals).warm_up()
         self.detector = Detector(mode=mode, fps=self.fps, **cfg.detector)
         self.tracker = Tracker(lambda: KOfN(k=cfg.alarm_k, n=cfg.alarm_n), max_age_s=cfg.max_age_s)
         self.clips = (
@@ -203,6 +206,7 @@ class ScanPipeline:
         self._alarm_count = 0
         self._mode_now = "still" if mode == "single" else mode
         self._summary: Summary | None = None
+        self._render_memo: tuple[FrameResult, str, np.ndarray] | None = None
         log.info("session %d: writing to %s", self.session_id, self.out_dir)
 
     # -- per frame -----------------------------------------------------------------------------
@@ -469,7 +473,17 @@ class ScanPipeline:
 
     def render(self, result: FrameResult, palette: str | None = None) -> np.ndarray:
         """False colour with boxes, victim ids, verdicts and rates (BGR uint8)."""
-        img = render_frame(result.frame, palette or self.config.palette)
+        palette = palette or self.config.palette
+        # the clip writer and a shell (ROS station, console) often render the same result
+        memo = self._render_memo
+        if memo is not None and memo[0] is result and memo[1] == palette:
+            return memo[2].copy()
+        img = self._draw(result, palette)
+        self._render_memo = (result, palette, img.copy())
+        return img
+
+    def _draw(self, result: FrameResult, palette: str) -> np.ndarray:
+        img = render_frame(result.frame, palette)
         by_id = {v.id: v for v in result.victims}
         det = result.detections
         for i in range(len(det)):
@@ -501,8 +515,13 @@ class ScanPipeline:
 
     # -- persistence ---------------------------------------------------------------------------
     def _save_victims(self, which: list[_VictimState] | None = None) -> None:
+        # one transaction for all of them; a thumbnail is written only when it changed
+        rows = []
         for st in which if which is not None else list(self._victims.values()):
-            self.store.upsert_victim(self.session_id, st.view().to_dict(), thumb_png=st.thumb_png)
+            thumb = st.thumb_png if st.thumb_png is not st.thumb_saved else None
+            rows.append((st.view().to_dict(), thumb))
+            st.thumb_saved = st.thumb_png
+        self.store.upsert_victims(self.session_id, rows)
         if which is None:
             self.store.update_session(self.session_id, frames=self.frames, skipped_frames=self.skipped_frames,
                                       duration_s=self.duration_s, mode=self._mode_now)

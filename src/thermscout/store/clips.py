@@ -1,10 +1,12 @@
 """Clip recorder: a false-colour clip around each alarm, with a pre- and a post-buffer.
 
 Frames are kept as cheap items (whatever ``render`` turns into a BGR image) in a ring buffer and
-rendered only when a clip needs them, so a scan without alarms pays nothing. Encoding runs in one
-writer thread. A clip is written to ``<name>.part.avi`` and renamed to ``<name>.avi`` when it is
-complete, so a killed scan loses at most the clip in progress (the alarm row is already committed).
-Alarms close together share one clip (``joinable``), so a crowd costs one encoder, not one per alarm.
+rendered only when a clip needs them, so a scan without alarms pays nothing. Rendering and encoding
+run in one writer thread, off the caller's per-frame path (an alarm's 2 s pre-buffer is ~60
+renders), so ``render`` must only read its item. A clip is written to ``<name>.part.avi`` and
+renamed to ``<name>.avi`` when it is complete, so a killed scan loses at most the clip in progress
+(the alarm row is already committed). Alarms close together share one clip (``joinable``), so a
+crowd costs one encoder, not one per alarm.
 """
 
 from __future__ import annotations
@@ -29,6 +31,7 @@ log = logging.getLogger("thermscout.store.clips")
 
 CLIP_SUFFIX = ".avi"
 PART_SUFFIX = ".part.avi"
+_NOTHING = object()
 
 
 @dataclass
@@ -89,6 +92,8 @@ class ClipRecorder:
     def _writer(self) -> None:
         writers: dict[str, cv2.VideoWriter] = {}
         broken: set[str] = set()  # clips that failed: their later frames are dropped, not restarted
+        last_item: Any = _NOTHING  # clips recording together get the same item: render it once
+        last_img: np.ndarray | None = None
         while True:
             op, name, payload = self._queue.get()
             if op == "stop":
@@ -100,6 +105,11 @@ class ClipRecorder:
                 continue
             try:
                 if op == "frame":
+                    if payload is not last_item:
+                        last_item = _NOTHING
+                        last_img = self.render(payload)
+                        last_item = payload
+                    payload = last_img
                     vw = writers.get(name)
                     if vw is None:
                         h, w = payload.shape[:2]
@@ -115,7 +125,7 @@ class ClipRecorder:
                         final = self.clip_dir / f"{name}{CLIP_SUFFIX}"
                         os.replace(part, final)
                         self.finished.append(final)
-            except (OSError, cv2.error) as err:
+            except Exception as err:  # OSError, cv2.error, or a render failure: this clip only
                 failed = writers.pop(name, None)
                 if failed is not None:
                     failed.release()
@@ -129,9 +139,8 @@ class ClipRecorder:
         if self._closed:
             return
         if self._active:
-            img = self.render(item)
             for clip in self._active:
-                self._queue.put(("frame", clip.name, img))
+                self._queue.put(("frame", clip.name, item))
                 clip.remaining -= 1
                 clip.written += 1
             for clip in [c for c in self._active if c.remaining <= 0]:
@@ -159,7 +168,7 @@ class ClipRecorder:
                 return f"{name}{CLIP_SUFFIX}"
         self._ensure_thread()
         for item in self._buffer:
-            self._queue.put(("frame", name, self.render(item)))
+            self._queue.put(("frame", name, item))
         self._active.append(_Clip(name, self.post_frames, len(self._buffer)))
         return f"{name}{CLIP_SUFFIX}"
 

@@ -347,6 +347,20 @@ class EventStore:
     # -- victims and verdicts ----------------------------------------------------------------------
     def upsert_victim(self, session_id: int, victim: dict[str, Any], *, thumb_png: bytes | None = None) -> None:
         """Insert or update a victim from its ``Victim.to_dict()``."""
+        with self._tx() as db:
+            self._write_victim(db, session_id, victim, thumb_png)
+
+    def upsert_victims(self, session_id: int, victims: Sequence[tuple[dict[str, Any], bytes | None]]) -> None:
+        """:meth:`upsert_victim` for several ``(victim dict, thumb_png or None)`` in one transaction
+        (one fsync for the periodic save, however many victims)."""
+        if not victims:
+            return
+        with self._tx() as db:
+            for victim, thumb_png in victims:
+                self._write_victim(db, session_id, victim, thumb_png)
+
+    @staticmethod
+    def _write_victim(db: sqlite3.Connection, session_id: int, victim: dict[str, Any], thumb_png: bytes | None) -> None:
         box = victim.get("box") or [None] * 4
         row = (
             session_id, victim["id"], victim["first_seen_s"], victim["last_seen_s"],
@@ -355,26 +369,25 @@ class EventStore:
             victim.get("breaths_per_min"), victim.get("breath_confidence"), victim.get("peak_skin_c"),
             *box, json.dumps(victim.get("evidence") or {}, default=str),
         )
-        with self._tx() as db:
+        db.execute(
+            "INSERT INTO victims(session_id, victim_id, first_seen_s, last_seen_s, first_frame,"
+            " last_frame, verdict, confidence, bpm, bpm_confidence, breaths_per_min,"
+            " breath_confidence, peak_skin_c, x, y, w, h, evidence)"
+            " VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)"
+            " ON CONFLICT(session_id, victim_id) DO UPDATE SET last_seen_s = excluded.last_seen_s,"
+            " last_frame = excluded.last_frame, verdict = excluded.verdict,"
+            " confidence = excluded.confidence, bpm = excluded.bpm,"
+            " bpm_confidence = excluded.bpm_confidence, breaths_per_min = excluded.breaths_per_min,"
+            " breath_confidence = excluded.breath_confidence, peak_skin_c = excluded.peak_skin_c,"
+            " x = excluded.x, y = excluded.y, w = excluded.w, h = excluded.h,"
+            " evidence = excluded.evidence",
+            row,
+        )
+        if thumb_png is not None:
             db.execute(
-                "INSERT INTO victims(session_id, victim_id, first_seen_s, last_seen_s, first_frame,"
-                " last_frame, verdict, confidence, bpm, bpm_confidence, breaths_per_min,"
-                " breath_confidence, peak_skin_c, x, y, w, h, evidence)"
-                " VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)"
-                " ON CONFLICT(session_id, victim_id) DO UPDATE SET last_seen_s = excluded.last_seen_s,"
-                " last_frame = excluded.last_frame, verdict = excluded.verdict,"
-                " confidence = excluded.confidence, bpm = excluded.bpm,"
-                " bpm_confidence = excluded.bpm_confidence, breaths_per_min = excluded.breaths_per_min,"
-                " breath_confidence = excluded.breath_confidence, peak_skin_c = excluded.peak_skin_c,"
-                " x = excluded.x, y = excluded.y, w = excluded.w, h = excluded.h,"
-                " evidence = excluded.evidence",
-                row,
+                "UPDATE victims SET thumb_png = ? WHERE session_id = ? AND victim_id = ?",
+                (thumb_png, session_id, victim["id"]),
             )
-            if thumb_png is not None:
-                db.execute(
-                    "UPDATE victims SET thumb_png = ? WHERE session_id = ? AND victim_id = ?",
-                    (thumb_png, session_id, victim["id"]),
-                )
 
     def victims(self, session_id: int) -> list[dict[str, Any]]:
         out = []

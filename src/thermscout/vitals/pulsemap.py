@@ -54,29 +54,33 @@ def fill_gaps(x: np.ndarray) -> np.ndarray:
 
 @dataclass(frozen=True, eq=False)
 class CellSpectra:
-    """Hann-windowed power ``power`` (P, F) of each detrended cell series at ``freqs_hz`` (F,),
+    """Hann-windowed spectra ``spec`` (F, P) of each detrended cell series at ``freqs_hz`` (F,),
     all frequencies to Nyquist: the pulse and breathing bands are cut from one FFT."""
 
     freqs_hz: np.ndarray
-    power: np.ndarray
+    spec: np.ndarray
 
     def band(self, band_hz: tuple[float, float]) -> tuple[np.ndarray, np.ndarray]:
         """In-band frequencies (F,) and power (F, P)."""
         inband = (self.freqs_hz >= band_hz[0]) & (self.freqs_hz <= band_hz[1])
-        return self.freqs_hz[inband], self.power[:, inband].T
+        s = self.spec[inband]
+        # cells on the fast axis of memory, as the per-cell sums over frequency expect
+        return self.freqs_hz[inband], np.ascontiguousarray((s.real**2 + s.imag**2).T).T
 
 
 def cell_fft(cells: np.ndarray, fps: float) -> CellSpectra:
     """Spectra of the cell series ``cells`` (N, P), each detrended and Hann-windowed."""
-    n = len(cells)
-    x = np.ascontiguousarray(np.asarray(cells, dtype=np.float64).T)  # (P, N): FFT on the fast axis
-    # remove each cell's mean and linear trend (least squares against a centred ramp)
+    x = np.asarray(cells, dtype=np.float64)
+    n = len(x)
+    # remove each cell's mean and linear trend (least squares against a centred ramp); time stays
+    # on axis 0, so the (N, P) input is never transposed in memory
     ramp = np.arange(n) - (n - 1) / 2.0
-    x -= x.mean(axis=1, keepdims=True)
-    x -= np.outer(x @ ramp / (ramp @ ramp), ramp)
+    x = x - x.mean(axis=0)
+    x -= np.outer(ramp, ramp @ x / (ramp @ ramp))
+    x *= np.hanning(n)[:, None]
     nfft = 1 << int(np.ceil(np.log2(n)))
-    spec = sfft.rfft((x * np.hanning(n)).astype(np.float32), nfft, axis=1)
-    return CellSpectra(np.fft.rfftfreq(nfft, 1.0 / fps), spec.real**2 + spec.imag**2)
+    spec = sfft.rfft(x.astype(np.float32), nfft, axis=0)
+    return CellSpectra(np.fft.rfftfreq(nfft, 1.0 / fps), spec)
 
 
 def cell_spectra(
