@@ -350,7 +350,9 @@ class EventStore:
         with self._tx() as db:
             self._write_victim(db, session_id, victim, thumb_png)
 
-    def upsert_victims(self, session_id: int, victims: Sequence[tuple[dict[str, Any], bytes | None]]) -> None:
+    def upsert_victims(
+        self, session_id: int, victims: Sequence[tuple[dict[str, Any], bytes | None]]
+    ) -> None:
         """:meth:`upsert_victim` for several ``(victim dict, thumb_png or None)`` in one transaction
         (one fsync for the periodic save, however many victims)."""
         if not victims:
@@ -360,7 +362,9 @@ class EventStore:
                 self._write_victim(db, session_id, victim, thumb_png)
 
     @staticmethod
-    def _write_victim(db: sqlite3.Connection, session_id: int, victim: dict[str, Any], thumb_png: bytes | None) -> None:
+    def _write_victim(
+        db: sqlite3.Connection, session_id: int, victim: dict[str, Any], thumb_png: bytes | None
+    ) -> None:
         box = victim.get("box") or [None] * 4
         row = (
             session_id, victim["id"], victim["first_seen_s"], victim["last_seen_s"],

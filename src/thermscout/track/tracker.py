@@ -84,7 +84,7 @@ def _union_mask(dets: Detections, rows: list[int], x0: float, y0: float, w: floa
         m = dets.masks[r]
         ox = int(round(dets.boxes_xywh[r, 0] - x0))
         oy = int(round(dets.boxes_xywh[r, 1] - y0))
-        # a merged box may stick out of the canvas on any side (merge_contained keeps the larger box)
+        # a merged box may stick out of the canvas (merge_contained keeps the larger box's extent)
         sx, sy = max(0, -ox), max(0, -oy)
         hh = min(m.shape[0], out.shape[0] - oy) - sy
         ww = min(m.shape[1], out.shape[1] - ox) - sx

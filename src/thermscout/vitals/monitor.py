@@ -19,9 +19,12 @@ from thermscout.vitals.breathing import (
     BREATH_BAND_PER_MIN, BREATH_MIN_DURATION_S, best_breathing_rate,
 )
 from thermscout.vitals.pulsemap import (
-    SELECTION_MARGIN_DB, breath_dominated, cell_fft, choose_cells, fill_gaps, inverse_variance_signal,
+    SELECTION_MARGIN_DB, breath_dominated, cell_fft, choose_cells, fill_gaps,
+    inverse_variance_signal,
 )
-from thermscout.vitals.rate import HR_BAND_BPM, MIN_DURATION_S, RateEstimate, heart_rate, pow2_length
+from thermscout.vitals.rate import (
+    HR_BAND_BPM, MIN_DURATION_S, RateEstimate, heart_rate, pow2_length,
+)
 from thermscout.vitals.signal import PatchFollower, equalize, is_frozen, working_image
 from thermscout.vitals.spectrum import snr_gate_db
 from thermscout.vitals.wavelet import cwt_bandpass
@@ -298,7 +301,8 @@ class VitalsMonitor:
         else:
             busy = np.zeros(xh.shape[1], bool)
             bad = busy | self._exclude if self._exclude is not None else busy
-            choice, hr_sig = choose_cells(xh, self.fps, band_hz, self._grid, exclude=bad, spectra=spectra)
+            choice, hr_sig = choose_cells(xh, self.fps, band_hz, self._grid, exclude=bad,
+                                          spectra=spectra)
             margin, roi = self.selection_margin_db, self._cells_roi(choice.index)
             score_map = choice.score_map
             _, br_sig = choose_cells(xh, self.fps, br_hz, self._grid, spectra=spectra)
