@@ -12,7 +12,7 @@ from thermscout.detect.difference import DIFF_THRESHOLD, moving_mask
 from thermscout.detect.errors import DetectError
 from thermscout.detect.flow import LK_WINDOW, MU_HARD, MU_SOFT, PAPER_FPS, lucas_kanade, moments_image, refined_moments
 from thermscout.detect.fusion import Blob, fuse, split_people
-from thermscout.detect.motion import ModeSwitch, ShiftEstimator, compensate, valid_mask
+from thermscout.detect.motion import ModeSwitch, Reduced, ShiftEstimator, compensate, valid_mask
 from thermscout.detect.static import (
     BACKGROUND_FRAC,
     MIN_AREA_FRAC,
@@ -104,7 +104,7 @@ class Detector:
         self._size: tuple[int, int] | None = None
         self._units: Units | None = None
         self._history: deque[tuple[np.ndarray, float, float]] = deque(maxlen=self.diff_lag)
-        self._prev_small: np.ndarray | None = None
+        self._prev_small: Reduced | None = None
         self._prev_flow: np.ndarray | None = None
         self._offset = (0.0, 0.0)
         self._switch.reset()

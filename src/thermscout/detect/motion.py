@@ -1,16 +1,16 @@
 """Camera motion: global shift between frames, its compensation, and still/moving mode.
 
-The shift is measured by phase correlation (``cv2.phaseCorrelate``) at reduced size, with the
-warm candidate blobs painted over by the background first: in a plain thermal scene a walking
-person is often the strongest structure and would otherwise be taken for the camera's motion.
-One Lucas–Kanade step over the whole background (the paper's Newton–Raphson alignment) then
-refines the estimate to a fraction of a pixel.  Shift convention: a scene point at p in the
+The shift is measured by phase correlation (``cv2.phaseCorrelate``) at reduced size, of the
+whole images and of the images with the warm candidate blobs painted over, each refined to a
+fraction of a pixel by one Lucas–Kanade step (the paper's Newton–Raphson alignment) summed over
+the background only; the candidate that best aligns the background wins.  Shift convention: a scene point at p in the
 previous frame is at p + (dx, dy) in the current one.
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from typing import NamedTuple
 
 import cv2
 import numpy as np
@@ -37,34 +37,84 @@ class ShiftEstimator:
     _window: np.ndarray | None = field(default=None, repr=False)
     _factor: int = 1
 
-    def prepare(self, img: np.ndarray, exclude: np.ndarray | None) -> np.ndarray:
-        """The reduced, background-only image of one frame (keep it for the next call)."""
+    def prepare(self, img: np.ndarray, exclude: np.ndarray | None) -> Reduced:
+        """The reduced image of one frame and its warm-candidate mask (keep it for the next call)."""
         h, w = img.shape
         self._factor = max(1, int(round(max(h, w) / self.side_px)))
         f = self._factor
         small = img if f == 1 else cv2.resize(img, (w // f, h // f), interpolation=cv2.INTER_AREA)
         small = np.ascontiguousarray(small, dtype=np.float32)
+        keep = None
         if exclude is not None and exclude.any():
             ex = exclude if f == 1 else cv2.resize(exclude, (w // f, h // f), interpolation=cv2.INTER_NEAREST)
-            ex = cv2.dilate(ex, np.ones((5, 5), np.uint8)) > 0
-            if (~ex).any():
-                small = small.copy()
-                small[ex] = median(small[~ex][::7])
+            keep = cv2.dilate(ex.astype(np.uint8), np.ones((5, 5), np.uint8)) == 0
         if self._window is None or self._window.shape != small.shape:
             self._window = cv2.createHanningWindow((small.shape[1], small.shape[0]), cv2.CV_32F)
-        return small
+        return Reduced(small, keep)
 
-    def shift(self, prev_small: np.ndarray, cur_small: np.ndarray) -> tuple[float, float, float]:
-        """(dx, dy, response) in full-resolution pixels between two ``prepare`` results."""
-        (dx, dy), response = cv2.phaseCorrelate(prev_small, cur_small, self._window)
-        if response < MIN_RESPONSE:
-            return 0.0, 0.0, float(response)
-        dx, dy = refine_shift(prev_small, cur_small, dx, dy)
+    def shift(self, prev: Reduced, cur: Reduced) -> tuple[float, float, float]:
+        """(dx, dy, response) in full-resolution pixels between two ``prepare`` results.
+
+        Two candidates: phase correlation of the whole images, and of the images with the warm
+        candidates painted over (in a plain scene a walking person can dominate the first;
+        painted outlines that change between frames can bias the second). Each is refined by
+        a Lucas–Kanade step over the background only, and the one that leaves the smaller
+        background residual wins.
+        """
+        best: tuple[float, float, float, float] | None = None
+        for a, b in ((prev.img, cur.img), (_paint(prev), _paint(cur))):
+            (dx, dy), response = cv2.phaseCorrelate(a, b, self._window)
+            if response < MIN_RESPONSE:
+                continue
+            keep = _background(prev, cur, dx, dy)
+            dx, dy = refine_shift(prev.img, cur.img, dx, dy, weights=keep)
+            cost = _residual(prev.img, cur.img, dx, dy, _background(prev, cur, dx, dy))
+            if best is None or cost < best[0]:
+                best = (cost, dx, dy, float(response))
+            if prev.background is None and cur.background is None:
+                break  # nothing painted: the second candidate is the first
+        if best is None:
+            return 0.0, 0.0, 0.0
         f = self._factor
-        return dx * f, dy * f, float(response)
+        return best[1] * f, best[2] * f, best[3]
 
 
-def refine_shift(prev: np.ndarray, cur: np.ndarray, dx: float, dy: float, *, steps: int = 1) -> tuple[float, float]:
+def _paint(r: Reduced) -> np.ndarray:
+    if r.background is None or not r.background.any():
+        return r.img
+    out = r.img.copy()
+    out[~r.background] = median(r.img[r.background][::7])
+    return out
+
+
+def _residual(prev: np.ndarray, cur: np.ndarray, dx: float, dy: float, keep: np.ndarray | None) -> float:
+    """Mean absolute difference over the background after aligning ``prev`` by the shift."""
+    m = int(np.ceil(max(abs(dx), abs(dy)))) + 1
+    diff = np.abs(cur - compensate(prev, dx, dy))[m:-m, m:-m]
+    if keep is not None:
+        k = keep[m:-m, m:-m]
+        return float(diff[k].mean()) if k.any() else float(diff.mean())
+    return float(diff.mean())
+
+
+def _background(prev: Reduced, cur: Reduced, dx: float, dy: float) -> np.ndarray | None:
+    """Pixels of the current image that are background in both frames (prev moved by the shift)."""
+    keep = cur.background
+    if prev.background is not None:
+        moved = compensate(prev.background.astype(np.float32), dx, dy) > 0.99
+        keep = moved if keep is None else keep & moved
+    return keep
+
+
+class Reduced(NamedTuple):
+    """A frame reduced for global-shift estimation; ``background`` is False on warm candidates."""
+
+    img: np.ndarray
+    background: np.ndarray | None
+
+
+def refine_shift(prev: np.ndarray, cur: np.ndarray, dx: float, dy: float, *, steps: int = 1,
+                 weights: np.ndarray | None = None) -> tuple[float, float]:
     """Lucas–Kanade steps on one global translation, starting from (dx, dy)."""
     h, w = prev.shape
     margin = int(np.ceil(max(abs(dx), abs(dy)))) + 2
@@ -73,6 +123,9 @@ def refine_shift(prev: np.ndarray, cur: np.ndarray, dx: float, dy: float, *, ste
     inner = (slice(margin, h - margin), slice(margin, w - margin))
     gx = cv2.Scharr(cur, cv2.CV_32F, 1, 0, scale=1.0 / 32.0)[inner]
     gy = cv2.Scharr(cur, cv2.CV_32F, 0, 1, scale=1.0 / 32.0)[inner]
+    if weights is not None and weights[inner].any():
+        w = weights[inner].astype(np.float32)  # sum over the background only
+        gx, gy = gx * w, gy * w
     a = np.array([[float((gx * gx).sum()), float((gx * gy).sum())],
                   [float((gx * gy).sum()), float((gy * gy).sum())]])
     # Condition number of the symmetric 2×2 normal matrix from its eigenvalues (np.linalg.cond's
