@@ -35,17 +35,16 @@ from thermscout.ros.markers import pinhole, victim_markers
 from thermscout.ros.motion import FrameOrder, OdomMotion, StreamStats
 from thermscout.ros.msgs import Alarm, VictimArray
 from thermscout.ros.results import alarm_msg, victim_array_msg
+from thermscout.ros.search_module import ThermalTopics
 from thermscout.scan import ScanPipeline
 
 log = logging.getLogger(__name__)
 
 
 @dataclass(frozen=True)
-class StationTopics:
-    image: str = "/thermal/image_raw"
-    camera_info: str = "/thermal/camera_info"
-    ambient: str = "/thermal/ambient_temperature"
-    odom: str = "/odom"
+class StationTopics(ThermalTopics):
+    """The search module's topics the station reads, and those it publishes."""
+
     color: str = "/thermscout/image_color"
     victims: str = "/thermscout/victims"
     alarms: str = "/thermscout/alarms"
