@@ -12,6 +12,7 @@ from thermscout.detect.difference import DIFF_THRESHOLD, moving_mask
 from thermscout.detect.errors import DetectError
 from thermscout.detect.flow import LK_WINDOW, MU_HARD, MU_SOFT, PAPER_FPS, lucas_kanade, moments_image, refined_moments
 from thermscout.detect.fusion import Blob, fuse, split_people
+from thermscout.detect.occlusion import MergeKeeper
 from thermscout.detect.motion import ModeSwitch, Reduced, ShiftEstimator, compensate, valid_mask
 from thermscout.detect.static import (
     BACKGROUND_FRAC,
@@ -44,7 +45,8 @@ class Detector:
     (``static.BACKGROUND_FRAC``) for radiometric frames, frame-wide (the paper) for AGC.  ``verifier(frame, detections)`` is
     applied last (e.g. a Haar-cascade check).  ``split``: cut blobs of people standing side by
     side (``split.py``).  ``grow``: hysteresis, blobs grow from their warm core into connected
-    pixels past half the threshold (``static.grow``).
+    pixels past half the threshold (``static.grow``).  ``keep_merges``: a blob that swallows
+    people seen apart just before is cut back into them (``occlusion.py``; not in single mode).
     """
 
     def __init__(
@@ -63,6 +65,7 @@ class Detector:
         flow_scale: float = 0.5,
         split: bool = True,
         grow: bool = True,
+        keep_merges: bool = True,
     ) -> None:
         if mode not in MODES:
             raise ConfigError(f"mode must be one of {', '.join(MODES)}, got {mode!r}")
@@ -92,6 +95,8 @@ class Detector:
         self.flow_scale = flow_scale
         self.split = split
         self.grow = grow
+        self.keep_merges = keep_merges
+        self._merges = MergeKeeper(self.fps)
         # Subtract the frame one paper frame interval (1/5 s) back, so θ = 20 sees the motion
         # the paper's 5 fps camera saw, at any frame rate.
         self.diff_lag = max(1, int(round(self.fps / PAPER_FPS)))
@@ -108,6 +113,7 @@ class Detector:
         self._prev_flow: np.ndarray | None = None
         self._offset = (0.0, 0.0)
         self._switch.reset()
+        self._merges.reset()
         self.camera_shift: tuple[float, float] | None = None
         self.motion_frac = np.zeros(0)
         self.mode_now = "still" if self.mode in ("auto", "single") else self.mode
@@ -231,6 +237,8 @@ class Detector:
     def _finish(self, frame: Frame, blobs: list[Blob]) -> Detections:
         if self.split:
             blobs = split_people(blobs)
+        if self.keep_merges and self.mode != "single":
+            blobs = self._merges.apply(blobs, frame.shape)
         # Motion evidence per detection, before the verifier (0 in single mode).
         self.motion_frac = np.array([b.motion_frac for b in blobs])
         if blobs:

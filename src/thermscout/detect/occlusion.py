@@ -1,0 +1,224 @@
+"""Keeping people apart while one passes in front of another.
+
+Two warm people who overlap in the image make one blob, however far apart they stand. In a
+stream, the frames before the overlap saw them apart: a person seen on their own for
+``MIN_AGE`` frames is remembered with their box and velocity, and a blob that swallows the
+predicted boxes of two or more remembered people is cut back into those boxes (clipped to the
+blob) instead of being reported as one wide person. This is the merge handling of classical
+blob trackers (e.g. W4, Haritaoglu et al. 2000) in its simplest form: constant velocity for at
+most ``MAX_MERGED_S``, after which a merge that has not ended is taken as it is.
+
+The tracker of ``thermscout.track`` runs on these detections; this stage only stops a merged
+blob from replacing the people in it.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from thermscout.detect.fusion import Blob
+
+# Frames a person must be seen on their own before a merge is cut back into them.
+MIN_AGE = 5
+# A remembered box counts as inside a blob when this fraction of it lies in the blob's box.
+INSIDE_FRAC = 0.6
+# A remembered box this much inside a larger one is part of that person (a hand, a fragment).
+NESTED_FRAC = 0.85
+# A blob that already fits one remembered box this well is that person, not a merge.
+SAME_IOU = 0.7
+# A remembered person is matched to this frame's detection of IoU at least this.
+MATCH_IOU = 0.3
+# Velocity smoothing (weight of the newest displacement).
+VELOCITY_GAIN = 0.3
+MAX_MISSES = 3
+# A matched box whose area changes by more than this factor keeps the remembered size.
+SIZE_JUMP = 0.8
+MAX_MERGED_S = 3.0
+# Two boxes sharing this much of their columns and under this much of their rows are stacked.
+STACKED_X_FRAC = 0.5
+STACKED_Y_FRAC = 0.3
+
+
+@dataclass
+class _Person:
+    box: np.ndarray  # x, y, w, h (float)
+    vel: np.ndarray  # dx, dy per frame
+    age: int = 1
+    misses: int = 0
+    merged: int = 0  # consecutive frames spent inside a merge
+
+    def predicted(self) -> np.ndarray:
+        b = self.box.copy()
+        b[:2] += self.vel
+        return b
+
+
+def _iou(a: np.ndarray, b: np.ndarray) -> float:
+    inter = _inter(a, b)
+    return inter / max(a[2] * a[3] + b[2] * b[3] - inter, 1e-9)
+
+
+def _inter(a: np.ndarray, b: np.ndarray) -> float:
+    w = min(a[0] + a[2], b[0] + b[2]) - max(a[0], b[0])
+    h = min(a[1] + a[3], b[1] + b[3]) - max(a[1], b[1])
+    return float(max(w, 0.0) * max(h, 0.0))
+
+
+class MergeKeeper:
+    """Cuts blobs that swallow two or more recently separate people (module docstring)."""
+
+    def __init__(self, fps: float) -> None:
+        self.max_merged = max(1, int(round(MAX_MERGED_S * fps)))
+        self._people: list[_Person] = []
+        self._shape = (0, 0)
+
+    def reset(self) -> None:
+        self._people = []
+
+    def apply(self, blobs: list[Blob], shape: tuple[int, int]) -> list[Blob]:
+        """``blobs`` of a frame of ``shape`` (H, W) with merges cut back into the people they
+        swallowed; updates the memory."""
+        self._shape = shape
+        preds = [p.predicted() for p in self._people]
+        owner = self._owners(blobs, preds)
+        out: list[Blob] = []
+        cut_from: list[int | None] = []  # person index behind each output blob, when cut
+        for j, b in enumerate(blobs):
+            inside = [i for i, o in enumerate(owner) if o == j]
+            if len(inside) < 2:
+                out.append(b)
+                cut_from.append(None)
+                continue
+            parts = [(i, _clip(b, preds[i])) for i in inside]
+            parts = [(i, p) for i, p in parts if p is not None]
+            if len(parts) < 2:
+                out.append(b)
+                cut_from.append(None)
+                continue
+            for i, p in parts:
+                out.append(p)
+                cut_from.append(i)
+        self._remember(out, cut_from, preds)
+        return out
+
+    def _owners(self, blobs: list[Blob], preds: list[np.ndarray]) -> list[int | None]:
+        """For each remembered person: the blob that swallowed them (None: not in a merge)."""
+        boxes = [np.asarray(b.box_xywh, dtype=np.float64) for b in blobs]
+        owner: list[int | None] = [None] * len(preds)
+        for i, (p, pb) in enumerate(zip(self._people, preds)):
+            if p.age < MIN_AGE or p.merged >= self.max_merged or self._at_edge(p.box):
+                continue
+            area = max(pb[2] * pb[3], 1e-9)
+            best, best_f = None, INSIDE_FRAC
+            for j, bb in enumerate(boxes):
+                f = _inter(pb, bb) / area
+                if f >= best_f:
+                    best, best_f = j, f
+            owner[i] = best
+        for j, bb in enumerate(boxes):
+            ids = [i for i, o in enumerate(owner) if o == j]
+            if len(ids) < 2:
+                continue
+            # a box mostly inside a larger one is a part of that person (a hand, a glow-cut
+            # fragment), not a second person
+            ids.sort(key=lambda i: -preds[i][2] * preds[i][3])
+            kept: list[int] = []
+            for i in ids:
+                area = max(preds[i][2] * preds[i][3], 1e-9)
+                if all(_inter(preds[i], preds[k]) < NESTED_FRAC * area and not _stacked(preds[i], preds[k])
+                       for k in kept):
+                    kept.append(i)
+                else:
+                    owner[i] = None
+            # a blob that is one of them is that person, not a merge
+            if len(kept) < 2 or max(_iou(preds[i], bb) for i in kept) >= SAME_IOU:
+                for i in kept:
+                    owner[i] = None
+        return owner
+
+    def _at_edge(self, box: np.ndarray) -> bool:
+        """Touches the frame's edge (a person half in view is often seen in pieces)."""
+        h, w = self._shape
+        return box[0] <= 1 or box[1] <= 1 or box[0] + box[2] >= w - 1 or box[1] + box[3] >= h - 1
+
+    def _remember(self, out: list[Blob], cut_from: list[int | None], preds: list[np.ndarray]) -> None:
+        boxes = [np.asarray(b.box_xywh, dtype=np.float64) for b in out]
+        taken: set[int] = set()
+        matched: dict[int, int] = {}
+        for k, i in enumerate(cut_from):
+            if i is not None:
+                matched[i] = k
+                taken.add(k)
+        pairs = sorted(((_iou(preds[i], boxes[k]), i, k) for i in range(len(preds)) if i not in matched
+                        for k in range(len(boxes)) if k not in taken), reverse=True)
+        for v, i, k in pairs:
+            if v < MATCH_IOU:
+                break
+            if i in matched or k in taken:
+                continue
+            matched[i] = k
+            taken.add(k)
+        people: list[_Person] = []
+        for i, p in enumerate(self._people):
+            k = matched.get(i)
+            if k is None:
+                p.box = preds[i]
+                p.misses += 1
+                p.merged = 0
+                if p.misses <= MAX_MISSES:
+                    people.append(p)
+                continue
+            if cut_from[k] == i:  # inside a merge: carried on at its velocity
+                p.box, p.merged = preds[i], p.merged + 1
+            else:
+                nb = boxes[k]
+                step = _step(p.box, nb)
+                p.vel = (1 - VELOCITY_GAIN) * p.vel + VELOCITY_GAIN * step
+                ratio = nb[2] * nb[3] / max(p.box[2] * p.box[3], 1e-9)
+                if SIZE_JUMP < ratio < 1.0 / SIZE_JUMP:
+                    p.box = nb
+                else:  # a box that jumps in size took in (or lost) a neighbour: keep the size
+                    p.box = np.concatenate([p.box[:2] + step, p.box[2:]])
+                p.merged = 0
+                p.age += 1
+            p.misses = 0
+            people.append(p)
+        for k, b in enumerate(boxes):
+            if k not in taken:
+                people.append(_Person(b, np.zeros(2)))
+        self._people = people
+
+
+def _step(old: np.ndarray, new: np.ndarray) -> np.ndarray:
+    """How far a box moved: per axis, the smaller shift of its two edges when both move the same
+    way, else 0 (a box that grows on one side, by touching a neighbour, has not moved)."""
+    lo = new[:2] - old[:2]
+    hi = (new[:2] + new[2:]) - (old[:2] + old[2:])
+    return np.where(lo * hi > 0, np.where(np.abs(lo) < np.abs(hi), lo, hi), 0.0)
+
+
+def _stacked(a: np.ndarray, b: np.ndarray) -> bool:
+    """Is one box above the other, in the same columns (head and legs of one person cut apart)?"""
+    ox = min(a[0] + a[2], b[0] + b[2]) - max(a[0], b[0])
+    oy = min(a[1] + a[3], b[1] + b[3]) - max(a[1], b[1])
+    return ox >= STACKED_X_FRAC * min(a[2], b[2]) and oy < STACKED_Y_FRAC * min(a[3], b[3])
+
+
+def _clip(blob: Blob, box: np.ndarray) -> Blob | None:
+    """The part of ``blob`` inside ``box`` (tightened to its pixels), or None if empty."""
+    x, y, w, h = blob.box_xywh
+    x0 = max(int(np.floor(box[0])), x)
+    y0 = max(int(np.floor(box[1])), y)
+    x1 = min(int(np.ceil(box[0] + box[2])), x + w)
+    y1 = min(int(np.ceil(box[1] + box[3])), y + h)
+    if x1 <= x0 or y1 <= y0:
+        return None
+    m = blob.mask[y0 - y:y1 - y, x0 - x:x1 - x]
+    rows = np.flatnonzero(m.any(axis=1))
+    if len(rows) == 0:
+        return None
+    cols = np.flatnonzero(m.any(axis=0))
+    m = m[rows[0]:rows[-1] + 1, cols[0]:cols[-1] + 1]
+    return Blob((x0 + int(cols[0]), y0 + int(rows[0]), m.shape[1], m.shape[0]), m, blob.score, blob.motion_frac)

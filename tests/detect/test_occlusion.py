@@ -1,0 +1,97 @@
+"""A person walking past another stays two detections while their blobs touch."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from thermscout.detect import Detector
+from thermscout.detect.fusion import Blob
+from thermscout.detect.occlusion import MergeKeeper
+from thermscout.types import Frame, Units
+
+AMBIENT_K, PERSON_K = 293.0, 305.0
+
+
+def _iou(a, b) -> float:
+    ax, ay, aw, ah = a
+    bx, by, bw, bh = b
+    iw = max(0.0, min(ax + aw, bx + bw) - max(ax, bx))
+    ih = max(0.0, min(ay + ah, by + bh) - max(ay, by))
+    return iw * ih / (aw * ah + bw * bh - iw * ih)
+
+
+def _matches(truth, pred) -> int:
+    """One-to-one matches at IoU 0.5, best first."""
+    pairs = sorted(((_iou(t, p), i, j) for i, t in enumerate(truth) for j, p in enumerate(pred)), reverse=True)
+    used_t, used_p = set(), set()
+    for v, i, j in pairs:
+        if v >= 0.5 and i not in used_t and j not in used_p:
+            used_t.add(i)
+            used_p.add(j)
+    return len(used_t)
+
+
+def _passing(n: int = 80) -> tuple[list[Frame], list[list[tuple[int, int, int, int]]]]:
+    """A walker (1.5 px/frame, 20x60 px) crosses in front of a person standing still (16x48 px);
+    per frame the full boxes (standing, walker)."""
+    rng = np.random.default_rng(3)
+    h, w = 160, 240
+    yy, xx = np.mgrid[0:h, 0:w]
+    frames, truth = [], []
+    for t in range(n):
+        f = np.full((h, w), AMBIENT_K, np.float32) + rng.normal(0, 0.05, (h, w)).astype(np.float32)
+        boxes = []
+        for x0, y0, bw, bh in ((120, 50, 16, 48), (40 + int(1.5 * t), 60, 20, 60)):
+            body = ((xx - x0 - (bw - 1) / 2) / (bw / 2)) ** 2 + ((yy - y0 - (bh - 1) / 2) / (bh / 2)) ** 2 < 1.0
+            f[body] = PERSON_K
+            boxes.append((x0, y0, bw, bh))
+        frames.append(Frame(f, t / 30.0, Units.KELVIN, t))
+        truth.append(boxes)
+    return frames, truth
+
+
+@pytest.mark.parametrize("keep", [True, False])
+def test_touching_people_stay_two(keep: bool) -> None:
+    frames, truth = _passing()
+    det = Detector(mode="still", fps=30.0, keep_merges=keep)
+    touching = found = 0
+    for f, boxes in zip(frames, truth):
+        d = det.update(f)
+        (sx, *_), (wx, *_) = boxes
+        overlap = min(sx + 16, wx + 20) - max(sx, wx)  # columns the two share
+        if not 2 <= overlap <= 10:  # touching, each at least partly in view
+            continue
+        touching += 1
+        found += _matches(boxes, d.boxes_xywh) == 2
+    assert touching >= 8
+    if keep:
+        assert found >= 0.6 * touching
+    else:  # without the merge handling the two make one blob
+        assert found <= 0.3 * touching
+
+
+def _blob(x: int, y: int, w: int, h: int) -> Blob:
+    return Blob((x, y, w, h), np.ones((h, w), bool), 0.8)
+
+
+def test_a_person_cut_in_two_is_not_kept_in_pieces() -> None:
+    """Head and legs seen apart (stacked boxes) and then whole: one person, not two."""
+    keep = MergeKeeper(30.0)
+    for _ in range(10):
+        out = keep.apply([_blob(50, 20, 12, 14), _blob(49, 38, 14, 30)], (120, 160))
+        assert len(out) == 2
+    out = keep.apply([_blob(49, 20, 14, 48)], (120, 160))
+    assert [b.box_xywh for b in out] == [(49, 20, 14, 48)]
+
+
+def test_two_people_side_by_side_are_cut_back_and_released() -> None:
+    keep = MergeKeeper(30.0)
+    for _ in range(10):
+        keep.apply([_blob(20, 30, 12, 40), _blob(60, 30, 12, 40)], (120, 160))
+    out = keep.apply([_blob(20, 30, 52, 40)], (120, 160))
+    assert sorted(b.box_xywh for b in out) == [(20, 30, 12, 40), (60, 30, 12, 40)]
+    # a merge that never ends is taken as it is after MAX_MERGED_S
+    for _ in range(int(3.0 * 30)):
+        out = keep.apply([_blob(20, 30, 52, 40)], (120, 160))
+    assert [b.box_xywh for b in out] == [(20, 30, 52, 40)]
