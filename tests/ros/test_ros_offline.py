@@ -14,20 +14,30 @@ from .scenes import scene_frames
 pytest.importorskip("rosbags")
 
 
-def _write_bag(path: Path, n: int, *, moving_from: int, fps: float = 30.0) -> None:
-    """A ROS 1 bag: mono16 centikelvin images on /thermal/image_raw and /odom, 1:1 in time."""
+def _write_bag(path: Path, n: int, *, moving_from: int, fps: float = 30.0, storage: str = "ros1") -> None:
+    """A bag (ROS 1 ``.bag``, or ROS 2 with ``storage`` "sqlite3" / "mcap"): mono16 centikelvin
+    images on /thermal/image_raw and /odom, 1:1 in time."""
     from rosbags.rosbag1 import Writer
+    from rosbags.rosbag2 import StoragePlugin
+    from rosbags.rosbag2 import Writer as Writer2
     from rosbags.typesys import Stores, get_typestore
 
-    ts = get_typestore(Stores.ROS1_NOETIC)
+    ros1 = storage == "ros1"
+    ts = get_typestore(Stores.ROS1_NOETIC if ros1 else Stores.ROS2_HUMBLE)
     T = ts.types
-    with Writer(path) as w:
+    if ros1:
+        writer, ser = Writer(path), ts.serialize_ros1
+    else:
+        plugin = StoragePlugin.MCAP if storage == "mcap" else StoragePlugin.SQLITE3
+        writer, ser = Writer2(path, version=8, storage_plugin=plugin), ts.serialize_cdr
+    with writer as w:
         img_c = w.add_connection("/thermal/image_raw", "sensor_msgs/msg/Image", typestore=ts)
         odo_c = w.add_connection("/odom", "nav_msgs/msg/Odometry", typestore=ts)
         for i, f in enumerate(scene_frames(n, fps=fps)):
             t_ns = 1_700_000_000_000_000_000 + int(i * 1e9 / fps)
             stamp = T["builtin_interfaces/msg/Time"](sec=t_ns // 10**9, nanosec=t_ns % 10**9)
-            header = T["std_msgs/msg/Header"](seq=i, stamp=stamp, frame_id="thermal_camera")
+            head = {"seq": i} if ros1 else {}
+            header = T["std_msgs/msg/Header"](**head, stamp=stamp, frame_id="thermal_camera")
             ck = kelvin_to_centikelvin_f32(f.data)
             img = T["sensor_msgs/msg/Image"](header=header, height=ck.shape[0], width=ck.shape[1],
                                              encoding="mono16", is_bigendian=0, step=ck.shape[1] * 2,
@@ -43,18 +53,19 @@ def _write_bag(path: Path, n: int, *, moving_from: int, fps: float = 30.0) -> No
                         orientation=T["geometry_msgs/msg/Quaternion"](x=0.0, y=0.0, z=0.0, w=1.0)),
                     covariance=np.zeros(36)),
                 twist=T["geometry_msgs/msg/TwistWithCovariance"](twist=twist, covariance=np.zeros(36)))
-            w.write(odo_c, t_ns - 1_000_000, ts.serialize_ros1(odom, "nav_msgs/msg/Odometry"))
-            w.write(img_c, t_ns, ts.serialize_ros1(img, "sensor_msgs/msg/Image"))
+            w.write(odo_c, t_ns - 1_000_000, ser(odom, "nav_msgs/msg/Odometry"))
+            w.write(img_c, t_ns, ser(img, "sensor_msgs/msg/Image"))
 
 
-def test_bag_is_processed_with_its_odometry(tmp_path: Path) -> None:
+@pytest.mark.parametrize("storage", ["ros1", "sqlite3", "mcap"])
+def test_bag_is_processed_with_its_odometry(tmp_path: Path, storage: str) -> None:
     pytest.importorskip("mcap_ros2")
     from mcap_ros2.reader import read_ros2_messages
 
     from thermscout.ros.offline import process_bag
 
-    bag = tmp_path / "run.bag"
-    _write_bag(bag, 24, moving_from=12)
+    bag = tmp_path / ("run.bag" if storage == "ros1" else "run_ros2")  # ROS 2 bags are folders
+    _write_bag(bag, 24, moving_from=12, storage=storage)
     out = tmp_path / "out"
     counts = process_bag(bag, out_dir=out, mcap_path=tmp_path / "results.mcap")
     assert counts["processed"] == 24

@@ -57,9 +57,12 @@ SEED_ERODE_PX = 1
 GROW_MARGIN_PX = 8
 ERODE_MIN_AREA = 1.5
 # Glow round an incandescent spot: the band of this width next to it is not a body; a blob whose
-# contrast near the spot is this many times that farther out is glow.
+# contrast within GLOW_FAR_PX of the spot is this many times that farther out, or with under
+# GLOW_MIN_FAR of its pixels farther out, is glow.
 GLOW_BAND_PX = 3
-GLOW_DECAY = 1.3
+GLOW_FAR_PX = 10
+GLOW_DECAY = 1.5
+GLOW_MIN_FAR = 0.2
 
 
 @dataclass(frozen=True)
@@ -323,15 +326,19 @@ def components(mask: np.ndarray) -> tuple[int, np.ndarray, np.ndarray]:
 
 
 def _glow_like(labels: np.ndarray, contrast: np.ndarray, dist: np.ndarray, n: int) -> np.ndarray:
-    """Per blob: does its contrast fall off away from the hot spot, as a glow does (a body's is flat)?"""
+    """Per blob: is it glow? Glow fades within a few pixels of its hot spot, a body does not: a blob
+    with under ``GLOW_MIN_FAR`` of its pixels beyond ``GLOW_FAR_PX`` of the spot, or whose contrast
+    there is under 1/``GLOW_DECAY`` of that nearer, is glow.  (A person in front of a hot engine
+    has most of their pixels near it but keeps their warmth away from it.)"""
     on = labels > 0
     lab, c, d = labels[on], contrast[on], dist[on]
-    cnt = np.maximum(np.bincount(lab, minlength=n)[:n], 1)
-    mean_d = np.bincount(lab, weights=d, minlength=n)[:n] / cnt
-    near = d <= mean_d[lab]
-    c_near = np.bincount(lab[near], weights=c[near], minlength=n)[:n] / np.maximum(np.bincount(lab[near], minlength=n)[:n], 1)
-    c_far = np.bincount(lab[~near], weights=c[~near], minlength=n)[:n] / np.maximum(np.bincount(lab[~near], minlength=n)[:n], 1)
-    return c_near >= GLOW_DECAY * c_far
+    near = d <= GLOW_FAR_PX
+    cnt = np.bincount(lab, minlength=n)[:n]
+    n_near = np.bincount(lab[near], minlength=n)[:n]
+    n_far = cnt - n_near
+    c_near = np.bincount(lab[near], weights=c[near], minlength=n)[:n] / np.maximum(n_near, 1)
+    c_far = np.bincount(lab[~near], weights=c[~near], minlength=n)[:n] / np.maximum(n_far, 1)
+    return (n_far < GLOW_MIN_FAR * cnt) | (c_near >= GLOW_DECAY * c_far)
 
 
 def _rim(hot: np.ndarray, halo_frac: float) -> np.ndarray:
