@@ -75,3 +75,20 @@ def test_person_in_front_of_a_hot_object_is_found_and_the_glow_is_not():
     x, y, w, h = boxes[0]
     # The band next to the hot pixels is taken for glow: the box loses a few rows at the top.
     assert abs(x - 150) <= 2 and abs(y - 85) <= 6 and h >= 60
+
+
+def test_person_mostly_in_front_of_a_hot_engine_is_not_its_glow():
+    """Most of the body lies within the engine's glow reach, and the side facing it is warmed by
+    it, as glow would be; but the body keeps its warmth away from it, and glow does not."""
+    t = _room()
+    t[60:110, 150:250] = 345.0  # a hot engine block
+    body = _ellipse(200, 105, 10, 35)  # standing in front of it, legs below it
+    hot = np.zeros(t.shape, np.uint8)
+    hot[60:110, 150:250] = 1
+    hot[body] = 0
+    d = cv2.distanceTransform(1 - hot, cv2.DIST_L2, 3)
+    t[body] = AMBIENT_K + 8.0 + 10.0 * np.exp(-d[body] / 6.0)
+    boxes = _single(t)
+    assert len(boxes) == 1
+    x, y, w, h = boxes[0]
+    assert abs(x + w / 2 - 200) <= 3 and w <= 30 and y + h >= 135 and h >= 40

@@ -62,7 +62,7 @@ ERODE_MIN_AREA = 1.5
 GLOW_BAND_PX = 3
 GLOW_FAR_PX = 10
 GLOW_DECAY = 1.5
-GLOW_MIN_FAR = 0.2
+GLOW_MIN_FAR = 0.1
 
 
 @dataclass(frozen=True)
