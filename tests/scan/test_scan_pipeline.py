@@ -267,6 +267,7 @@ def test_agc_frames_scan_without_temperatures(short_frames, tmp_path):
         ({"fps": 0}, "fps"),
         ({"mode": "sideways"}, "mode"),
         ({"config": {"clip_pre_s": -1.0}}, "pre_s"),
+        ({"config": {"detect_max_width": 10}}, "detect_max_width"),
     ],
 )
 def test_bad_options(tmp_path, kw, match):
@@ -333,3 +334,30 @@ def test_no_alarm_for_the_pipe_beside_a_person(tmp_path):
         alarms = p.store.alarms()
     truth0 = results[0].frame.meta["truth"]
     assert alarms and all(label(a["box"], truth0) == "person:1" for a in alarms)
+
+
+def test_large_frames_are_searched_reduced_and_answered_at_full_size(tmp_path):
+    """640x512 frames: people found on the 320x256 reduction, boxes and masks at 640x512, the
+    same people as at full size."""
+    frames = list(generate("victim-rubble", seed=0, size=(640, 512), frames=40, fps=30.0).frames())
+    runs = {}
+    for name, limit in (("reduced", 400), ("full", None)):
+        p = ScanPipeline(tmp_path / name, fps=30.0, config={"clips": False, "detect_max_width": limit})
+        runs[name] = [p.process(f).detections for f in frames]
+        p.close()
+    assert runs["reduced"][-1].boxes_xywh.max() > 320  # full-size coordinates
+    matched = 0
+    for red, full in zip(runs["reduced"], runs["full"]):
+        for b, m in zip(red.boxes_xywh, red.masks):
+            assert m.shape == (int(round(b[3])), int(round(b[2])))
+            assert b[0] + b[2] <= 640 and b[1] + b[3] <= 512
+        for b in full.boxes_xywh:
+            ious = [_iou(b, r) for r in red.boxes_xywh]
+            matched += bool(ious) and max(ious) >= 0.8
+    assert matched >= 0.9 * sum(len(f) for f in runs["full"])
+
+
+def _iou(a, b) -> float:
+    iw = max(0.0, min(a[0] + a[2], b[0] + b[2]) - max(a[0], b[0]))
+    ih = max(0.0, min(a[1] + a[3], b[1] + b[3]) - max(a[1], b[1]))
+    return iw * ih / (a[2] * a[3] + b[2] * b[3] - iw * ih)

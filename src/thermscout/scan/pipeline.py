@@ -11,7 +11,7 @@ import json
 import logging
 import os
 from collections.abc import Callable
-from dataclasses import asdict, dataclass, field
+from dataclasses import asdict, dataclass, field, replace
 from pathlib import Path
 from typing import Any
 
@@ -59,10 +59,17 @@ class ScanConfig:
     # Radiometric frames only; None turns the check off.
     max_body_median_c: float | None = 39.0
     report: bool = True
+    # Frames wider than this are searched for people at 1/k size (k the smallest integer that
+    # brings them within it); boxes and masks come back at full size, and the vital signs are
+    # read at full size.  A person is many pixels wide at 640x512 long before they are at 320x256,
+    # and the detector's cost grows with the pixels.  None: always at full size.
+    detect_max_width: int | None = 400
     detector: dict[str, Any] = field(default_factory=dict)  # extra Detector keywords
     vitals: dict[str, Any] = field(default_factory=dict)  # extra VitalsMonitor keywords
 
     def __post_init__(self) -> None:
+        if self.detect_max_width is not None and not (isinstance(self.detect_max_width, int) and self.detect_max_width >= 64):
+            raise ConfigError(f"detect_max_width must be None or at least 64 pixels, got {self.detect_max_width!r}")
         if not 1 <= self.alarm_k <= self.alarm_n:
             raise ConfigError(f"alarm rule needs 1 <= k <= n, got k={self.alarm_k} n={self.alarm_n}")
         for name in ("max_age_s", "vitals_window_s", "estimate_every_s", "absent_after_s",
@@ -207,6 +214,7 @@ class ScanPipeline:
         self._mode_now = "still" if mode == "single" else mode
         self._summary: Summary | None = None
         self._render_memo: tuple[FrameResult, str, np.ndarray] | None = None
+        self._detect_scale = 1
         log.info("session %d: writing to %s", self.session_id, self.out_dir)
 
     # -- per frame -----------------------------------------------------------------------------
@@ -217,7 +225,7 @@ class ScanPipeline:
             raise ConfigError("the scan is closed")
         cfg = self.config
         self._clip_this_frame: str | None = None
-        dets = self._plausible(frame, self.detector.update(frame, moving=moving))
+        dets = self._plausible(frame, self._detect(frame, moving))
         self._mode_now = str(self.detector.mode_now)
         t = float(frame.t_s)
         if self._t0_s is None:
@@ -226,7 +234,10 @@ class ScanPipeline:
             self._next_save_s = t + cfg.save_every_s
         self._t_last_s = t
         self.frames += 1
-        upd = self.tracker.update(dets, t_s=t, camera_shift=self.detector.camera_shift)
+        shift = self.detector.camera_shift
+        if shift is not None and self._detect_scale != 1:
+            shift = (shift[0] * self._detect_scale, shift[1] * self._detect_scale)
+        upd = self.tracker.update(dets, t_s=t, camera_shift=shift)
         for tr in upd.active:  # frame each track was first seen, for its victim's first_frame
             self._first_frame.setdefault(tr.key, frame.index)
         for tr in upd.ended:
@@ -331,6 +342,28 @@ class ScanPipeline:
                 keep[i] = False
                 log.debug("frame %d: dropped a blob hotter than a body at %s", frame.index, [x, y, w, h])
         return dets if keep.all() else dets[keep]
+
+    def _detect(self, frame: Frame, moving: bool | None) -> Detections:
+        """The detector's answer at full size, from a frame reduced per ``detect_max_width``."""
+        limit = self.config.detect_max_width
+        h, w = frame.shape
+        k = 1 if limit is None else -(-w // limit)
+        if k <= 1 or min(h, w) // k < 32:
+            k = 1
+        self._detect_scale = k
+        if k == 1:
+            return self.detector.update(frame, moving=moving)
+        small = cv2.resize(frame.data, (w // k, h // k), interpolation=cv2.INTER_AREA)
+        d = self.detector.update(replace(frame, data=small), moving=moving)
+        boxes = np.asarray(d.boxes_xywh, dtype=np.float64) * k
+        boxes[:, 2] = np.minimum(boxes[:, 2], w - boxes[:, 0])
+        boxes[:, 3] = np.minimum(boxes[:, 3], h - boxes[:, 1])
+        masks = None
+        if d.masks is not None:
+            masks = tuple(
+                cv2.resize(m.astype(np.uint8), (int(b[2]), int(b[3])), interpolation=cv2.INTER_NEAREST) > 0
+                for m, b in zip(d.masks, boxes))
+        return Detections(boxes, d.scores, d.ids, masks)
 
     def _estimate(self, st: _VictimState, frame: Frame, new_alarms: list[Alarm]) -> list[dict[str, Any]]:
         try:
