@@ -84,12 +84,15 @@ def test_kill_9_keeps_every_reported_alarm(tmp_path):
     db.close()
     assert set(ids) <= stored
     assert status == "running"  # killed: never closed, yet readable
-    # a new scan on the same OUT starts session 2 next to the killed one
+    # a new scan on the same OUT closes the killed session as interrupted and starts session 2
     r = subprocess.run([*THERMSCOUT, "scan", "--demo", "--frames", "10", "--no-clips", "--out", str(out)],
                        capture_output=True, text=True, timeout=300)
     assert r.returncode == 0, r.stderr
+    assert "marked interrupted" in r.stderr
     db = sqlite3.connect(out / "events.sqlite")
-    assert [s for (s,) in db.execute("SELECT status FROM sessions ORDER BY id")] == ["running", "complete"]
+    rows = db.execute("SELECT status, ended_at FROM sessions ORDER BY id").fetchall()
+    assert [s for s, _ in rows] == ["interrupted", "complete"]
+    assert rows[0][1] is not None  # ended at its last alarm
     assert stored <= {row[0] for row in db.execute("SELECT id FROM alarms")}
     db.close()
 

@@ -217,6 +217,17 @@ def test_rerun_on_same_out_starts_a_new_session(short_frames, tmp_path):
         assert per[0] == per[1] >= 1  # same frames, same alarms, first session intact
 
 
+def test_two_scans_never_write_one_folder(short_frames, tmp_path):
+    frames, fps = short_frames
+    with ScanPipeline(tmp_path, fps=fps, config={"clips": False, "report": False}) as p:
+        with pytest.raises(ConfigError, match="another scan is writing"):
+            ScanPipeline(tmp_path, fps=fps)
+        p.process(frames[0])
+    # closed: the folder is free again, and nothing was left running
+    with ScanPipeline(tmp_path, fps=fps, config={"clips": False, "report": False}) as p2:
+        assert [s["status"] for s in p2.store.sessions()] == ["complete", "running"]
+
+
 def test_bad_frame_raises_and_the_scan_goes_on(short_frames, tmp_path):
     frames, fps = short_frames
     with ScanPipeline(tmp_path, fps=fps, config={"clips": False}) as p:

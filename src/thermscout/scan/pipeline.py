@@ -191,13 +191,25 @@ class ScanPipeline:
             if cfg.clips
             else None
         )
-        self.store = EventStore(self.out_dir / "events.sqlite")
+        self._lock = _take_lock(self.out_dir)
         try:
+            self.store = EventStore(self.out_dir / "events.sqlite")
+        except BaseException:
+            self._lock.close()
+            raise
+        try:
+            # We hold the lock, so a session still marked running was cut short (kill -9,
+            # power loss): it is closed as interrupted, with what it stored kept.
+            stale = self.store.interrupt_stale_sessions()
+            if stale:
+                log.warning("session(s) %s in %s ended without closing; marked interrupted",
+                            ", ".join(map(str, stale)), self.out_dir)
             self.session_id = self.store.start_session(
                 source=str(source), fps=self.fps, mode=mode, config=asdict(cfg)
             )
         except BaseException:
             self.store.close()
+            self._lock.close()
             raise
         self.source = str(source)
         self._victims: dict[int, _VictimState] = {}
@@ -596,6 +608,7 @@ class ScanPipeline:
         )
         log.info("session %d %s: %d frames, %d victims, %d alarms", self.session_id, status,
                  self.frames, len(self._victims), self._alarm_count)
+        self._lock.close()  # the folder is free for the next scan
         return self._summary
 
     def __enter__(self) -> ScanPipeline:
@@ -605,3 +618,17 @@ class ScanPipeline:
         self.close(status="complete" if exc_type is None else "interrupted")
         self.store.close()
 
+
+
+def _take_lock(out_dir: Path) -> Any:
+    """An exclusive lock on ``out_dir`` (``scan.lock``, released when the process ends however it
+    ends); a ``ConfigError`` if another scan holds it."""
+    import fcntl
+
+    f = open(out_dir / "scan.lock", "a+")  # held for the scan's lifetime  # noqa: SIM115
+    try:
+        fcntl.flock(f, fcntl.LOCK_EX | fcntl.LOCK_NB)
+    except OSError as err:
+        f.close()
+        raise ConfigError(f"another scan is writing to {out_dir}; give this one its own --out") from err
+    return f

@@ -259,6 +259,16 @@ class EventStore:
             )
             return int(cur.lastrowid)  # type: ignore[arg-type]
 
+    def interrupt_stale_sessions(self) -> list[int]:
+        """Mark every session still ``running`` as ``interrupted`` (call only while no scan writes
+        here); ``ended_at`` is its last alarm's time, or left empty when it raised none. Their ids."""
+        with self._tx() as db:
+            ids = [int(r[0]) for r in db.execute("SELECT id FROM sessions WHERE status = 'running'")]
+            for sid in ids:
+                last = db.execute("SELECT MAX(raised_at) FROM alarms WHERE session_id = ?", (sid,)).fetchone()[0]
+                db.execute("UPDATE sessions SET status = 'interrupted', ended_at = ? WHERE id = ?", (last, sid))
+        return ids
+
     def update_session(self, session_id: int, **fields: Any) -> None:
         allowed = {"frames", "skipped_frames", "duration_s", "mode", "status", "ended_at"}
         bad = set(fields) - allowed
