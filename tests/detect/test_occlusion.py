@@ -95,3 +95,16 @@ def test_two_people_side_by_side_are_cut_back_and_released() -> None:
     for _ in range(int(3.0 * 30)):
         out = keep.apply([_blob(20, 30, 52, 40)], (120, 160))
     assert [b.box_xywh for b in out] == [(20, 30, 52, 40)]
+
+
+def test_remembered_size_resists_a_jump_and_follows_a_lasting_change() -> None:
+    keep = MergeKeeper(30.0)
+    for _ in range(10):
+        keep.apply([_blob(20, 30, 12, 40)], (120, 160))
+    keep.apply([_blob(20, 30, 30, 40)], (120, 160))  # one frame touching a neighbour
+    (p,) = keep._people
+    assert p.box[2] < 18  # still about 12 wide
+    for _ in range(30):  # the person raises an arm and keeps it up: the new width lasts
+        keep.apply([_blob(20, 30, 17, 40)], (120, 160))
+    (p,) = keep._people
+    assert abs(p.box[2] - 17) < 1

@@ -35,6 +35,8 @@ VELOCITY_GAIN = 0.3
 MAX_MISSES = 3
 # A matched box whose area changes by more than this factor keeps the remembered size.
 SIZE_JUMP = 0.8
+# ... and follows a size that stays changed at this rate per frame (a wrong size does not stick).
+SIZE_FOLLOW = 0.2
 MAX_MERGED_S = 3.0
 # Two boxes sharing this much of their columns and under this much of their rows are stacked.
 STACKED_X_FRAC = 0.5
@@ -179,8 +181,9 @@ class MergeKeeper:
                 ratio = nb[2] * nb[3] / max(p.box[2] * p.box[3], 1e-9)
                 if SIZE_JUMP < ratio < 1.0 / SIZE_JUMP:
                     p.box = nb
-                else:  # a box that jumps in size took in (or lost) a neighbour: keep the size
-                    p.box = np.concatenate([p.box[:2] + step, p.box[2:]])
+                else:  # a jump in size took in (or lost) a neighbour: follow it only slowly
+                    size = p.box[2:] + SIZE_FOLLOW * (nb[2:] - p.box[2:])
+                    p.box = np.concatenate([p.box[:2] + step, size])
                 p.merged = 0
                 p.age += 1
             p.misses = 0
