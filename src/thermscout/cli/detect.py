@@ -25,7 +25,10 @@ def register(sub: argparse._SubParsersAction, parent: argparse.ArgumentParser) -
     p.add_argument("--paper-fusion", action="store_true", help="the paper's AND/OR fusion (drops people who keep still)")
     p.add_argument("--background-frac", type=float, default=None,
                    help="local background window of the heat threshold, fraction of the shorter side "
-                        "(default: local 0.25 for radiometric frames, frame-wide for 8-bit as in the paper)")
+                        "(default: local 0.25; frame-wide for 8-bit frames with --agc-threshold paper)")
+    p.add_argument("--agc-threshold", choices=("contrast", "paper"), default="contrast",
+                   help="8-bit AGC frames: contrast to the local background in grey levels (default), "
+                        "or the paper's ratio to the frame mean (eq. 1-5)")
     p.add_argument("--min-area-frac", type=float, default=None,
                    help="smallest blob as a fraction of the image area (default 1/4000, paper's B_min)")
     p.add_argument("--palette", default="iron", help="palette of --render")
@@ -50,7 +53,7 @@ def run(args: argparse.Namespace) -> int:
         det = Detector(mode=args.mode, fps=src.fps, min_score=args.min_score,
                        paper_fusion=args.paper_fusion,
                        background_frac="auto" if args.background_frac is None else args.background_frac,
-                       **extra)
+                       agc_threshold=args.agc_threshold, **extra)
         n = 0
         for frame in progress(src, total=src.count, desc="detect"):
             n += 1

@@ -17,6 +17,7 @@ from thermscout.detect.motion import ModeSwitch, Reduced, ShiftEstimator, compen
 from thermscout.detect.static import (
     BACKGROUND_FRAC,
     MIN_AREA_FRAC,
+    agc_masks,
     kelvin_masks,
     min_area_px,
     paper_threshold,
@@ -29,6 +30,7 @@ from thermscout.errors import ConfigError
 from thermscout.types import Detections, Frame, Units
 
 MODES = ("auto", "still", "moving", "single")
+AGC_THRESHOLDS = ("contrast", "paper")
 Verifier = Callable[[Frame, Detections], Detections]
 
 
@@ -42,11 +44,14 @@ class Detector:
     ``paper_fusion``: the paper's AND/OR rules exactly (drops people who do not move when the
     camera moves).  ``background_frac``: window of the local background of the static threshold,
     as a fraction of the shorter side, or None for the frame-wide level; "auto" = local
-    (``static.BACKGROUND_FRAC``) for radiometric frames, frame-wide (the paper) for AGC.  ``verifier(frame, detections)`` is
+    (``static.BACKGROUND_FRAC``), frame-wide for AGC with ``agc_threshold="paper"``.  ``verifier(frame, detections)`` is
     applied last (e.g. a Haar-cascade check).  ``split``: cut blobs of people standing side by
     side (``split.py``).  ``grow``: hysteresis, blobs grow from their warm core into connected
     pixels past half the threshold (``static.grow``).  ``keep_merges``: a blob that swallows
     people seen apart just before is cut back into them (``occlusion.py``; not in single mode).
+    ``agc_threshold``: for 8-bit AGC frames, ``"contrast"`` (the kelvin variant's contrast to the
+    local background, in grey levels: ``static.agc_masks``) or ``"paper"`` (eq. 1-5 as published:
+    a ratio to the frame mean).
     """
 
     def __init__(
@@ -66,6 +71,7 @@ class Detector:
         split: bool = True,
         grow: bool = True,
         keep_merges: bool = True,
+        agc_threshold: str = "contrast",
     ) -> None:
         if mode not in MODES:
             raise ConfigError(f"mode must be one of {', '.join(MODES)}, got {mode!r}")
@@ -81,6 +87,8 @@ class Detector:
             isinstance(background_frac, float | int) and 0.0 < background_frac <= 1.0
         ):
             raise ConfigError(f"background_frac must be in (0, 1], got {background_frac}")
+        if agc_threshold not in AGC_THRESHOLDS:
+            raise ConfigError(f"agc_threshold must be one of {', '.join(AGC_THRESHOLDS)}, got {agc_threshold!r}")
         if verifier is not None and not callable(verifier):
             raise ConfigError("verifier must be callable (frame, detections) -> Detections")
         self.mode = mode
@@ -96,6 +104,7 @@ class Detector:
         self.split = split
         self.grow = grow
         self.keep_merges = keep_merges
+        self.agc_threshold = agc_threshold
         self._merges = MergeKeeper(self.fps)
         # Subtract the frame one paper frame interval (1/5 s) back, so θ = 20 sees the motion
         # the paper's 5 fps camera saw, at any frame rate.
@@ -124,7 +133,11 @@ class Detector:
         self._check_stream(frame)
         shape = frame.shape
         img = static_image(frame)
-        if frame.units is Units.AGC:
+        if frame.units is Units.AGC and self.agc_threshold == "contrast":
+            bf = BACKGROUND_FRAC if self.background_frac == "auto" else self.background_frac
+            mask, soft, contrast, hot = agc_masks(img, background_frac=bf)
+            soft = soft if self.grow else None
+        elif frame.units is Units.AGC:
             bf = None if self.background_frac == "auto" else self.background_frac
             mask, contrast, hot = paper_threshold(img, background_frac=bf)
             soft = soft_mask(contrast) if self.grow else None

@@ -12,6 +12,11 @@ is at least ``min_contrast_k`` (and ``contrast_sigmas`` robust standard deviatio
 the scene background.  Pixels hotter than ``max_person_k`` (45 °C, hotter than living skin) play
 the part of the paper's incandescent points and are replaced by the background.
 
+AGC frames can also take the kelvin variant's rule in grey levels (``agc_masks``, the detector's
+default): contrast to the local background in units of its spread, floor ``AGC_MIN_CONTRAST``
+levels.  Incandescent there is the paper's θ_i but never below ``AGC_HOT_FLOOR`` levels: with a
+lamp in view a linear AGC leaves the frame mean so low that θ_i = 3.75 × mean falls on skin.
+
 Blobs then grow by hysteresis (``grow``): seeds past the threshold take the neighbouring pixels
 past half of it that the background does not reach first, so a blob covers its body's blurred
 rim and two bodies touching through cooler pixels stay two.
@@ -37,6 +42,11 @@ MAX_PERSON_K = 318.15
 # Clothed people are no cooler than this; below it a cool spot is not taken for a person.
 MIN_PERSON_K = 301.15
 MIN_CONTRAST_K = 1.0
+# AGC frames: the contrast floor in grey levels.
+AGC_MIN_CONTRAST = 3.0
+# Incandescent pixels of an AGC frame are at least this bright (78 % of the scale; F flat from
+# 170 to 230 on the 8-bit synthetic scenes).
+AGC_HOT_FLOOR = 200.0
 CONTRAST_SIGMAS = 4.0
 # Local background window, as a fraction of the shorter image side.
 BACKGROUND_FRAC = 0.25
@@ -218,6 +228,17 @@ def kelvin_masks(
         mask[(rel < -1.0) & person_range] = 255
         soft[(rel < -soft_frac) & person_range] = 255
     return mask, soft, np.abs(rel), hot
+
+
+def agc_masks(levels: np.ndarray, *, gamma: float = GAMMA, min_contrast: float = AGC_MIN_CONTRAST,
+              background_frac: float | None = BACKGROUND_FRAC) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """``kelvin_masks`` on 8-bit AGC levels: the same contrast to the local background in units of
+    the background's own spread, with the paper's incandescent rule (eq. 2: above 3·(5/4)·γ on
+    the mean-normalised scale) for the hot spots and ``min_contrast`` grey levels as the floor;
+    no absolute temperatures (an AGC level has none)."""
+    theta_i = max(INCANDESCENT_FACTOR * max(float(levels.mean()), 1.0), AGC_HOT_FLOOR)
+    return kelvin_masks(levels, max_person_k=theta_i, min_person_k=np.inf, min_contrast_k=min_contrast,
+                        background_frac=background_frac)
 
 
 def static_blobs(
