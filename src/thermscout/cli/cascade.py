@@ -50,15 +50,23 @@ def register(subparsers, source_parent) -> None:
     b = sub.add_parser("build-models", help="retrain the shipped models and write the report")
     b.add_argument("--out-dir", type=Path, default=None, help="where to write the XML files "
                    "(default: the package's models folder)")
-    b.add_argument("--report", type=Path, default=Path("docs/cascade_training.md"),
-                   help="report path (.md, plus .json beside it)")
-    b.add_argument("--data", type=Path, default=Path("../shared/data/hit_uav"),
-                   help="HIT-UAV folder (annotations/, train/, test/)")
+    root = _checkout_root()
+    b.add_argument("--report", type=Path, default=root / "docs" / "cascade_training.md",
+                   help="report path (.md, plus .json beside it; default: the checkout's docs/)")
+    b.add_argument("--data", type=Path, default=root.parent / "shared" / "data" / "hit_uav",
+                   help="HIT-UAV folder (annotations/, train/, test/; default: ../shared/data/hit_uav "
+                        "beside the checkout)")
     b.add_argument("--only", nargs="*", default=None, help="models to build (person head hand)")
     b.add_argument("--scale", type=float, default=1.0, help="shrink data/stages (< 1: smoke run)")
     b.add_argument("--seed", type=int, default=0)
     b.set_defaults(func=_build)
     p.set_defaults(func=lambda args: (p.print_help(), 2)[1])
+
+
+def _checkout_root() -> Path:
+    """The source checkout this package runs from (src layout), else the working directory."""
+    root = Path(__file__).resolve().parents[3]
+    return root if (root / "pyproject.toml").is_file() and (root / "docs").is_dir() else Path.cwd()
 
 
 def _print_stage(r, name: str = "") -> None:
