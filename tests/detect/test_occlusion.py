@@ -5,6 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
+from thermscout.boxes import iou
 from thermscout.detect import Detector
 from thermscout.detect.fusion import Blob
 from thermscout.detect.occlusion import MergeKeeper
@@ -13,17 +14,9 @@ from thermscout.types import Frame, Units
 AMBIENT_K, PERSON_K = 293.0, 305.0
 
 
-def _iou(a, b) -> float:
-    ax, ay, aw, ah = a
-    bx, by, bw, bh = b
-    iw = max(0.0, min(ax + aw, bx + bw) - max(ax, bx))
-    ih = max(0.0, min(ay + ah, by + bh) - max(ay, by))
-    return iw * ih / (aw * ah + bw * bh - iw * ih)
-
-
 def _matches(truth, pred) -> int:
     """One-to-one matches at IoU 0.5, best first."""
-    pairs = sorted(((_iou(t, p), i, j) for i, t in enumerate(truth) for j, p in enumerate(pred)), reverse=True)
+    pairs = sorted(((iou(t, p), i, j) for i, t in enumerate(truth) for j, p in enumerate(pred)), reverse=True)
     used_t, used_p = set(), set()
     for v, i, j in pairs:
         if v >= 0.5 and i not in used_t and j not in used_p:

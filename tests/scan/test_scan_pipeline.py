@@ -9,6 +9,7 @@ import cv2
 import numpy as np
 import pytest
 
+from thermscout.boxes import iou
 from thermscout.errors import ConfigError, FrameError
 from thermscout.scan import ScanConfig, ScanPipeline
 from thermscout.store import ALARM_KEYS
@@ -363,12 +364,7 @@ def test_large_frames_are_searched_reduced_and_answered_at_full_size(tmp_path):
             assert m.shape == (int(round(b[3])), int(round(b[2])))
             assert b[0] + b[2] <= 640 and b[1] + b[3] <= 512
         for b in full.boxes_xywh:
-            ious = [_iou(b, r) for r in red.boxes_xywh]
+            ious = [iou(b, r) for r in red.boxes_xywh]
             matched += bool(ious) and max(ious) >= 0.8
     assert matched >= 0.9 * sum(len(f) for f in runs["full"])
 
-
-def _iou(a, b) -> float:
-    iw = max(0.0, min(a[0] + a[2], b[0] + b[2]) - max(a[0], b[0]))
-    ih = max(0.0, min(a[1] + a[3], b[1] + b[3]) - max(a[1], b[1]))
-    return iw * ih / (a[2] * a[3] + b[2] * b[3] - iw * ih)

@@ -10,6 +10,7 @@ from pathlib import Path
 import cv2
 import numpy as np
 
+from thermscout.boxes import iou_matrix
 from thermscout.cascade.data import crop_window, to_gray8, window_box
 from thermscout.cascade.errors import CascadeError, ConfigError
 from thermscout.cascade.features import integral
@@ -94,17 +95,8 @@ def group(boxes: np.ndarray, scores: np.ndarray, *, min_neighbors: int = 3, eps:
     merged = np.asarray(merged, dtype=np.float64).reshape(-1, 4)
     out = np.empty(len(merged), dtype=np.float32)
     for i, m in enumerate(merged):
-        out[i] = scores[_iou(boxes, m) > 0.3].max(initial=0.0)
+        out[i] = scores[iou_matrix(boxes, m)[:, 0] > 0.3].max(initial=0.0)
     return merged, out
-
-
-def _iou(boxes: np.ndarray, b: np.ndarray) -> np.ndarray:
-    x0 = np.maximum(boxes[:, 0], b[0])
-    y0 = np.maximum(boxes[:, 1], b[1])
-    x1 = np.minimum(boxes[:, 0] + boxes[:, 2], b[0] + b[2])
-    y1 = np.minimum(boxes[:, 1] + boxes[:, 3], b[1] + b[3])
-    inter = np.clip(x1 - x0, 0, None) * np.clip(y1 - y0, 0, None)
-    return inter / (boxes[:, 2] * boxes[:, 3] + b[2] * b[3] - inter)
 
 
 def _score01(margin: np.ndarray) -> np.ndarray:

@@ -9,6 +9,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from thermscout.boxes import iou_matrix
 from thermscout.cascade.model import Cascade
 from thermscout.cascade.train import NegativeImage, NegativeSampler
 from thermscout.types import Detections, Frame
@@ -61,16 +62,6 @@ class DetScore:
     def to_dict(self) -> dict:
         return {"tp": self.tp, "fp": self.fp, "fn": self.fn, "sensitivity": self.sensitivity,
                 "precision": self.precision, "f1": self.f1, "ms_per_frame": self.ms_per_frame}
-
-
-def iou_matrix(a: np.ndarray, b: np.ndarray) -> np.ndarray:
-    x0 = np.maximum(a[:, None, 0], b[None, :, 0])
-    y0 = np.maximum(a[:, None, 1], b[None, :, 1])
-    x1 = np.minimum(a[:, None, 0] + a[:, None, 2], b[None, :, 0] + b[None, :, 2])
-    y1 = np.minimum(a[:, None, 1] + a[:, None, 3], b[None, :, 1] + b[None, :, 3])
-    inter = np.clip(x1 - x0, 0, None) * np.clip(y1 - y0, 0, None)
-    union = a[:, None, 2] * a[:, None, 3] + b[None, :, 2] * b[None, :, 3] - inter
-    return inter / np.maximum(union, 1e-9)
 
 
 def match(truth: np.ndarray, pred: np.ndarray, iou: float) -> tuple[int, int, int]:

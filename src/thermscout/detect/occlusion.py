@@ -18,6 +18,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from thermscout.boxes import intersection, iou
 from thermscout.detect.fusion import Blob
 
 # Frames a person must be seen on their own before a merge is cut back into them.
@@ -55,17 +56,6 @@ class _Person:
         b = self.box.copy()
         b[:2] += self.vel
         return b
-
-
-def _iou(a: np.ndarray, b: np.ndarray) -> float:
-    inter = _inter(a, b)
-    return inter / max(a[2] * a[3] + b[2] * b[3] - inter, 1e-9)
-
-
-def _inter(a: np.ndarray, b: np.ndarray) -> float:
-    w = min(a[0] + a[2], b[0] + b[2]) - max(a[0], b[0])
-    h = min(a[1] + a[3], b[1] + b[3]) - max(a[1], b[1])
-    return float(max(w, 0.0) * max(h, 0.0))
 
 
 class MergeKeeper:
@@ -115,7 +105,7 @@ class MergeKeeper:
             area = max(pb[2] * pb[3], 1e-9)
             best, best_f = None, INSIDE_FRAC
             for j, bb in enumerate(boxes):
-                f = _inter(pb, bb) / area
+                f = intersection(pb, bb) / area
                 if f >= best_f:
                     best, best_f = j, f
             owner[i] = best
@@ -129,13 +119,13 @@ class MergeKeeper:
             kept: list[int] = []
             for i in ids:
                 area = max(preds[i][2] * preds[i][3], 1e-9)
-                if all(_inter(preds[i], preds[k]) < NESTED_FRAC * area and not _stacked(preds[i], preds[k])
+                if all(intersection(preds[i], preds[k]) < NESTED_FRAC * area and not _stacked(preds[i], preds[k])
                        for k in kept):
                     kept.append(i)
                 else:
                     owner[i] = None
             # a blob that is one of them is that person, not a merge
-            if len(kept) < 2 or max(_iou(preds[i], bb) for i in kept) >= SAME_IOU:
+            if len(kept) < 2 or max(iou(preds[i], bb) for i in kept) >= SAME_IOU:
                 for i in kept:
                     owner[i] = None
         return owner
@@ -153,7 +143,7 @@ class MergeKeeper:
             if i is not None:
                 matched[i] = k
                 taken.add(k)
-        pairs = sorted(((_iou(preds[i], boxes[k]), i, k) for i in range(len(preds)) if i not in matched
+        pairs = sorted(((iou(preds[i], boxes[k]), i, k) for i in range(len(preds)) if i not in matched
                         for k in range(len(boxes)) if k not in taken), reverse=True)
         for v, i, k in pairs:
             if v < MATCH_IOU:

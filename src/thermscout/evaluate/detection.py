@@ -25,6 +25,7 @@ from pathlib import Path
 
 import numpy as np
 
+from thermscout.boxes import inside_fraction, iou_matrix
 from thermscout.errors import ConfigError, SourceError
 
 Key = int | str  # a 1-based frame number or a file name
@@ -211,26 +212,6 @@ def load_pred(path: str | Path, *, frame_files: list[str] | None = None) -> dict
     return out
 
 
-def iou_matrix(a: np.ndarray, b: np.ndarray) -> np.ndarray:
-    """IoU of every box in ``a`` (N, 4 xywh) with every box in ``b`` (M, 4)."""
-    ax0, ay0, ax1, ay1 = a[:, 0:1], a[:, 1:2], a[:, 0:1] + a[:, 2:3], a[:, 1:2] + a[:, 3:4]
-    bx0, by0, bx1, by1 = b[:, 0], b[:, 1], b[:, 0] + b[:, 2], b[:, 1] + b[:, 3]
-    iw = np.clip(np.minimum(ax1, bx1) - np.maximum(ax0, bx0), 0, None)
-    ih = np.clip(np.minimum(ay1, by1) - np.maximum(ay0, by0), 0, None)
-    inter = iw * ih
-    union = a[:, 2:3] * a[:, 3:4] + b[:, 2] * b[:, 3] - inter
-    return np.where(union > 0, inter / np.maximum(union, 1e-12), 0.0)
-
-
-def _inside_fraction(a: np.ndarray, b: np.ndarray) -> np.ndarray:
-    """Fraction of each box of ``a`` covered by each box of ``b``."""
-    ax0, ay0, ax1, ay1 = a[:, 0:1], a[:, 1:2], a[:, 0:1] + a[:, 2:3], a[:, 1:2] + a[:, 3:4]
-    bx0, by0, bx1, by1 = b[:, 0], b[:, 1], b[:, 0] + b[:, 2], b[:, 1] + b[:, 3]
-    iw = np.clip(np.minimum(ax1, bx1) - np.maximum(ax0, bx0), 0, None)
-    ih = np.clip(np.minimum(ay1, by1) - np.maximum(ay0, by0), 0, None)
-    return iw * ih / np.maximum(a[:, 2:3] * a[:, 3:4], 1e-12)
-
-
 def match_frame(truth: FrameTruth, pred: FramePred, *, iou: float) -> tuple[np.ndarray, np.ndarray]:
     """(scores, is_tp) of the counted predictions of one frame; ignored ones are left out."""
     if len(pred.scores) == 0:
@@ -249,7 +230,7 @@ def match_frame(truth: FrameTruth, pred: FramePred, *, iou: float) -> tuple[np.n
                 is_tp[i] = True
     counted = np.ones(len(scores), dtype=bool)
     if len(truth.ignore_xywh):
-        inside = _inside_fraction(boxes, truth.ignore_xywh).max(axis=1) >= 0.5
+        inside = inside_fraction(boxes, truth.ignore_xywh).max(axis=1) >= 0.5
         counted = is_tp | ~inside
     return scores[counted], is_tp[counted]
 

@@ -16,6 +16,7 @@ import cv2
 import numpy as np
 from scipy.optimize import linear_sum_assignment
 
+from thermscout.boxes import intersection, iou_matrix
 from thermscout.errors import ConfigError
 from thermscout.types import Detections
 
@@ -55,25 +56,6 @@ class TrackUpdate:
     active: list[Track]  # tracks alive after this frame (matched or coasting)
     confirmed_now: list[Track]  # tracks whose alarm rule fired in this frame
     ended: list[Track]  # tracks dropped in this frame
-
-
-def iou_matrix(a_xywh: np.ndarray, b_xywh: np.ndarray) -> np.ndarray:
-    """Intersection over union of every box of ``a`` with every box of ``b``."""
-    ax0, ay0 = a_xywh[:, 0:1], a_xywh[:, 1:2]
-    ax1, ay1 = ax0 + a_xywh[:, 2:3], ay0 + a_xywh[:, 3:4]
-    bx0, by0 = b_xywh[:, 0], b_xywh[:, 1]
-    bx1, by1 = bx0 + b_xywh[:, 2], by0 + b_xywh[:, 3]
-    iw = np.clip(np.minimum(ax1, bx1) - np.maximum(ax0, bx0), 0, None)
-    ih = np.clip(np.minimum(ay1, by1) - np.maximum(ay0, by0), 0, None)
-    inter = iw * ih
-    union = a_xywh[:, 2:3] * a_xywh[:, 3:4] + b_xywh[:, 2] * b_xywh[:, 3] - inter
-    return np.where(union > 0, inter / np.maximum(union, 1e-9), 0.0)
-
-
-def _intersection(a: np.ndarray, b: np.ndarray) -> float:
-    w = min(a[0] + a[2], b[0] + b[2]) - max(a[0], b[0])
-    h = min(a[1] + a[3], b[1] + b[3]) - max(a[1], b[1])
-    return float(max(w, 0.0) * max(h, 0.0))
 
 
 def _union_mask(dets: Detections, rows: list[int], x0: float, y0: float, w: float, h: float) -> np.ndarray:
@@ -396,7 +378,7 @@ class Tracker:
                 prev = pred[pos]
                 if area[main] >= self.split_area_frac * prev[2] * prev[3]:
                     continue
-                cover = _intersection(det_abs[row], prev) / area[row]
+                cover = intersection(det_abs[row], prev) / area[row]
                 if cover >= best_cover:
                     best, best_cover = main, cover
             if best is not None:

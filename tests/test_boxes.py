@@ -1,0 +1,21 @@
+"""Box geometry: the plain-float and the matrix forms agree, on known values."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from thermscout.boxes import inside_fraction, intersection, iou, iou_matrix
+
+
+def test_known_values_and_forms_agree() -> None:
+    a = np.array([[0, 0, 10, 10], [20, 20, 5, 5], [0, 0, 0, 0]], dtype=float)
+    b = np.array([[5, 0, 10, 10], [0, 0, 10, 10]], dtype=float)
+    m = iou_matrix(a, b)
+    assert m[0] == pytest.approx([50 / 150, 1.0])
+    assert m[1] == pytest.approx([0.0, 0.0]) and m[2] == pytest.approx([0.0, 0.0])  # apart; empty
+    for i in range(2):
+        for j in range(2):
+            assert iou(a[i], b[j]) == pytest.approx(m[i, j])
+    assert intersection(a[0], b[0]) == 50.0
+    assert inside_fraction(a[:1], b)[0] == pytest.approx([0.5, 1.0])
