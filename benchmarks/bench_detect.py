@@ -6,7 +6,9 @@ For 320×256 and 768×576: writes a kelvin ``.npy`` clip (a textured room, three
 walking, the camera panning for the moving mode), reads it back through
 ``thermscout.io.open_source``, and times ``Detector.update`` per mode and
 ``cv2.createBackgroundSubtractorMOG2().apply`` (on the 8-bit view of the same frames).
-Prints frames/s and the ratio detector/MOG2 (> 1: faster than MOG2).
+Prints frames/s and the ratio detector/MOG2 (> 1: faster than MOG2).  Each figure is the best of
+``--repeats`` runs, the detector's and MOG2's alternating, so a busy moment of the machine does
+not fall on one side only (timeit's rule: the fastest run is the one least disturbed).
 """
 
 from __future__ import annotations
@@ -59,6 +61,7 @@ def fps_of(fn, items) -> float:
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--frames", type=int, default=150)
+    ap.add_argument("--repeats", type=int, default=3)
     args = ap.parse_args()
     cv2.setNumThreads(1)
     print(f"{'size':>9} {'mode':>7} {'detector fps':>13} {'MOG2 fps':>9} {'ratio':>6}")
@@ -72,10 +75,12 @@ def main() -> None:
             for mode, clip in (("still", "still"), ("moving", "moving"), ("single", "still"), ("auto", "moving")):
                 frames = clips[clip]
                 eight = [to_display8(f, span_k=span) for f in frames]
-                mog = cv2.createBackgroundSubtractorMOG2()
-                mog_fps = fps_of(mog.apply, eight)
-                det = Detector(mode=mode, fps=30.0)
-                det_fps = fps_of(det.update, frames)
+                mog_fps = det_fps = 0.0
+                for _ in range(max(1, args.repeats)):
+                    mog = cv2.createBackgroundSubtractorMOG2()
+                    mog_fps = max(mog_fps, fps_of(mog.apply, eight))
+                    det = Detector(mode=mode, fps=30.0)
+                    det_fps = max(det_fps, fps_of(det.update, frames))
                 label = f"{size[0]}x{size[1]}"
                 print(f"{label:>9} {mode:>7} {det_fps:13.0f} {mog_fps:9.0f} {det_fps / mog_fps:6.2f}")
 

@@ -36,6 +36,7 @@ SCHARR_NOISE_GAIN = 236.0 / 1024.0
 OPEN_SIZE = 3
 
 
+NOISE_SAMPLES = 8192
 _NOISE_KERNEL = np.array([[1, -2, 1], [-2, 4, -2], [1, -2, 1]], np.float32)
 
 
@@ -45,7 +46,8 @@ def noise_sigma(img: np.ndarray) -> float:
     The kernel cancels smooth structure; on white noise its response has 6σ spread.
     """
     lap = cv2.filter2D(img[::2, ::2] if min(img.shape) > 128 else img, cv2.CV_32F, _NOISE_KERNEL)
-    return 1.4826 * median(np.abs(lap)) / 6.0
+    step = 2 if lap.size > NOISE_SAMPLES else 1  # a few thousand samples fix a median to ~1 %
+    return 1.4826 * median(np.abs(lap[::step, ::step])) / 6.0
 
 
 def lucas_kanade(

@@ -28,7 +28,7 @@ import cv2
 import numpy as np
 
 from thermscout.detect.split import split_columns
-from thermscout.detect.static import StaticResult
+from thermscout.detect.static import SUB_AREA_FRAC, StaticResult
 
 MOTION_FULL_FRAC = 0.1
 # Heat alone scores STATIC_MIN…STATIC_MAX; motion lifts a blob above it.  A blob of 2·B_min
@@ -39,8 +39,7 @@ EXCESS_FULL = 1.0
 AREA_FULL = 2.0  # size counts fully from this many B_min
 # Paper eq. (7) "a sufficient amount of pixels in movement": this fraction of the blob.
 PAPER_MIN_MOTION_FRAC = 0.02
-# Blobs below B_min down to this fraction of it stay as low-score candidates (ROC sweep only).
-SUB_AREA_FRAC = 0.25
+# Blobs below B_min down to SUB_AREA_FRAC of it stay as low-score candidates (ROC sweep only).
 SUB_CAP = 0.49
 # Blobs filling this much of their box (with both sides at least RECT_MIN_SIDE_PX) are man-made
 # rectangles; heat alone scores them at most RECT_CAP.

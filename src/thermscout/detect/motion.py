@@ -27,6 +27,8 @@ LEAVE_FRAMES = 5
 MIN_RESPONSE = 0.05
 # Phase correlation size: the longer side is brought to about this many pixels.
 SHIFT_SIDE_PX = 192
+# Two phase-correlation peaks closer than this (reduced pixels) are refined as one.
+AGREE_PX = 0.5
 
 
 @dataclass
@@ -50,7 +52,11 @@ class ShiftEstimator:
             keep = cv2.dilate(ex.astype(np.uint8), np.ones((5, 5), np.uint8)) == 0
         if self._window is None or self._window.shape != small.shape:
             self._window = cv2.createHanningWindow((small.shape[1], small.shape[0]), cv2.CV_32F)
-        return Reduced(small, keep)
+        # Each frame is the current one once and the previous one once: its painted image and
+        # gradients are made here, once.
+        gx = cv2.Scharr(small, cv2.CV_32F, 1, 0, scale=1.0 / 32.0)
+        gy = cv2.Scharr(small, cv2.CV_32F, 0, 1, scale=1.0 / 32.0)
+        return Reduced(small, keep, _paint(small, keep), gx, gy)
 
     def shift(self, prev: Reduced, cur: Reduced) -> tuple[float, float, float]:
         """(dx, dy, response) in full-resolution pixels between two ``prepare`` results.
@@ -61,40 +67,53 @@ class ShiftEstimator:
         a Lucas–Kanade step over the background only, and the one that leaves the smaller
         background residual wins.
         """
-        best: tuple[float, float, float, float] | None = None
-        for a, b in ((prev.img, cur.img), (_paint(prev), _paint(cur))):
+        h, w = cur.img.shape
+        limit = 0.25 * min(h, w)  # farther than this the match is not a camera step (an FFC, a cut)
+        starts = []
+        pairs = [(prev.img, cur.img)]
+        if prev.background is not None or cur.background is not None:
+            pairs.append((prev.painted, cur.painted))
+        for a, b in pairs:
             (dx, dy), response = cv2.phaseCorrelate(a, b, self._window)
-            if response < MIN_RESPONSE:
-                continue
+            if response >= MIN_RESPONSE and max(abs(dx), abs(dy)) < limit:
+                starts.append((dx, dy, float(response)))
+        if len(starts) == 2 and max(abs(starts[0][0] - starts[1][0]), abs(starts[0][1] - starts[1][1])) < AGREE_PX:
+            starts = starts[:1]  # both land in one basin: one refinement reaches it
+        best: tuple[float, float, float, float] | None = None
+        for dx, dy, response in starts:
             keep = _background(prev, cur, dx, dy)
-            dx, dy = refine_shift(prev.img, cur.img, dx, dy, weights=keep)
+            dx, dy = refine_shift(prev.img, cur.img, dx, dy, weights=keep, grads=(cur.gx, cur.gy))
+            if max(abs(dx), abs(dy)) >= limit:
+                continue
             cost = _residual(prev.img, cur.img, dx, dy, _background(prev, cur, dx, dy))
             if best is None or cost < best[0]:
-                best = (cost, dx, dy, float(response))
-            if prev.background is None and cur.background is None:
-                break  # nothing painted: the second candidate is the first
+                best = (cost, dx, dy, response)
         if best is None:
             return 0.0, 0.0, 0.0
         f = self._factor
         return best[1] * f, best[2] * f, best[3]
 
 
-def _paint(r: Reduced) -> np.ndarray:
-    if r.background is None or not r.background.any():
-        return r.img
-    out = r.img.copy()
-    out[~r.background] = median(r.img[r.background][::7])
+def _paint(img: np.ndarray, background: np.ndarray | None) -> np.ndarray:
+    """``img`` with the warm candidates painted over by the background's median."""
+    if background is None or not background.any():
+        return img
+    out = img.copy()
+    out[~background] = median(img[background][::7])
     return out
 
 
 def _residual(prev: np.ndarray, cur: np.ndarray, dx: float, dy: float, keep: np.ndarray | None) -> float:
     """Mean absolute difference over the background after aligning ``prev`` by the shift."""
     m = int(np.ceil(max(abs(dx), abs(dy)))) + 1
-    diff = np.abs(cur - compensate(prev, dx, dy))[m:-m, m:-m]
+    diff = cv2.absdiff(cur, compensate(prev, dx, dy))[m:-m, m:-m]
+    if diff.size == 0:
+        return float("inf")
     if keep is not None:
-        k = keep[m:-m, m:-m]
-        return float(diff[k].mean()) if k.any() else float(diff.mean())
-    return float(diff.mean())
+        k = keep[m:-m, m:-m].view(np.uint8)
+        if cv2.countNonZero(k):
+            return float(cv2.mean(diff, mask=k)[0])
+    return float(cv2.mean(diff)[0])
 
 
 def _background(prev: Reduced, cur: Reduced, dx: float, dy: float) -> np.ndarray | None:
@@ -107,39 +126,48 @@ def _background(prev: Reduced, cur: Reduced, dx: float, dy: float) -> np.ndarray
 
 
 class Reduced(NamedTuple):
-    """A frame reduced for global-shift estimation; ``background`` is False on warm candidates."""
+    """A frame reduced for global-shift estimation; ``background`` is False on warm candidates,
+    ``painted`` the image with them painted over, (``gx``, ``gy``) its gradients."""
 
     img: np.ndarray
     background: np.ndarray | None
+    painted: np.ndarray
+    gx: np.ndarray
+    gy: np.ndarray
 
 
 def refine_shift(prev: np.ndarray, cur: np.ndarray, dx: float, dy: float, *, steps: int = 1,
-                 weights: np.ndarray | None = None) -> tuple[float, float]:
-    """Lucas–Kanade steps on one global translation, starting from (dx, dy)."""
+                 weights: np.ndarray | None = None,
+                 grads: tuple[np.ndarray, np.ndarray] | None = None) -> tuple[float, float]:
+    """Lucas–Kanade steps on one global translation, starting from (dx, dy); ``grads``, the Scharr
+    gradients of ``cur`` (1/32 scale) if already at hand."""
     h, w = prev.shape
     margin = int(np.ceil(max(abs(dx), abs(dy)))) + 2
     if h <= 2 * margin + 4 or w <= 2 * margin + 4:
         return dx, dy
     inner = (slice(margin, h - margin), slice(margin, w - margin))
-    gx = cv2.Scharr(cur, cv2.CV_32F, 1, 0, scale=1.0 / 32.0)[inner]
-    gy = cv2.Scharr(cur, cv2.CV_32F, 0, 1, scale=1.0 / 32.0)[inner]
+    if grads is None:
+        grads = (cv2.Scharr(cur, cv2.CV_32F, 1, 0, scale=1.0 / 32.0), cv2.Scharr(cur, cv2.CV_32F, 0, 1, scale=1.0 / 32.0))
+    gx, gy = np.ascontiguousarray(grads[0][inner]), np.ascontiguousarray(grads[1][inner])
     if weights is not None and weights[inner].any():
-        w = weights[inner].astype(np.float32)  # sum over the background only
-        gx, gy = gx * w, gy * w
-    a = np.array([[float((gx * gx).sum()), float((gx * gy).sum())],
-                  [float((gx * gy).sum()), float((gy * gy).sum())]])
+        keep = weights[inner].astype(np.float32)  # sum over the background only
+        gx *= keep
+        gy *= keep
+    gx, gy = gx.ravel(), gy.ravel()
+    # Sums of products as dot products (BLAS; far cheaper than element-wise product then sum).
+    sxx, sxy, syy = float(gx @ gx), float(gx @ gy), float(gy @ gy)
     # Condition number of the symmetric 2×2 normal matrix from its eigenvalues (np.linalg.cond's
     # SVD costs more than the rest of this step).
-    half_tr, det = 0.5 * (a[0, 0] + a[1, 1]), a[0, 0] * a[1, 1] - a[0, 1] * a[1, 0]
+    half_tr, det = 0.5 * (sxx + syy), sxx * syy - sxy * sxy
     root = float(np.sqrt(max(half_tr * half_tr - det, 0.0)))
     if half_tr - root <= 0.0 or (half_tr + root) / (half_tr - root) > 1e6:
         return dx, dy
     for _ in range(steps):
-        warped = compensate(prev, dx, dy)[inner]
-        it = cur[inner] - warped
-        b = -np.array([float((gx * it).sum()), float((gy * it).sum())])
-        # cur ≈ warped(x − e) ≈ warped − e·∇cur, so e solves A e = −Σ ∇cur · (cur − warped).
-        ddx, ddy = np.linalg.solve(a, b)
+        it = np.ascontiguousarray(cur[inner] - compensate(prev, dx, dy)[inner]).ravel()
+        bx, by = -float(gx @ it), -float(gy @ it)
+        # cur ≈ warped(x − e) ≈ warped − e·∇cur, so e solves A e = −Σ ∇cur · (cur − warped)
+        # (2×2, by Cramer's rule: np.linalg.solve's overhead is most of this step's time).
+        ddx, ddy = (syy * bx - sxy * by) / det, (sxx * by - sxy * bx) / det
         dx, dy = dx + ddx, dy + ddy
         if abs(ddx) + abs(ddy) < 0.01:
             break

@@ -28,7 +28,6 @@ from dataclasses import dataclass
 
 import cv2
 import numpy as np
-from scipy import ndimage
 
 from thermscout.detect.working import GAMMA, median
 
@@ -37,6 +36,8 @@ INCANDESCENT_FACTOR = 3.0 * 5.0 / 4.0
 SOFT_TOLERANCE = 5.0 / 4.0
 # Paper 001 §3.1: B_min is "a function of the image size"; we use this fraction of the area.
 MIN_AREA_FRAC = 1.0 / 4000.0
+# Blobs from this fraction of B_min up are candidates (below B_min: low scores, for a ROC sweep).
+SUB_AREA_FRAC = 0.25
 # Kelvin variant: living skin is 30–37 °C, clothing a few kelvin above ambient.
 MAX_PERSON_K = 318.15
 # Clothed people are no cooler than this; below it a cool spot is not taken for a person.
@@ -261,14 +262,14 @@ def static_blobs(
     """
     if ties is not None:
         mask = cv2.morphologyEx(mask, cv2.MORPH_CLOSE, ties)
-    dist = None
-    if GLOW_BAND_PX > 0 and hot.any():
-        # Distance to the nearest incandescent pixel; the glow band right next to one is dropped,
-        # so a person in front of a hot object is not joined to it by that band.
-        dist = cv2.distanceTransform((~hot).view(np.uint8), cv2.DIST_L2, 3)
-        mask = np.where(dist <= GLOW_BAND_PX, np.uint8(0), mask)
+    any_hot = bool(hot.any())
+    if GLOW_BAND_PX > 0 and any_hot:
+        # The glow band right next to an incandescent pixel is dropped, so a person in front of a
+        # hot object is not joined to it by that band.
+        outside = cv2.compare(cv2.dilate(hot.view(np.uint8), _chamfer_disc(GLOW_BAND_PX)), 0, cv2.CMP_EQ)
+        mask = cv2.bitwise_and(mask, outside)
         if soft is not None:
-            soft = np.where(dist <= GLOW_BAND_PX, np.uint8(0), soft)
+            soft = cv2.bitwise_and(soft, outside)
     hard = mask
     if soft is not None:
         soft = cv2.max(soft, mask)
@@ -306,15 +307,16 @@ def static_blobs(
         excess = np.where(cnt > 0, sums / np.maximum(cnt, 1) - 1.0, 0.0)
     keep = area >= min_area
     keep[0] = False
-    if n > 1 and hot.any():
+    if n > 1 and any_hot:
         # The optics blur an incandescent spot into a glow that passes through the person range:
-        # a blob lying mostly within the glow's reach is that halo.
-        rim = _rim(hot, halo_frac) if dist is None else dist <= max(1, int(round(min(hot.shape) * halo_frac)))
-        in_rim = np.bincount(labels[rim], minlength=n)[:n]
-        halo = in_rim >= 0.5 * area
-        if dist is not None and halo[1:].any():
-            halo &= _glow_like(labels, contrast, dist, n)
-        halo[0] = False
+        # a blob lying mostly within the glow's reach whose warmth fades away from the spot is
+        # that halo.  (Smaller blobs than SUB_AREA_FRAC × B_min are never used.)
+        reach = max(1, int(round(min(hot.shape) * halo_frac)))
+        halo = np.zeros(n, bool)
+        used = area >= SUB_AREA_FRAC * min_area
+        used[0] = False
+        for i in np.flatnonzero(used):
+            halo[i] = _is_glow(labels, contrast, hot, i, stats[i], reach)
         keep &= ~halo
         stats = stats.copy()
         stats[halo, cv2.CC_STAT_AREA] = 0
@@ -346,26 +348,46 @@ def components(mask: np.ndarray) -> tuple[int, np.ndarray, np.ndarray]:
     return n, labels, stats
 
 
-def _glow_like(labels: np.ndarray, contrast: np.ndarray, dist: np.ndarray, n: int) -> np.ndarray:
-    """Per blob: is it glow? Glow fades within a few pixels of its hot spot, a body does not: a blob
-    with under ``GLOW_MIN_FAR`` of its pixels beyond ``GLOW_FAR_PX`` of the spot, or whose contrast
-    there is under 1/``GLOW_DECAY`` of that nearer, is glow.  (A person in front of a hot engine
-    has most of their pixels near it but keeps their warmth away from it.)"""
-    on = labels > 0
-    lab, c, d = labels[on], contrast[on], dist[on]
+def _chamfer_disc(r: int) -> np.ndarray:
+    """Structuring element of the offsets within ``r`` of the centre in the 3×3 chamfer metric of
+    ``cv2.distanceTransform(..., cv2.DIST_L2, 3)`` (steps 0.955 and 1.3693): dilating by it marks
+    the pixels that transform puts within ``r``, at a fraction of its cost."""
+    k = np.arange(-r, r + 1)
+    ax, ay = np.abs(k)[None, :], np.abs(k)[:, None]
+    lo, hi = np.minimum(ax, ay), np.maximum(ax, ay)
+    return ((lo * 1.3693 + (hi - lo) * 0.955) <= r + 1e-6).astype(np.uint8)
+
+
+def _is_glow(labels: np.ndarray, contrast: np.ndarray, hot: np.ndarray, i: int, box: np.ndarray, reach: int) -> bool:
+    """Is blob ``i`` (``box`` its stats row) the glow round an incandescent spot?
+
+    Glow lies mostly within ``reach`` pixels of the spot and fades within a few: a blob with half
+    its pixels in reach and under ``GLOW_MIN_FAR`` of them beyond ``GLOW_FAR_PX``, or whose
+    contrast there is under 1/``GLOW_DECAY`` of that nearer, is glow.  (A person in front of a
+    hot engine has most of their pixels near it but keeps their warmth away from it.)  The
+    distances come from the blob's box widened by ``reach`` only: every hot pixel within reach
+    of the blob is in it, so they are those of the whole frame up to ``reach``.
+    """
+    hh, ww = hot.shape
+    x, y, w, h = (int(v) for v in box[:4])
+    x0, y0, x1, y1 = max(0, x - reach), max(0, y - reach), min(ww, x + w + reach), min(hh, y + h + reach)
+    near_hot = hot[y0:y1, x0:x1]
+    if not near_hot.any():
+        return False
+    dist = cv2.distanceTransform(cv2.compare(near_hot.view(np.uint8), 0, cv2.CMP_EQ), cv2.DIST_L2, 3)
+    on = labels[y:y + h, x:x + w] == i
+    d = dist[y - y0:y - y0 + h, x - x0:x - x0 + w][on]
+    if np.count_nonzero(d <= reach) < 0.5 * d.size:
+        return False
+    c = contrast[y:y + h, x:x + w][on]
     near = d <= GLOW_FAR_PX
-    cnt = np.bincount(lab, minlength=n)[:n]
-    n_near = np.bincount(lab[near], minlength=n)[:n]
-    n_far = cnt - n_near
-    c_near = np.bincount(lab[near], weights=c[near], minlength=n)[:n] / np.maximum(n_near, 1)
-    c_far = np.bincount(lab[~near], weights=c[~near], minlength=n)[:n] / np.maximum(n_far, 1)
-    return (n_far < GLOW_MIN_FAR * cnt) | (c_near >= GLOW_DECAY * c_far)
-
-
-def _rim(hot: np.ndarray, halo_frac: float) -> np.ndarray:
-    """Pixels within ``halo_frac`` × the shorter side of an incandescent pixel (its glow's reach)."""
-    k = 2 * max(1, int(round(min(hot.shape) * halo_frac))) + 1
-    return cv2.dilate(hot.view(np.uint8), cv2.getStructuringElement(cv2.MORPH_ELLIPSE, (k, k))) > 0
+    n_near = int(np.count_nonzero(near))
+    n_far = d.size - n_near
+    if n_far < GLOW_MIN_FAR * d.size:
+        return True
+    c_near = float(c[near].sum()) / max(n_near, 1)
+    c_far = float(c[~near].sum()) / max(n_far, 1)
+    return c_near >= GLOW_DECAY * c_far
 
 
 def grow(
@@ -406,22 +428,39 @@ def grow(
         sub[lab[y - y0:y - y0 + h, x - x0:x - x0 + w] == i] = i
     # Flood over the contrast gradient: a cooler body next to a warm one is reached from its own
     # seed across its flat interior before the warm body's front climbs the edge between them.
+    unknown = markers == 0
     c = contrast[y0:y1, x0:x1]
     grad = cv2.magnitude(cv2.Sobel(c, cv2.CV_32F, 1, 0, ksize=3), cv2.Sobel(c, cv2.CV_32F, 0, 1, ksize=3))
     level = cv2.convertScaleAbs(grad, alpha=32.0)
     cv2.watershed(cv2.cvtColor(level, cv2.COLOR_GRAY2BGR), markers)
-    # Pixels a growing seed took (boundaries, -1, and the background, n, keep their label or 0;
-    # so do seeds too small to grow).
-    d = (markers > 0) & (markers < n) & (markers != lab)
-    # Stats change only inside the box: areas by the difference of counts there, boxes afresh.
+    # Only the pixels left unknown (0) can change hands; boundaries (-1) and the background (n)
+    # keep their label or 0, and so do seeds too small to grow.  Areas and boxes are updated
+    # from those pixels alone (a full-box relabelling pass cost more than the flood).
+    bh, bw = lab.shape
+    idx = np.flatnonzero(unknown)
+    got = markers.ravel()[idx]
+    take = (got > 0) & (got < n)
+    idx, got = idx[take], got[take]
+    old = lab.ravel()[idx]
+    moved = got != old
+    idx, got, old = idx[moved], got[moved], old[moved]
     out = stats.copy()
-    taken = markers[d]
-    out[:, cv2.CC_STAT_AREA] += np.bincount(taken, minlength=n)[:n] - np.bincount(lab[d], minlength=n)[:n]
-    new = lab.copy()
-    new[d] = taken
-    for i, sl in enumerate(ndimage.find_objects(new, max_label=n - 1), start=1):
-        sx, sy, sw, sh = stats[i, :4]
-        if sl is not None and x0 <= sx and sx + sw <= x1 and y0 <= sy and sy + sh <= y1:
-            out[i, :4] = sl[1].start + x0, sl[0].start + y0, sl[1].stop - sl[1].start, sl[0].stop - sl[0].start
-    labels[y0:y1, x0:x1] = new
+    if idx.size == 0:
+        return labels, out
+    out[:, cv2.CC_STAT_AREA] += np.bincount(got, minlength=n)[:n] - np.bincount(old, minlength=n)[:n]
+    ys, xs = np.divmod(idx, bw)
+    lab[ys, xs] = got  # (a view: writes into labels)
+    for i in np.unique(got):  # grown seeds: their box and that of the pixels they took
+        sel = got == i
+        gx0, gx1 = int(xs[sel].min()) + x0, int(xs[sel].max()) + x0 + 1
+        gy0, gy1 = int(ys[sel].min()) + y0, int(ys[sel].max()) + y0 + 1
+        sx, sy, sw, sh = (int(v) for v in stats[i, :4])
+        nx0, ny0 = min(sx, gx0), min(sy, gy0)
+        out[i, :4] = nx0, ny0, max(sx + sw, gx1) - nx0, max(sy + sh, gy1) - ny0
+    for i in np.unique(old[old > 0]):  # small seeds that lost pixels: box afresh, where any are left
+        sx, sy, sw, sh = (int(v) for v in stats[i, :4])
+        sub = labels[sy:sy + sh, sx:sx + sw] == i
+        if sub.any():
+            rows, cols = np.flatnonzero(sub.any(axis=1)), np.flatnonzero(sub.any(axis=0))
+            out[i, :4] = sx + cols[0], sy + rows[0], cols[-1] - cols[0] + 1, rows[-1] - rows[0] + 1
     return labels, out
