@@ -2,10 +2,13 @@
 
     .venv/bin/python benchmarks/bench_detect.py [--frames 150]
 
-For 320×256 and 768×576: writes a kelvin ``.npy`` clip (a textured room, three warm people
-walking, the camera panning for the moving mode), reads it back through
-``thermscout.io.open_source``, and times ``Detector.update`` per mode and
-``cv2.createBackgroundSubtractorMOG2().apply`` (on the 8-bit view of the same frames).
+For 320×256 and 768×576 and two kinds of clip: ``plain`` (a textured room, three warm ellipses
+walking, the camera panning for the moving mode) and ``scene`` (the synthetic presets
+surveillance-still for the still and single modes and patrol-moving for moving and auto: people,
+radiators, lamps, pipes, sensor noise; the frames the accuracy figures come from).  Each clip is
+written as a kelvin ``.npy``, read back through ``thermscout.io.open_source``, and timed with
+``Detector.update`` per mode beside ``cv2.createBackgroundSubtractorMOG2().apply`` (on the 8-bit
+view of the same frames).
 Prints frames/s and the ratio detector/MOG2 (> 1: faster than MOG2).  Each figure is the best of
 ``--repeats`` runs, the detector's and MOG2's alternating, so a busy moment of the machine does
 not fall on one side only (timeit's rule: the fastest run is the one least disturbed).
@@ -24,6 +27,9 @@ import numpy as np
 from thermscout.detect import Detector
 from thermscout.io import open_source
 from thermscout.radiometry import to_display8
+from thermscout.synth import generate
+
+SCENES = {"still": "surveillance-still", "moving": "patrol-moving"}
 
 
 def make_clip(path: Path, size: tuple[int, int], n: int, *, pan_px: float, seed: int = 0) -> None:
@@ -45,6 +51,11 @@ def make_clip(path: Path, size: tuple[int, int], n: int, *, pan_px: float, seed:
     np.save(path, out)
 
 
+def make_scene(path: Path, size: tuple[int, int], n: int, kind: str) -> None:
+    scene = generate(SCENES[kind], seed=0, frames=n, size=size, units="kelvin")
+    np.save(path, np.stack(list(scene.arrays())))
+
+
 def read(path: Path) -> list:
     with open_source(path, units="kelvin") as src:
         return list(src)
@@ -62,15 +73,23 @@ def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--frames", type=int, default=150)
     ap.add_argument("--repeats", type=int, default=3)
+    ap.add_argument("--clips", default="plain,scene", help="comma list of plain, scene")
     args = ap.parse_args()
+    kinds = [k for k in args.clips.split(",") if k]
+    if not kinds or set(kinds) - {"plain", "scene"}:
+        ap.error("--clips takes plain and/or scene")
     cv2.setNumThreads(1)
-    print(f"{'size':>9} {'mode':>7} {'detector fps':>13} {'MOG2 fps':>9} {'ratio':>6}")
+    print(f"{'clip':>6} {'size':>9} {'mode':>7} {'detector fps':>13} {'MOG2 fps':>9} {'ratio':>6}")
     with tempfile.TemporaryDirectory() as tmp:
-        for size in ((320, 256), (768, 576)):
-            still, moving = Path(tmp) / "still.npy", Path(tmp) / "moving.npy"
-            make_clip(still, size, args.frames, pan_px=0.0)
-            make_clip(moving, size, args.frames, pan_px=2.0)
-            clips = {"still": read(still), "moving": read(moving)}
+        for kind, size in ((k, s) for k in kinds for s in ((320, 256), (768, 576))):
+            clips = {}
+            for clip in ("still", "moving"):
+                path = Path(tmp) / f"{clip}.npy"
+                if kind == "plain":
+                    make_clip(path, size, args.frames, pan_px=2.0 if clip == "moving" else 0.0)
+                else:
+                    make_scene(path, size, args.frames, clip)
+                clips[clip] = read(path)
             span = (288.15, 318.15)
             for mode, clip in (("still", "still"), ("moving", "moving"), ("single", "still"), ("auto", "moving")):
                 frames = clips[clip]
@@ -82,7 +101,7 @@ def main() -> None:
                     det = Detector(mode=mode, fps=30.0)
                     det_fps = max(det_fps, fps_of(det.update, frames))
                 label = f"{size[0]}x{size[1]}"
-                print(f"{label:>9} {mode:>7} {det_fps:13.0f} {mog_fps:9.0f} {det_fps / mog_fps:6.2f}")
+                print(f"{kind:>6} {label:>9} {mode:>7} {det_fps:13.0f} {mog_fps:9.0f} {det_fps / mog_fps:6.2f}")
 
 
 if __name__ == "__main__":

@@ -135,6 +135,25 @@ def test_shift_estimator_ignores_the_person(make_scene):
     assert (dx, dy) == (pytest.approx(2.5, abs=0.1), pytest.approx(-1.0, abs=0.1))
 
 
+def test_shift_tracking_follows_pans_stops_and_jumps():
+    rng = np.random.default_rng(3)
+    big = cv2.GaussianBlur(rng.normal(0, 1, (400, 520)).astype(np.float32), (0, 0), 3) * 40 + 100
+    steps = [(1.5, 0.0)] * 12 + [(7.0, -4.0)] + [(0.0, 0.0)] * 12 + [(-2.0, 1.0)] * 12
+    est = ShiftEstimator()
+    pos = np.zeros(2)
+    prev = None
+    for k, step in enumerate([(0.0, 0.0), *steps]):
+        pos += step
+        img = compensate(big, *pos)[60:316, 80:400] + rng.normal(0, 0.3, (256, 320)).astype(np.float32)
+        cur = est.prepare(img, None)
+        if prev is not None:
+            dx, dy, _ = est.shift(prev, cur)
+            assert (dx, dy) == (pytest.approx(step[0], abs=0.15), pytest.approx(step[1], abs=0.15)), k
+        prev = cur
+    # tracked between searches: one search per SEARCH_EVERY frames, plus the jump and the turns
+    assert est.searches <= len(steps) // est.search_every + 6
+
+
 def test_mode_switch_hysteresis():
     sw = ModeSwitch()
     assert [sw.update(s) for s in (0.0, 0.8, 0.1, 0.8, 0.8)] == ["still"] * 4 + ["moving"]

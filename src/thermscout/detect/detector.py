@@ -122,6 +122,7 @@ class Detector:
         self._prev_flow: np.ndarray | None = None
         self._offset = (0.0, 0.0)
         self._switch.reset()
+        self._shift.reset()
         self._merges.reset()
         self.camera_shift: tuple[float, float] | None = None
         self.motion_frac = np.zeros(0)

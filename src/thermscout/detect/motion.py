@@ -1,10 +1,11 @@
 """Camera motion: global shift between frames, its compensation, and still/moving mode.
 
-The shift is measured by phase correlation (``cv2.phaseCorrelate``) at reduced size, of the
+The shift is searched by phase correlation (``cv2.phaseCorrelate``) at reduced size, of the
 whole images and of the images with the warm candidate blobs painted over, each refined to a
 fraction of a pixel by one Lucas–Kanade step (the paper's Newton–Raphson alignment) summed over
-the background only; the candidate that best aligns the background wins.  Shift convention: a scene point at p in the
-previous frame is at p + (dx, dy) in the current one.
+the background only; the candidate that best aligns the background wins.  Between searches the
+shift is tracked by Lucas–Kanade steps from the last one, checked by the background residual.
+Shift convention: a scene point at p in the previous frame is at p + (dx, dy) in the current one.
 """
 
 from __future__ import annotations
@@ -29,15 +30,38 @@ MIN_RESPONSE = 0.05
 SHIFT_SIDE_PX = 192
 # Two phase-correlation peaks closer than this (reduced pixels) are refined as one.
 AGREE_PX = 0.5
+# Tracking: a full search at least every SEARCH_EVERY frames, and whenever the tracked shift
+# leaves a residual over TRACK_COST_RATIO × the recent ones (their running mean, weight
+# COST_EMA) or its steps moved it more than TRACK_STEP_PX reduced pixels.
+SEARCH_EVERY = 10
+TRACK_COST_RATIO = 1.3
+COST_EMA = 0.1
+TRACK_STEP_PX = 1.0
 
 
 @dataclass
 class ShiftEstimator:
-    """Global translation between consecutive motion images."""
+    """Global translation between consecutive motion images.
+
+    Between full searches (phase correlation, ``search``) the shift is tracked: Lucas–Kanade
+    steps from the last one.  A camera's motion changes little from frame to frame, so the
+    track is kept while it leaves a background residual like the recent ones and its steps stay
+    small; otherwise, and every ``search_every`` frames, the full search runs again.
+    """
 
     side_px: int = SHIFT_SIDE_PX
+    search_every: int = SEARCH_EVERY
+    searches: int = 0  # full searches run (the other shifts were tracked)
     _window: np.ndarray | None = field(default=None, repr=False)
     _factor: int = 1
+    _last: tuple[float, float] | None = None
+    _cost: float = 0.0
+    _since: int = 0
+    _response: float = 0.0
+
+    def reset(self) -> None:
+        """Forget the tracked shift (a new stream, or frames lost)."""
+        self._last, self._cost, self._since, self._response = None, 0.0, 0, 0.0
 
     def prepare(self, img: np.ndarray, exclude: np.ndarray | None) -> Reduced:
         """The reduced image of one frame and its warm-candidate mask (keep it for the next call)."""
@@ -52,14 +76,48 @@ class ShiftEstimator:
             keep = cv2.dilate(ex.astype(np.uint8), np.ones((5, 5), np.uint8)) == 0
         if self._window is None or self._window.shape != small.shape:
             self._window = cv2.createHanningWindow((small.shape[1], small.shape[0]), cv2.CV_32F)
-        # Each frame is the current one once and the previous one once: its painted image and
-        # gradients are made here, once.
+        # Each frame is the current one once and the previous one once: its gradients are made
+        # here, once.
         gx = cv2.Scharr(small, cv2.CV_32F, 1, 0, scale=1.0 / 32.0)
         gy = cv2.Scharr(small, cv2.CV_32F, 0, 1, scale=1.0 / 32.0)
-        return Reduced(small, keep, _paint(small, keep), gx, gy)
+        return Reduced(small, keep, gx, gy)
 
     def shift(self, prev: Reduced, cur: Reduced) -> tuple[float, float, float]:
-        """(dx, dy, response) in full-resolution pixels between two ``prepare`` results.
+        """(dx, dy, response) in full-resolution pixels between two ``prepare`` results
+        (``response``: that of the last full search's phase-correlation peak)."""
+        best = None
+        if self._last is not None and self._since < self.search_every:
+            best = self._track(prev, cur, *self._last)
+            if best is not None and best[0] > TRACK_COST_RATIO * self._cost + 1e-6:
+                best = None
+        if best is None:
+            best = self.search(prev, cur)
+            if best is not None:
+                self._since, self._response = 0, best[3]
+                if self._last is not None:  # the track may still be the better of the two
+                    tracked = self._track(prev, cur, *self._last)
+                    if tracked is not None and tracked[0] < best[0]:
+                        best = tracked
+        if best is None:
+            self._last = None
+            return 0.0, 0.0, 0.0
+        cost, dx, dy = best[:3]
+        self._since += 1
+        self._cost = cost if self._last is None else (1.0 - COST_EMA) * self._cost + COST_EMA * cost
+        self._last = (dx, dy)
+        f = self._factor
+        return dx * f, dy * f, self._response
+
+    def _track(self, prev: Reduced, cur: Reduced, dx: float, dy: float) -> tuple[float, float, float, float] | None:
+        """(cost, dx, dy, 0) of Lucas–Kanade steps from (dx, dy), or None if they moved far."""
+        keep = _background(prev, cur, dx, dy)
+        tx, ty = refine_shift(prev.img, cur.img, dx, dy, weights=keep, grads=(cur.gx, cur.gy), steps=2)
+        if max(abs(tx - dx), abs(ty - dy)) > TRACK_STEP_PX:
+            return None
+        return _residual(prev.img, cur.img, tx, ty, _background(prev, cur, tx, ty)), tx, ty, 0.0
+
+    def search(self, prev: Reduced, cur: Reduced) -> tuple[float, float, float, float] | None:
+        """(cost, dx, dy, response) in reduced pixels by a full search, or None if no peak.
 
         Two candidates: phase correlation of the whole images, and of the images with the warm
         candidates painted over (in a plain scene a walking person can dominate the first;
@@ -67,12 +125,13 @@ class ShiftEstimator:
         a Lucas–Kanade step over the background only, and the one that leaves the smaller
         background residual wins.
         """
+        self.searches += 1
         h, w = cur.img.shape
         limit = 0.25 * min(h, w)  # farther than this the match is not a camera step (an FFC, a cut)
         starts = []
         pairs = [(prev.img, cur.img)]
         if prev.background is not None or cur.background is not None:
-            pairs.append((prev.painted, cur.painted))
+            pairs.append((_paint(prev.img, prev.background), _paint(cur.img, cur.background)))
         for a, b in pairs:
             (dx, dy), response = cv2.phaseCorrelate(a, b, self._window)
             if response >= MIN_RESPONSE and max(abs(dx), abs(dy)) < limit:
@@ -88,10 +147,7 @@ class ShiftEstimator:
             cost = _residual(prev.img, cur.img, dx, dy, _background(prev, cur, dx, dy))
             if best is None or cost < best[0]:
                 best = (cost, dx, dy, response)
-        if best is None:
-            return 0.0, 0.0, 0.0
-        f = self._factor
-        return best[1] * f, best[2] * f, best[3]
+        return best
 
 
 def _paint(img: np.ndarray, background: np.ndarray | None) -> np.ndarray:
@@ -127,11 +183,10 @@ def _background(prev: Reduced, cur: Reduced, dx: float, dy: float) -> np.ndarray
 
 class Reduced(NamedTuple):
     """A frame reduced for global-shift estimation; ``background`` is False on warm candidates,
-    ``painted`` the image with them painted over, (``gx``, ``gy``) its gradients."""
+    (``gx``, ``gy``) the image's gradients."""
 
     img: np.ndarray
     background: np.ndarray | None
-    painted: np.ndarray
     gx: np.ndarray
     gy: np.ndarray
 
