@@ -31,6 +31,14 @@ def register(sub: argparse._SubParsersAction, parent: argparse.ArgumentParser) -
                         "or the paper's ratio to the frame mean (eq. 1-5)")
     p.add_argument("--min-area-frac", type=float, default=None,
                    help="smallest blob as a fraction of the image area (default 1/4000, paper's B_min)")
+    p.add_argument("--focal-px", type=float, default=None,
+                   help="focal length in pixels: with --camera-height/--pitch or --poses, a scale prior "
+                        "(blobs of a size no person could have where they stand score under 0.5)")
+    p.add_argument("--camera-height", type=float, default=None, metavar="M", help="camera height over flat ground, metres")
+    p.add_argument("--pitch", type=float, default=None, metavar="DEG", help="camera tilt below the horizon (90 = straight down)")
+    p.add_argument("--poses", metavar="CSV",
+                   help="per-image pose: CSV with header file,height_m,pitch_deg (file = image file name); "
+                        "images not listed take --camera-height/--pitch if given")
     p.add_argument("--palette", default="iron", help="palette of --render")
     p.set_defaults(func=run)
 
@@ -50,14 +58,15 @@ def run(args: argparse.Namespace) -> int:
         if src.count == 1 and args.mode in ("still", "moving"):
             raise DetectError(f"{args.source}: a single frame shows no motion; use --mode single or auto")
         extra = {} if args.min_area_frac is None else {"min_area_frac": args.min_area_frac}
+        ground, poses = _ground_from_args(args)
         det = Detector(mode=args.mode, fps=src.fps, min_score=args.min_score,
                        paper_fusion=args.paper_fusion,
                        background_frac="auto" if args.background_frac is None else args.background_frac,
-                       agc_threshold=args.agc_threshold, **extra)
+                       agc_threshold=args.agc_threshold, ground=ground, **extra)
         n = 0
         for frame in progress(src, total=src.count, desc="detect"):
             n += 1
-            dets = det.update(frame)
+            dets = det.update(frame, ground=poses.get(str(frame.meta.get("file", ""))))
             for (x, y, w, h), s in zip(dets.boxes_xywh, dets.scores):
                 rows.append(f"{n},-1,{x:.0f},{y:.0f},{w:.0f},{h:.0f},{s:.4f},-1,-1,-1")
             if args.json:
@@ -100,6 +109,49 @@ def run(args: argparse.Namespace) -> int:
     print(f"{n} frames, {sum(1 for r in rows if float(r.split(',')[6]) >= OPERATING_SCORE)} detections "
           f"at score >= {OPERATING_SCORE} ({len(rows)} candidates written)")
     return 0
+
+
+def _ground_from_args(args: argparse.Namespace) -> tuple[Any, dict[str, Any]]:
+    """(constant GroundView or None, {file name: GroundView}) of the scale-prior options."""
+    from thermscout.detect import GroundView
+
+    pose_given = args.camera_height is not None or args.pitch is not None
+    if (pose_given or args.poses) and args.focal_px is None:
+        raise ConfigError("a camera pose (--camera-height/--pitch or --poses) needs --focal-px")
+    if args.focal_px is not None and not (pose_given or args.poses):
+        raise ConfigError("--focal-px needs a camera pose: --camera-height and --pitch, or --poses")
+    if pose_given and (args.camera_height is None or args.pitch is None):
+        raise ConfigError("give --camera-height and --pitch together")
+    ground = GroundView(args.camera_height, args.pitch, args.focal_px) if pose_given else None
+    return ground, ({} if not args.poses else read_poses(Path(args.poses), args.focal_px))
+
+
+def read_poses(path: Path, focal_px: float) -> dict[str, Any]:
+    """{file name: GroundView} from a CSV with header ``file,height_m,pitch_deg``."""
+    import csv
+
+    from thermscout.detect import GroundView
+
+    try:
+        with path.open(newline="") as fh:
+            rows = list(csv.reader(fh))
+    except OSError as err:
+        raise SourceError(f"{path}: cannot read ({err.strerror or err})") from err
+    except UnicodeDecodeError as err:
+        raise SourceError(f"{path}: not a text CSV") from err
+    if not rows or [c.strip() for c in rows[0][:3]] != ["file", "height_m", "pitch_deg"]:
+        raise ConfigError(f"{path}: the first line must be the header file,height_m,pitch_deg")
+    poses: dict[str, Any] = {}
+    for k, row in enumerate(rows[1:], start=2):
+        if not row or not "".join(row).strip():
+            continue
+        try:
+            poses[row[0].strip()] = GroundView(float(row[1]), float(row[2]), focal_px)
+        except (IndexError, ValueError, ConfigError) as err:
+            raise ConfigError(f"{path} line {k}: want file,height_m,pitch_deg ({err})") from err
+    if not poses:
+        raise ConfigError(f"{path}: no poses")
+    return poses
 
 
 def _write(path: Path, text: str) -> None:

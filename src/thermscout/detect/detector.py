@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from collections import deque
+from dataclasses import replace
 from collections.abc import Callable
 
 import cv2
@@ -13,6 +14,7 @@ from thermscout.detect.errors import DetectError
 from thermscout.detect.flow import LK_WINDOW, MU_HARD, MU_SOFT, PAPER_FPS, lucas_kanade, moments_image, refined_moments
 from thermscout.detect.fusion import Blob, fuse, split_people
 from thermscout.detect.occlusion import MergeKeeper
+from thermscout.detect.scale import SIZE_CAP, GroundView
 from thermscout.detect.motion import ModeSwitch, Reduced, ShiftEstimator, compensate, valid_mask
 from thermscout.detect.static import (
     BACKGROUND_FRAC,
@@ -51,7 +53,9 @@ class Detector:
     people seen apart just before is cut back into them (``occlusion.py``; not in single mode).
     ``agc_threshold``: for 8-bit AGC frames, ``"contrast"`` (the kelvin variant's contrast to the
     local background, in grey levels: ``static.agc_masks``) or ``"paper"`` (eq. 1-5 as published:
-    a ratio to the frame mean).
+    a ratio to the frame mean).  ``ground``: the camera's pose over flat ground (``scale.py``), a
+    scale prior: blobs of a size no person could have where they stand score under 0.5;
+    ``update(..., ground=)`` sets it per frame.
     """
 
     def __init__(
@@ -72,6 +76,7 @@ class Detector:
         grow: bool = True,
         keep_merges: bool = True,
         agc_threshold: str = "contrast",
+        ground: GroundView | None = None,
     ) -> None:
         if mode not in MODES:
             raise ConfigError(f"mode must be one of {', '.join(MODES)}, got {mode!r}")
@@ -89,6 +94,8 @@ class Detector:
             raise ConfigError(f"background_frac must be in (0, 1], got {background_frac}")
         if agc_threshold not in AGC_THRESHOLDS:
             raise ConfigError(f"agc_threshold must be one of {', '.join(AGC_THRESHOLDS)}, got {agc_threshold!r}")
+        if ground is not None and not isinstance(ground, GroundView):
+            raise ConfigError(f"ground must be a GroundView, got {type(ground).__name__}")
         if verifier is not None and not callable(verifier):
             raise ConfigError("verifier must be callable (frame, detections) -> Detections")
         self.mode = mode
@@ -105,6 +112,7 @@ class Detector:
         self.grow = grow
         self.keep_merges = keep_merges
         self.agc_threshold = agc_threshold
+        self.ground = ground
         self._merges = MergeKeeper(self.fps)
         # Subtract the frame one paper frame interval (1/5 s) back, so θ = 20 sees the motion
         # the paper's 5 fps camera saw, at any frame rate.
@@ -128,10 +136,15 @@ class Detector:
         self.motion_frac = np.zeros(0)
         self.mode_now = "still" if self.mode in ("auto", "single") else self.mode
 
-    def update(self, frame: Frame | np.ndarray, *, moving: bool | None = None) -> Detections:
-        """Detections in ``frame`` (uint8 arrays are AGC, float32 arrays kelvin)."""
+    def update(self, frame: Frame | np.ndarray, *, moving: bool | None = None,
+               ground: GroundView | None = None) -> Detections:
+        """Detections in ``frame`` (uint8 arrays are AGC, float32 arrays kelvin); ``ground``: the
+        camera pose of this frame (default: the detector's ``ground``)."""
         frame = check_frame(_as_frame(frame))
         self._check_stream(frame)
+        if ground is not None and not isinstance(ground, GroundView):
+            raise ConfigError(f"ground must be a GroundView, got {type(ground).__name__}")
+        view = ground or self.ground
         shape = frame.shape
         img = static_image(frame)
         if frame.units is Units.AGC and self.agc_threshold == "contrast":
@@ -152,7 +165,7 @@ class Detector:
                           ties=ties, soft=soft)
         if self.mode == "single":
             self.camera_shift = None
-            return self._finish(frame, fuse(st, None, kind="static", min_score=self.min_score))
+            return self._finish(frame, fuse(st, None, kind="static", min_score=self.min_score), view)
 
         mimg = motion_image(frame, img)
         self._measure_shift(mimg, exclude, moving)
@@ -177,7 +190,7 @@ class Detector:
                 blobs = fuse(st, motion, kind="subtraction", paper=self.paper_fusion,
                              min_score=self.min_score, motion_labels=(dl[0], dl[1], dl[2]))
         self._remember(mimg)
-        return self._finish(frame, blobs)
+        return self._finish(frame, blobs, view)
 
     # -- stages -----------------------------------------------------------------------------
 
@@ -248,11 +261,15 @@ class Detector:
             raise DetectError(f"frame {frame.index} is {frame.units.value}, the stream started in {self._units.value}")
         self._size, self._units = size, frame.units
 
-    def _finish(self, frame: Frame, blobs: list[Blob]) -> Detections:
+    def _finish(self, frame: Frame, blobs: list[Blob], view: GroundView | None) -> Detections:
         if self.split:
             blobs = split_people(blobs)
         if self.keep_merges and self.mode != "single":
             blobs = self._merges.apply(blobs, frame.shape)
+        if view is not None and blobs:
+            ok = view.plausible(np.array([b.box_xywh for b in blobs], dtype=np.float64), frame.shape[0])
+            blobs = [b if k else replace(b, score=min(b.score, SIZE_CAP)) for b, k in zip(blobs, ok)]
+            blobs = [b for b in blobs if b.score >= self.min_score]
         # Motion evidence per detection, before the verifier (0 in single mode).
         self.motion_frac = np.array([b.motion_frac for b in blobs])
         if blobs:
