@@ -42,7 +42,7 @@ def test_person_size_follows_the_ground_geometry():
 def test_plausible_sizes():
     view = GroundView(100.0, 90.0, 1000.0)  # expected √(w·h) ≈ 3.9 px at the centre
     e = float(view.person_px(256.0, 512))
-    boxes = np.array([[300, 250, e, e], [300, 240, 4 * e, 4 * e], [300, 254, 0.3 * e, 0.3 * e]])
+    boxes = np.array([[300, 250, e, e], [300, 240, 4 * e, 4 * e], [300, 254, 0.15 * e, 0.15 * e]])
     boxes[:, 1] = 256 - boxes[:, 3]  # feet on the centre row
     assert view.plausible(boxes, 512).tolist() == [True, False, False]
     level = GroundView(1.0, 0.0, 500.0)
@@ -81,8 +81,8 @@ def test_detector_caps_what_cannot_be_a_person_there():
     view = GroundView(100.0, 90.0, 1471.0)
     prior = Detector(mode="single", min_area_frac=1 / 20000, min_score=0.0, ground=view).update(frame)
     assert _best(prior, person) >= 0.5 and 0.0 < _best(prior, car) <= 0.3
-    # per frame: a camera 4× lower makes the car person-sized
-    low = Detector(mode="single", min_area_frac=1 / 20000, min_score=0.0).update(frame, ground=GroundView(25.0, 90.0, 1471.0))
+    # per frame: a camera ten times lower makes the car person-sized and the person a speck
+    low = Detector(mode="single", min_area_frac=1 / 20000, min_score=0.0).update(frame, ground=GroundView(10.0, 90.0, 1471.0))
     assert _best(low, car) >= 0.5 and _best(low, person) <= 0.3
 
 

@@ -6,10 +6,10 @@ focal length ``focal_px`` sees the ground point of image row v along a ray depre
 there shows a box of about W × (H cos α + D sin α) metres (shoulder width, height foreshortened
 by the view from above, body depth), so √(w·h) ≈ f / R · √(W (H cos α + D sin α)) pixels.
 
-Warm blobs far larger than that (cars, roofs, road patches) or far smaller (a hand-warm stone)
-are not a person at that place: their score is capped under the operating point.  The window
-is wide (the blob of a person is its warm core, annotation boxes are larger, people sit, crouch
-or lie), so it rejects what cannot be a person, not what looks unusual.
+Warm blobs far larger than that (cars, roofs, road patches) or far smaller (a warm stone) are
+not a person at that place: their score is capped under the operating point.  The window is
+wide (the blob of a person is its warm core, people sit, crouch, lie or are half hidden), so it
+rejects what cannot be a person, not what looks unusual.
 """
 
 from __future__ import annotations
@@ -23,8 +23,11 @@ from thermscout.errors import ConfigError
 
 # A standing adult: shoulder width, height, depth (metres).
 BODY_W_M, BODY_H_M, BODY_D_M = 0.5, 1.7, 0.3
-# Blobs with √(w·h) outside [SIZE_LO, SIZE_HI] × the expected size score at most SIZE_CAP.
-SIZE_LO, SIZE_HI = 0.6, 2.4
+# Blobs with √(w·h) outside [SIZE_LO, SIZE_HI] × the expected size score at most SIZE_CAP.  The
+# lower bound only rejects specks smaller than a head and shoulders (a victim half buried still
+# counts); on the HIT-UAV train split F did not change between 0.25 and 0.6, nor between upper
+# bounds 2.0 and 2.4 (3.0 let cars through).
+SIZE_LO, SIZE_HI = 0.25, 2.4
 SIZE_CAP = 0.3
 # Rays less depressed than this meet the ground too far away (or not at all): no prior there.
 MIN_DEPRESSION_DEG = 2.0
