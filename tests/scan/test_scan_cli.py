@@ -188,6 +188,9 @@ def test_realtime_drops_frames_it_cannot_keep_up_with(recording, tmp_path):
         (["scan", "x.npy", "--demo", "--out", "{out}"], "either SOURCE or --demo"),
         (["scan", "/no/such/dir", "--out", "{out}"], "no such file"),
         (["scan", "--demo", "--frames", "0", "--out", "{out}"], ""),
+        (["scan", "--demo", "--out", "{out}", "--focal-px", "400"], "needs a camera pose"),
+        (["scan", "--demo", "--out", "{out}", "--pitch", "10", "--camera-height", "0.5"], "needs --focal-px"),
+        (["scan", "--demo", "--out", "{out}", "--pitch", "100", "--camera-height", "0.5", "--focal-px", "400"], "pitch_deg"),
     ],
 )
 def test_user_errors_are_one_line(tmp_path, capsys, argv, match):

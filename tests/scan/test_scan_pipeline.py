@@ -368,3 +368,26 @@ def test_large_frames_are_searched_reduced_and_answered_at_full_size(tmp_path):
             matched += bool(ious) and max(ious) >= 0.8
     assert matched >= 0.9 * sum(len(f) for f in runs["full"])
 
+
+
+def test_scale_prior_holds_on_reduced_frames(tmp_path):
+    """A camera pose (scale prior) gives the same verdicts when 640x512 frames are searched at
+    half size: the reduced image is seen through a lens of half the focal length."""
+    from thermscout.detect import GroundView
+
+    rng = np.random.default_rng(4)
+    img = 90 + cv2.GaussianBlur(rng.normal(0, 1, (512, 640)).astype(np.float32), (0, 0), 3) * 20
+    yy, xx = np.mgrid[0:512, 0:640]
+    img[((xx - 200) / 3.5) ** 2 + ((yy - 256) / 5.5) ** 2 < 1] = 200  # person-sized
+    img[((xx - 420) / 9.0) ** 2 + ((yy - 250) / 18.0) ** 2 < 1] = 200  # car-sized, 100 m below
+    frame = Frame(np.clip(img, 0, 255).astype(np.uint8), 0.0, Units.AGC)
+    view = GroundView(100.0, 90.0, 1471.0)
+    for limit in (None, 400):
+        p = ScanPipeline(tmp_path / str(limit), fps=30.0, mode="still", config={
+            "clips": False, "detect_max_width": limit,
+            "detector": {"ground": view, "min_area_frac": 1 / 20000, "min_score": 0.0}})
+        d = p.process(frame).detections
+        p.close()
+        near = {name: max((s for b, s in zip(d.boxes_xywh, d.scores) if abs(b[0] + b[2] / 2 - cx) < 8), default=0.0)
+                for name, cx in (("person", 200), ("car", 420))}
+        assert near["person"] >= 0.5 and 0.0 < near["car"] <= 0.3, (limit, near)

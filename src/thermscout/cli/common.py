@@ -10,6 +10,7 @@ from collections.abc import Iterable, Iterator
 from types import FrameType
 from typing import Any, TypeVar
 
+from thermscout.errors import ConfigError
 from thermscout.io import UNITS_CHOICES, FrameSource, open_source
 
 T = TypeVar("T")
@@ -35,6 +36,30 @@ def add_source_options(p: argparse.ArgumentParser) -> None:
 
 def open_from_args(args: argparse.Namespace) -> FrameSource:
     return open_source(args.source, fps=args.fps, units=args.units, topic=args.topic)
+
+
+def add_pose_args(p: argparse.ArgumentParser) -> None:
+    """--focal-px, --camera-height, --pitch: the camera's pose over flat ground (a scale prior)."""
+    p.add_argument("--focal-px", type=float, default=None,
+                   help="focal length in pixels: with a camera pose, a scale prior (blobs of a size no "
+                        "person could have where they stand score under 0.5)")
+    p.add_argument("--camera-height", type=float, default=None, metavar="M", help="camera height over flat ground, metres")
+    p.add_argument("--pitch", type=float, default=None, metavar="DEG", help="camera tilt below the horizon (90 = straight down)")
+
+
+def ground_from_args(args: argparse.Namespace, *, per_image: bool = False) -> Any:
+    """The GroundView of ``add_pose_args`` (None without a pose); ``per_image``: poses may also
+    come per image (``--poses``), so --focal-px alone is fine there."""
+    from thermscout.detect import GroundView
+
+    pose = args.camera_height is not None or args.pitch is not None
+    if pose and (args.camera_height is None or args.pitch is None):
+        raise ConfigError("give --camera-height and --pitch together")
+    if pose and args.focal_px is None:
+        raise ConfigError("a camera pose (--camera-height/--pitch) needs --focal-px")
+    if args.focal_px is not None and not pose and not per_image:
+        raise ConfigError("--focal-px needs a camera pose: --camera-height and --pitch")
+    return GroundView(args.camera_height, args.pitch, args.focal_px) if pose else None
 
 
 def progress(items: Iterable[T], *, total: int | None, desc: str, unit: str = "frame") -> Iterator[T]:

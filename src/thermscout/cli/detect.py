@@ -7,7 +7,7 @@ import json
 from pathlib import Path
 from typing import Any
 
-from thermscout.cli.common import open_from_args, progress
+from thermscout.cli.common import add_pose_args, ground_from_args, open_from_args, progress
 from thermscout.errors import ConfigError, SourceError
 
 OPERATING_SCORE = 0.5
@@ -31,11 +31,7 @@ def register(sub: argparse._SubParsersAction, parent: argparse.ArgumentParser) -
                         "or the paper's ratio to the frame mean (eq. 1-5)")
     p.add_argument("--min-area-frac", type=float, default=None,
                    help="smallest blob as a fraction of the image area (default 1/4000, paper's B_min)")
-    p.add_argument("--focal-px", type=float, default=None,
-                   help="focal length in pixels: with --camera-height/--pitch or --poses, a scale prior "
-                        "(blobs of a size no person could have where they stand score under 0.5)")
-    p.add_argument("--camera-height", type=float, default=None, metavar="M", help="camera height over flat ground, metres")
-    p.add_argument("--pitch", type=float, default=None, metavar="DEG", help="camera tilt below the horizon (90 = straight down)")
+    add_pose_args(p)
     p.add_argument("--poses", metavar="CSV",
                    help="per-image pose: CSV with header file,height_m,pitch_deg (file = image file name); "
                         "images not listed take --camera-height/--pitch if given")
@@ -113,16 +109,11 @@ def run(args: argparse.Namespace) -> int:
 
 def _ground_from_args(args: argparse.Namespace) -> tuple[Any, dict[str, Any]]:
     """(constant GroundView or None, {file name: GroundView}) of the scale-prior options."""
-    from thermscout.detect import GroundView
-
-    pose_given = args.camera_height is not None or args.pitch is not None
-    if (pose_given or args.poses) and args.focal_px is None:
-        raise ConfigError("a camera pose (--camera-height/--pitch or --poses) needs --focal-px")
-    if args.focal_px is not None and not (pose_given or args.poses):
+    ground = ground_from_args(args, per_image=True)
+    if args.poses and args.focal_px is None:
+        raise ConfigError("--poses needs --focal-px")
+    if args.focal_px is not None and ground is None and not args.poses:
         raise ConfigError("--focal-px needs a camera pose: --camera-height and --pitch, or --poses")
-    if pose_given and (args.camera_height is None or args.pitch is None):
-        raise ConfigError("give --camera-height and --pitch together")
-    ground = GroundView(args.camera_height, args.pitch, args.focal_px) if pose_given else None
     return ground, ({} if not args.poses else read_poses(Path(args.poses), args.focal_px))
 
 

@@ -17,7 +17,7 @@ from collections.abc import Iterator
 from pathlib import Path
 from typing import Any
 
-from thermscout.cli.common import StopSignals, add_source_options, progress
+from thermscout.cli.common import StopSignals, add_pose_args, add_source_options, ground_from_args, progress
 from thermscout.errors import ConfigError, FrameError, SourceError, ThermscoutError
 from thermscout.io import open_source
 from thermscout.radiometry.palette import PALETTES
@@ -47,6 +47,7 @@ def register(sub: argparse._SubParsersAction, parent: argparse.ArgumentParser) -
                    help="finish when no frame arrives for S seconds (default 10 for recordings, never for live)")
     p.add_argument("--no-clips", action="store_true", help="do not record alarm clips")
     p.add_argument("--palette", choices=PALETTES, default="iron", help="false-colour palette of clips and thumbnails")
+    add_pose_args(p)
     p.set_defaults(func=run)
 
 
@@ -96,7 +97,10 @@ def run(args: argparse.Namespace) -> int:
         raise ConfigError(f"--stall-timeout must be >= 0, got {args.stall_timeout}")
     frames, fps, count, name, live, src = _open(args)
     stall_s = args.stall_timeout if args.stall_timeout is not None else (0.0 if live else 10.0)
-    config = {"clips": not args.no_clips, "palette": args.palette}
+    config: dict[str, Any] = {"clips": not args.no_clips, "palette": args.palette}
+    ground = ground_from_args(args)
+    if ground is not None:
+        config["detector"] = {"ground": ground}
     try:
         pipeline = ScanPipeline(Path(args.out), fps=fps, mode=args.mode, config=config, source=name)
     except BaseException:

@@ -366,7 +366,9 @@ class ScanPipeline:
         if k == 1:
             return self.detector.update(frame, moving=moving)
         small = cv2.resize(frame.data, (w // k, h // k), interpolation=cv2.INTER_AREA)
-        d = self.detector.update(replace(frame, data=small), moving=moving)
+        view = self.detector.ground  # a scale prior sees the reduced image through a k× shorter lens
+        d = self.detector.update(replace(frame, data=small), moving=moving,
+                                 ground=None if view is None else replace(view, focal_px=view.focal_px / k))
         boxes = np.asarray(d.boxes_xywh, dtype=np.float64) * k
         boxes[:, 2] = np.minimum(boxes[:, 2], w - boxes[:, 0])
         boxes[:, 3] = np.minimum(boxes[:, 3], h - boxes[:, 1])
