@@ -93,3 +93,19 @@ def test_missing_bag_is_a_source_error(tmp_path: Path) -> None:
 
     with pytest.raises(SourceError, match="no such file"):
         process_bag(tmp_path / "none.bag", out_dir=tmp_path / "out")
+
+
+def test_bag_cli_passes_the_camera_pose_on(tmp_path: Path) -> None:
+    """A pose under which nobody in view could be a person (200 m up, a 100 px lens): no alarm;
+    the same bag without it raises one."""
+    import json
+
+    from thermscout.cli import main
+
+    bag = tmp_path / "run.bag"
+    _write_bag(bag, 16, moving_from=99)
+    assert main(["ros", "bag", str(bag), "--out", str(tmp_path / "plain")]) == 0
+    assert main(["ros", "bag", str(bag), "--out", str(tmp_path / "posed"), "--camera-height", "200",
+                 "--pitch", "90", "--focal-px", "100"]) == 0
+    alarms = {name: json.loads((tmp_path / name / "victims.json").read_text())["alarms"] for name in ("plain", "posed")}
+    assert alarms["plain"] >= 1 and alarms["posed"] == 0

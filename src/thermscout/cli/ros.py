@@ -9,8 +9,9 @@ import argparse
 import itertools
 import logging
 from pathlib import Path
+from typing import Any
 
-from thermscout.cli.common import add_source_options, open_from_args
+from thermscout.cli.common import add_pose_args, add_source_options, ground_from_args, open_from_args
 from thermscout.errors import ConfigError
 from thermscout.types import Frame
 
@@ -58,6 +59,7 @@ def register(subparsers: argparse._SubParsersAction, source_parent: argparse.Arg
         "/thermscout/{image_color,victims,alarms,markers}, write OUT like `thermscout scan`.",
     )
     _station_options(st)
+    add_pose_args(st)
     st.add_argument("--start-master", action="store_true",
                     help="start a ROS master when none answers (the station hosts it)")
     st.add_argument("--master", default=None, metavar="URI", help="ROS master (default $ROS_MASTER_URI)")
@@ -91,6 +93,7 @@ def register(subparsers: argparse._SubParsersAction, source_parent: argparse.Arg
         "motion comes from the bag's odometry topic when it has one.",
     )
     _station_options(bg)
+    add_pose_args(bg)
     bg.add_argument("--odom-topic", default="/odom", help="nav_msgs/Odometry topic in the bag")
     bg.set_defaults(func=_bag)
 
@@ -188,7 +191,7 @@ def _station(args: argparse.Namespace) -> int:
         station = run_station(args.out, uri=args.master, start_master=args.start_master,
                               ros_home=args.ros_home, fps=args.fps, mode=args.mode,
                               mcap_path=args.mcap, console=console, palette=args.palette,
-                              queue_s=args.queue_s)
+                              queue_s=args.queue_s, config=_pose_config(args))
     finally:
         if console is not None:
             console.stop()
@@ -223,10 +226,16 @@ def _bag(args: argparse.Namespace) -> int:
 
     result = process_bag(args.source, out_dir=args.out, fps=args.fps, units=args.units,
                          topic=args.topic, mode=args.mode, mcap_path=args.mcap,
-                         palette=args.palette, odom_topic=args.odom_topic)
+                         palette=args.palette, odom_topic=args.odom_topic, config=_pose_config(args))
     print(f"{result['processed']} images processed, {result['alarms']} alarms "
           f"({result['moving_frames']} moving by odometry); results in {args.out}")
     return 0
+
+
+def _pose_config(args: argparse.Namespace) -> dict[str, Any] | None:
+    """ScanConfig options of a camera pose (a scale prior), or None."""
+    ground = ground_from_args(args)
+    return None if ground is None else {"detector": {"ground": ground}}
 
 
 def _msg_path(_args: argparse.Namespace) -> int:

@@ -60,8 +60,9 @@ def _moving_flags(frames: Any, twists: list[Any], motion: OdomMotion) -> Iterato
 def process_bag(source: str | Path, *, out_dir: Path, fps: float | None = None,
                 units: str = "auto", topic: str | None = None, mode: str = "auto",
                 mcap_path: Path | None = None, palette: str = "iron",
-                odom_topic: str = "/odom") -> dict[str, Any]:
-    """Run the scan pipeline over ``source`` (a bag, or any thermscout source); what it did."""
+                odom_topic: str = "/odom", config: dict[str, Any] | None = None) -> dict[str, Any]:
+    """Run the scan pipeline over ``source`` (a bag, or any thermscout source); what it did.
+    ``config``: ScanConfig options (e.g. ``{"detector": {"ground": GroundView(...)}}``)."""
     from thermscout.ros.mcap_out import McapResults
     from thermscout.scan import ScanPipeline
 
@@ -74,7 +75,7 @@ def process_bag(source: str | Path, *, out_dir: Path, fps: float | None = None,
             raise SourceError(f"{path}: cannot read odometry from {odom_topic}: {err}") from err
         if twists:
             log.info("%d odometry messages on %s pick still/moving", len(twists), odom_topic)
-        pipeline = ScanPipeline(out_dir, fps=src.fps, mode=mode, source=str(path))
+        pipeline = ScanPipeline(out_dir, fps=src.fps, mode=mode, source=str(path), config=config)
         mcap = McapResults(mcap_path) if mcap_path else None
         try:
             for frame, moving in _moving_flags(src, twists, OdomMotion()):
