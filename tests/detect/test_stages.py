@@ -160,3 +160,19 @@ def test_mode_switch_hysteresis():
     assert [sw.update(s) for s in (0.3, 0.1, 0.1, 0.1, 0.1)] == ["moving"] * 4 + ["moving"]
     assert sw.update(0.1) == "still"
     assert sw.update(0.0, moving=True) == "moving"  # odometry wins
+
+
+def test_lk_in_a_box_is_the_full_frames_flow_inside_it():
+    """The detector computes the flow only in its candidates' box, widened by the LK reach: the
+    flow there is the full frame's."""
+    from thermscout.detect.flow import LK_WINDOW, lk_ridge
+
+    prev = _textured(5, (128, 160))
+    cur = compensate(prev, 0.8, -0.4)
+    ridge = lk_ridge(cur)
+    u, v = lucas_kanade(prev, cur, ridge=ridge)
+    y0, y1, x0, x1 = 30, 90, 40, 120
+    m = LK_WINDOW // 2 + 2
+    ub, vb = lucas_kanade(prev[y0 - m:y1 + m, x0 - m:x1 + m], cur[y0 - m:y1 + m, x0 - m:x1 + m], ridge=ridge)
+    np.testing.assert_allclose(ub[m:-m, m:-m], u[y0:y1, x0:x1], atol=1e-4)
+    np.testing.assert_allclose(vb[m:-m, m:-m], v[y0:y1, x0:x1], atol=1e-4)

@@ -11,7 +11,17 @@ import numpy as np
 
 from thermscout.detect.difference import DIFF_THRESHOLD, moving_mask
 from thermscout.detect.errors import DetectError
-from thermscout.detect.flow import LK_WINDOW, MU_HARD, MU_SOFT, PAPER_FPS, lucas_kanade, moments_image, refined_moments
+from thermscout.detect.flow import (
+    LK_WINDOW,
+    MU_HARD,
+    MU_SOFT,
+    OPEN_SIZE,
+    PAPER_FPS,
+    lk_ridge,
+    lucas_kanade,
+    moments_image,
+    refined_moments,
+)
 from thermscout.detect.fusion import Blob, fuse, split_people
 from thermscout.detect.occlusion import MergeKeeper
 from thermscout.detect.scale import SIZE_CAP, GroundView
@@ -19,6 +29,8 @@ from thermscout.detect.motion import ModeSwitch, Reduced, ShiftEstimator, compen
 from thermscout.detect.static import (
     BACKGROUND_FRAC,
     MIN_AREA_FRAC,
+    SUB_AREA_FRAC,
+    StaticResult,
     agc_masks,
     kelvin_masks,
     min_area_px,
@@ -32,6 +44,8 @@ from thermscout.errors import ConfigError
 from thermscout.types import Detections, Frame, Units
 
 MODES = ("auto", "still", "moving", "single")
+# The LK ridge follows the sensor noise, measured again every this many flow frames.
+RIDGE_EVERY = 15
 AGC_THRESHOLDS = ("contrast", "paper")
 Verifier = Callable[[Frame, Detections], Detections]
 
@@ -128,6 +142,8 @@ class Detector:
         self._history: deque[tuple[np.ndarray, float, float]] = deque(maxlen=self.diff_lag)
         self._prev_small: Reduced | None = None
         self._prev_flow: np.ndarray | None = None
+        self._ridge: float | None = None
+        self._ridge_age = 0
         self._offset = (0.0, 0.0)
         self._switch.reset()
         self._shift.reset()
@@ -175,7 +191,7 @@ class Detector:
         )
         self.mode_now = mode
         if mode == "moving":
-            motion = self._flow(mimg)
+            motion = self._flow(mimg, st)
             blobs = fuse(st, motion, kind="flow", paper=self.paper_fusion, min_score=self.min_score)
         else:
             motion = self._subtraction(mimg, ties)
@@ -218,20 +234,34 @@ class Detector:
             valid = valid_mask(mimg.shape, dx, dy, margin=2)
         return moving_mask(prev, mimg, theta=self.diff_threshold, ties=ties, valid=valid)
 
-    def _flow(self, mimg: np.ndarray) -> np.ndarray | None:
+    def _flow(self, mimg: np.ndarray, st: StaticResult) -> np.ndarray | None:
         h, w = mimg.shape
         small = self._flow_image(mimg)
         prev, self._prev_flow = self._prev_flow, small
         if prev is None or prev.shape != small.shape:
             return None
+        fh, fw = small.shape
+        if self._ridge is None or self._ridge_age >= RIDGE_EVERY:  # the sensor's noise: it drifts slowly
+            self._ridge, self._ridge_age = lk_ridge(small), 0
+        self._ridge_age += 1
+        # The flow only scores static candidates: it is computed in their box (widened by the
+        # reach of the LK window and the opening, so the flow inside it is the full frame's).
+        box = _candidate_box(st, (fw / w, fh / h), LK_WINDOW // 2 + 2 + OPEN_SIZE, (fh, fw))
+        if box is None:
+            return np.zeros((h, w), np.uint8)
+        x0, y0, x1, y1 = box
         dx, dy = self.camera_shift or (0.0, 0.0)
-        sx, sy = dx * small.shape[1] / w, dy * small.shape[0] / h
+        sx, sy = dx * fw / w, dy * fh / h
         # Warp both frames half-way, so bilinear interpolation blurs them alike: a one-sided
         # warp leaves a residue at sharp hot edges that LK reads as motion.
-        u, v = lucas_kanade(compensate(prev, sx / 2, sy / 2), compensate(small, -sx / 2, -sy / 2))
-        moments, _ = moments_image(u, v, px_scale=w / small.shape[1], angle=False)
+        a, b = compensate(prev, sx / 2, sy / 2), compensate(small, -sx / 2, -sy / 2)
+        u, v = lucas_kanade(a[y0:y1, x0:x1], b[y0:y1, x0:x1], ridge=self._ridge)
+        moments, _ = moments_image(u, v, px_scale=w / fw, angle=False)
         valid = valid_mask(small.shape, sx, sy, margin=LK_WINDOW // 2 + 2)
-        refined = refined_moments(moments, mu_soft=self.mu_soft, mu_hard=self.mu_hard, valid=valid)
+        crop = refined_moments(moments, mu_soft=self.mu_soft, mu_hard=self.mu_hard,
+                               valid=None if valid is None else valid[y0:y1, x0:x1])
+        refined = np.zeros(small.shape, np.uint8)
+        refined[y0:y1, x0:x1] = crop
         if small.shape != mimg.shape:
             refined = cv2.resize(refined, (w, h), interpolation=cv2.INTER_NEAREST)
         return refined
@@ -283,6 +313,22 @@ class Detector:
             if not isinstance(dets, Detections):
                 raise ConfigError(f"verifier returned {type(dets).__name__}, not Detections")
         return dets
+
+
+def _candidate_box(st: StaticResult, scale: tuple[float, float], margin: int,
+                   shape: tuple[int, int]) -> tuple[int, int, int, int] | None:
+    """(x0, y0, x1, y1) at ``scale`` of the blobs fusion scores (from SUB_AREA_FRAC × B_min),
+    widened by ``margin`` and clipped to ``shape``; None if there are none."""
+    s = st.stats[1:]
+    s = s[s[:, 4] >= SUB_AREA_FRAC * st.min_area]
+    if len(s) == 0:
+        return None
+    fx, fy = scale
+    x0 = max(0, int(np.floor(s[:, 0].min() * fx)) - margin)
+    y0 = max(0, int(np.floor(s[:, 1].min() * fy)) - margin)
+    x1 = min(shape[1], int(np.ceil((s[:, 0] + s[:, 2]).max() * fx)) + margin)
+    y1 = min(shape[0], int(np.ceil((s[:, 1] + s[:, 3]).max() * fy)) + margin)
+    return x0, y0, x1, y1
 
 
 def _as_frame(data: Frame | np.ndarray) -> Frame:

@@ -50,6 +50,12 @@ def noise_sigma(img: np.ndarray) -> float:
     return 1.4826 * median(np.abs(lap[::step, ::step])) / 6.0
 
 
+def lk_ridge(img: np.ndarray) -> float:
+    """The default ``ridge`` of ``lucas_kanade`` for frames like ``img``: ``LK_RIDGE_NOISE`` × the
+    gradient noise its sensor noise makes, at least ``LK_RIDGE_MIN``."""
+    return max(LK_RIDGE_MIN, LK_RIDGE_NOISE * SCHARR_NOISE_GAIN * noise_sigma(img) ** 2)
+
+
 def lucas_kanade(
     prev: np.ndarray,
     cur: np.ndarray,
@@ -68,7 +74,7 @@ def lucas_kanade(
     iy = cv2.Scharr(avg, cv2.CV_32F, 0, 1, scale=1.0 / 32.0)
     it = cur - prev
     if ridge is None:
-        ridge = max(LK_RIDGE_MIN, LK_RIDGE_NOISE * SCHARR_NOISE_GAIN * noise_sigma(cur) ** 2)
+        ridge = lk_ridge(cur)
     k = (window, window)
     sxx = cv2.boxFilter(ix * ix, -1, k)
     syy = cv2.boxFilter(iy * iy, -1, k)
