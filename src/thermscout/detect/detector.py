@@ -3,8 +3,8 @@
 from __future__ import annotations
 
 from collections import deque
-from dataclasses import replace
 from collections.abc import Callable
+from dataclasses import replace
 
 import cv2
 import numpy as np
@@ -23,9 +23,9 @@ from thermscout.detect.flow import (
     refined_moments,
 )
 from thermscout.detect.fusion import Blob, fuse, split_people
+from thermscout.detect.motion import ModeSwitch, Reduced, ShiftEstimator, compensate, valid_mask
 from thermscout.detect.occlusion import MergeKeeper
 from thermscout.detect.scale import SIZE_CAP, GroundView
-from thermscout.detect.motion import ModeSwitch, Reduced, ShiftEstimator, compensate, valid_mask
 from thermscout.detect.static import (
     BACKGROUND_FRAC,
     MIN_AREA_FRAC,
