@@ -85,19 +85,18 @@ class ShiftEstimator:
     def shift(self, prev: Reduced, cur: Reduced) -> tuple[float, float, float]:
         """(dx, dy, response) in full-resolution pixels between two ``prepare`` results
         (``response``: that of the last full search's phase-correlation peak)."""
-        best = None
-        if self._last is not None and self._since < self.search_every:
-            best = self._track(prev, cur, *self._last)
-            if best is not None and best[0] > TRACK_COST_RATIO * self._cost + 1e-6:
-                best = None
+        tracked = best = None
+        if self._last is not None:
+            tracked = self._track(prev, cur, *self._last)
+            due = self._since >= self.search_every
+            if tracked is not None and not due and tracked[0] <= TRACK_COST_RATIO * self._cost + 1e-6:
+                best = tracked
         if best is None:
             best = self.search(prev, cur)
             if best is not None:
                 self._since, self._response = 0, best[3]
-                if self._last is not None:  # the track may still be the better of the two
-                    tracked = self._track(prev, cur, *self._last)
-                    if tracked is not None and tracked[0] < best[0]:
-                        best = tracked
+                if tracked is not None and tracked[0] < best[0]:  # the track may still be the better
+                    best = tracked
         if best is None:
             self._last = None
             return 0.0, 0.0, 0.0
