@@ -377,7 +377,7 @@ def _is_glow(labels: np.ndarray, contrast: np.ndarray, hot: np.ndarray, i: int, 
     dist = cv2.distanceTransform(cv2.compare(near_hot.view(np.uint8), 0, cv2.CMP_EQ), cv2.DIST_L2, 3)
     on = labels[y:y + h, x:x + w] == i
     d = dist[y - y0:y - y0 + h, x - x0:x - x0 + w][on]
-    if np.count_nonzero(d <= reach) < 0.5 * d.size:
+    if d.size == 0 or np.count_nonzero(d <= reach) < 0.5 * d.size:
         return False
     c = contrast[y:y + h, x:x + w][on]
     near = d <= GLOW_FAR_PX
@@ -436,7 +436,7 @@ def grow(
     # Only the pixels left unknown (0) can change hands; boundaries (-1) and the background (n)
     # keep their label or 0, and so do seeds too small to grow.  Areas and boxes are updated
     # from those pixels alone (a full-box relabelling pass cost more than the flood).
-    bh, bw = lab.shape
+    bw = lab.shape[1]
     idx = np.flatnonzero(unknown)
     got = markers.ravel()[idx]
     take = (got > 0) & (got < n)
