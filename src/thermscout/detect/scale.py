@@ -10,6 +10,12 @@ Warm blobs far larger than that (cars, roofs, road patches) or far smaller (a wa
 not a person at that place: their score is capped under the operating point.  The window is
 wide (the blob of a person is its warm core, people sit, crouch, lie or are half hidden), so it
 rejects what cannot be a person, not what looks unusual.
+
+The box's bottom row is taken for the feet.  Where the feet are hidden (a person behind a low
+wall, in rubble) the bottom row is nearer the horizon, the range is overestimated and the person
+looks too large for it: from a camera low over the ground (a ground robot) a person hidden to the
+knees can reach the upper bound.  The prior suits cameras well above the people (drones, masts,
+a robot's raised mast) best.
 """
 
 from __future__ import annotations
