@@ -49,6 +49,23 @@ def test_plausible_sizes():
     assert level.plausible(np.array([[0, 0, 200, 60]]), 256).tolist() == [True]  # above the horizon
 
 
+def test_a_person_hidden_to_the_waist_is_still_plausible():
+    # camera 1.2 m up, 5° down, f = 400: a person 8 m away behind a 0.9 m wall
+    view, f, d = GroundView(1.2, 5.0, 400.0), 400.0, 8.0
+
+    def row(height_m):
+        return 128 + f * math.tan(math.atan((1.2 - height_m) / d) - math.radians(5.0))
+
+    top, bottom = row(1.7), row(0.9)
+    box = np.array([[100.0, top, 0.5 * f / d, bottom - top]])
+    q_feet = math.sqrt(box[0, 2] * box[0, 3]) / float(view.person_px(bottom, 256))
+    assert q_feet > 2.4  # read from the bottom row alone: too far, so too large
+    assert float(view.person_px_from_head(top, 256)) == pytest.approx(f / math.hypot(d, 0.5) * 0.92, rel=0.05)
+    assert view.plausible(box, 256).tolist() == [True]
+    car = np.array([[60.0, row(1.5), 4.5 * f / d, row(0.0) - row(1.5)]])  # a warm car, same distance
+    assert view.plausible(car, 256).tolist() == [False]  # too large by either reading
+
+
 @pytest.mark.parametrize("args", [(0.0, 30.0, 1000.0), (50.0, 95.0, 1000.0), (50.0, 30.0, float("nan"))])
 def test_bad_poses_are_refused(args):
     with pytest.raises(ConfigError):

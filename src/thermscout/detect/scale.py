@@ -11,11 +11,10 @@ not a person at that place: their score is capped under the operating point.  Th
 wide (the blob of a person is its warm core, people sit, crouch, lie or are half hidden), so it
 rejects what cannot be a person, not what looks unusual.
 
-The box's bottom row is taken for the feet.  Where the feet are hidden (a person behind a low
-wall, in rubble) the bottom row is nearer the horizon, the range is overestimated and the person
-looks too large for it: from a camera low over the ground (a ground robot) a person hidden to the
-knees can reach the upper bound.  The prior suits cameras well above the people (drones, masts,
-a robot's raised mast) best.
+The box's bottom row is read as the feet and its top row as the head; a size either reading
+explains is plausible.  Where the feet are hidden (a person behind a low wall, in rubble) the
+bottom row lies nearer the horizon and alone would read the person as too far, hence too large;
+the head still gives their distance.
 """
 
 from __future__ import annotations
@@ -64,11 +63,34 @@ class GroundView:
         body = np.sqrt(BODY_W_M * (BODY_H_M * np.cos(alpha) + BODY_D_M * np.sin(alpha)))
         return np.where(alpha >= np.radians(MIN_DEPRESSION_DEG), self.focal_px / rng * body, np.nan)
 
+    def person_px_from_head(self, head_row: np.ndarray | float, image_h: int) -> np.ndarray:
+        """Expected √(w·h) in pixels of a standing person whose head top is at ``head_row``: the
+        ray through it reaches ``BODY_H_M`` above the ground at one distance (NaN where it never
+        does, or where the camera is within 0.2 m of that height)."""
+        v = np.asarray(head_row, dtype=np.float64)
+        alpha = np.minimum(np.radians(self.pitch_deg) + np.arctan((v - 0.5 * image_h) / self.focal_px), np.pi / 2)
+        drop = self.height_m - BODY_H_M  # camera above (> 0) or below (< 0) the head
+        tan = np.tan(alpha)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            dist = np.where(np.abs(tan) > 1e-9, drop / tan, np.nan)
+        ok = (abs(drop) >= 0.2) & np.isfinite(dist) & (dist > 0)
+        rng = np.hypot(np.where(ok, dist, 1.0), drop)
+        view = np.clip(np.arctan2(self.height_m - 0.5 * BODY_H_M, np.where(ok, dist, 1.0)), 0.0, np.pi / 2)
+        body = np.sqrt(BODY_W_M * (BODY_H_M * np.cos(view) + BODY_D_M * np.sin(view)))
+        return np.where(ok, self.focal_px / rng * body, np.nan)
+
     def plausible(self, boxes_xywh: np.ndarray, image_h: int) -> np.ndarray:
-        """Per box: could a person be that size there? (True where the prior says nothing.)"""
+        """Per box: could a person be that size there? Read from the box's bottom row as the feet
+        or, where they may be hidden, its top row as the head: either reading will do.  (True
+        where the feet reading says nothing: above the horizon.)"""
         b = np.asarray(boxes_xywh, dtype=np.float64).reshape(-1, 4)
         if len(b) == 0:
             return np.zeros(0, bool)
-        e = self.person_px(b[:, 1] + b[:, 3], image_h)
-        q = np.sqrt(b[:, 2] * b[:, 3]) / np.where(np.isfinite(e), e, 1.0)
-        return ~np.isfinite(e) | ((q >= SIZE_LO) & (q <= SIZE_HI))
+        size = np.sqrt(b[:, 2] * b[:, 3])
+        ok = np.zeros(len(b), bool)
+        for e, silent in ((self.person_px(b[:, 1] + b[:, 3], image_h), True),
+                          (self.person_px_from_head(b[:, 1], image_h), False)):
+            known = np.isfinite(e)
+            q = size / np.where(known, e, 1.0)
+            ok |= (known & (q >= SIZE_LO) & (q <= SIZE_HI)) | (~known & silent)
+        return ok
