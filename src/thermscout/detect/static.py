@@ -24,6 +24,7 @@ rim and two bodies touching through cooler pixels stay two.
 
 from __future__ import annotations
 
+import functools
 from dataclasses import dataclass
 
 import cv2
@@ -348,6 +349,7 @@ def components(mask: np.ndarray) -> tuple[int, np.ndarray, np.ndarray]:
     return n, labels, stats
 
 
+@functools.lru_cache(maxsize=4)
 def _chamfer_disc(r: int) -> np.ndarray:
     """Structuring element of the offsets within ``r`` of the centre in the 3×3 chamfer metric of
     ``cv2.distanceTransform(..., cv2.DIST_L2, 3)`` (steps 0.955 and 1.3693): dilating by it marks
@@ -355,7 +357,9 @@ def _chamfer_disc(r: int) -> np.ndarray:
     k = np.arange(-r, r + 1)
     ax, ay = np.abs(k)[None, :], np.abs(k)[:, None]
     lo, hi = np.minimum(ax, ay), np.maximum(ax, ay)
-    return ((lo * 1.3693 + (hi - lo) * 0.955) <= r + 1e-6).astype(np.uint8)
+    disc = ((lo * 1.3693 + (hi - lo) * 0.955) <= r + 1e-6).astype(np.uint8)
+    disc.flags.writeable = False  # shared by every call (cached)
+    return disc
 
 
 def _is_glow(labels: np.ndarray, contrast: np.ndarray, hot: np.ndarray, i: int, box: np.ndarray, reach: int) -> bool:
