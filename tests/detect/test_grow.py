@@ -92,3 +92,34 @@ def test_person_mostly_in_front_of_a_hot_engine_is_not_its_glow():
     assert len(boxes) == 1
     x, y, w, h = boxes[0]
     assert abs(x + w / 2 - 200) <= 3 and w <= 30 and y + h >= 135 and h >= 40
+
+
+def test_glow_test_on_blob_boxes_matches_the_full_frame_distances():
+    """The glow test reads distances in each blob's neighbourhood only: the same verdicts as
+    from the distance transform of the whole frame."""
+    from thermscout.detect import static as st
+
+    rng = np.random.default_rng(7)
+    hh, ww = 120, 160
+    for trial in range(20):
+        hot = np.zeros((hh, ww), bool)
+        r = int(rng.integers(10, 110))
+        hot[r:r + 3, int(rng.integers(0, 40)):int(rng.integers(100, 160))] = True  # a pipe
+        mask = np.zeros((hh, ww), np.uint8)
+        for _ in range(6):
+            cy, cx = rng.integers(5, hh - 5), rng.integers(5, ww - 5)
+            ry, rx = rng.integers(3, 30), rng.integers(3, 12)
+            cv2.ellipse(mask, (int(cx), int(cy)), (int(rx), int(ry)), 0, 0, 360, 255, -1)
+        mask[hot] = 0
+        n, labels, stats = cv2.connectedComponentsWithStats(mask, connectivity=8)[:3]
+        contrast = rng.uniform(0.5, 3.0, (hh, ww)).astype(np.float32)
+        dist = cv2.distanceTransform(cv2.compare(hot.view(np.uint8), 0, cv2.CMP_EQ), cv2.DIST_L2, 3)
+        reach = 15
+        for i in range(1, n):
+            on = labels == i
+            d, c = dist[on], contrast[on]
+            near = d <= st.GLOW_FAR_PX
+            want = bool((d <= reach).sum() >= 0.5 * d.size and (
+                (~near).sum() < st.GLOW_MIN_FAR * d.size
+                or c[near].sum() / max(near.sum(), 1) >= st.GLOW_DECAY * c[~near].sum() / max((~near).sum(), 1)))
+            assert st._is_glow(labels, contrast, hot, i, stats[i], reach) == want, (trial, i)

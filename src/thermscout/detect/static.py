@@ -370,17 +370,27 @@ def _is_glow(labels: np.ndarray, contrast: np.ndarray, hot: np.ndarray, i: int, 
     contrast there is under 1/``GLOW_DECAY`` of that nearer, is glow.  (A person in front of a
     hot engine has most of their pixels near it but keeps their warmth away from it.)  The
     distances come from the blob's box widened by ``reach`` only: every hot pixel within reach
-    of the blob is in it, so they are those of the whole frame up to ``reach``.
+    of the blob is in it, so they are those of the whole frame up to ``reach`` (farther ones are
+    not needed).
     """
     hh, ww = hot.shape
     x, y, w, h = (int(v) for v in box[:4])
     x0, y0, x1, y1 = max(0, x - reach), max(0, y - reach), min(ww, x + w + reach), min(hh, y + h + reach)
-    near_hot = hot[y0:y1, x0:x1]
+    near_hot = hot[y0:y1, x0:x1].view(np.uint8)
     if not near_hot.any():
         return False
-    dist = cv2.distanceTransform(cv2.compare(near_hot.view(np.uint8), 0, cv2.CMP_EQ), cv2.DIST_L2, 3)
+    # Only distances up to ``reach`` matter, and they lie within ``reach`` of the box of the hot
+    # pixels: the transform runs there (a pipe across a large blob is a thin band of it).
+    hx, hy, hw, hh_ = cv2.boundingRect(near_hot)
+    dx0, dy0 = max(x0, x0 + hx - reach), max(y0, y0 + hy - reach)
+    dx1, dy1 = min(x1, x0 + hx + hw + reach), min(y1, y0 + hy + hh_ + reach)
+    near = cv2.distanceTransform(cv2.compare(hot[dy0:dy1, dx0:dx1].view(np.uint8), 0, cv2.CMP_EQ), cv2.DIST_L2, 3)
+    dist = np.full((h, w), np.inf, np.float32)
+    ix0, iy0, ix1, iy1 = max(x, dx0), max(y, dy0), min(x + w, dx1), min(y + h, dy1)
+    if ix0 < ix1 and iy0 < iy1:
+        dist[iy0 - y:iy1 - y, ix0 - x:ix1 - x] = near[iy0 - dy0:iy1 - dy0, ix0 - dx0:ix1 - dx0]
     on = labels[y:y + h, x:x + w] == i
-    d = dist[y - y0:y - y0 + h, x - x0:x - x0 + w][on]
+    d = dist[on]
     if d.size == 0 or np.count_nonzero(d <= reach) < 0.5 * d.size:
         return False
     c = contrast[y:y + h, x:x + w][on]
