@@ -44,9 +44,12 @@ def test_plausible_sizes():
     e = float(view.person_px(256.0, 512))
     boxes = np.array([[300, 250, e, e], [300, 240, 4 * e, 4 * e], [300, 254, 0.15 * e, 0.15 * e]])
     boxes[:, 1] = 256 - boxes[:, 3]  # feet on the centre row
-    assert view.plausible(boxes, 512).tolist() == [True, False, False]
+    assert view.plausible(boxes, (512, 640)).tolist() == [True, False, False]
+    edge = boxes.copy()
+    edge[:, 0] = 640 - edge[:, 2]  # on the image's edge: maybe part of a person, only too large is out
+    assert view.plausible(edge, (512, 640)).tolist() == [True, False, True]
     level = GroundView(1.0, 0.0, 500.0)
-    assert level.plausible(np.array([[0, 0, 200, 60]]), 256).tolist() == [True]  # above the horizon
+    assert level.plausible(np.array([[10, 0, 200, 60]]), (256, 320)).tolist() == [True]  # above the horizon
 
 
 def test_a_person_hidden_to_the_waist_is_still_plausible():
@@ -61,9 +64,9 @@ def test_a_person_hidden_to_the_waist_is_still_plausible():
     q_feet = math.sqrt(box[0, 2] * box[0, 3]) / float(view.person_px(bottom, 256))
     assert q_feet > 2.4  # read from the bottom row alone: too far, so too large
     assert float(view.person_px_from_head(top, 256)) == pytest.approx(f / math.hypot(d, 0.5) * 0.92, rel=0.05)
-    assert view.plausible(box, 256).tolist() == [True]
+    assert view.plausible(box, (256, 320)).tolist() == [True]
     car = np.array([[60.0, row(1.5), 4.5 * f / d, row(0.0) - row(1.5)]])  # a warm car, same distance
-    assert view.plausible(car, 256).tolist() == [False]  # too large by either reading
+    assert view.plausible(car, (256, 320)).tolist() == [False]  # too large by either reading
 
 
 @pytest.mark.parametrize("args", [(0.0, 30.0, 1000.0), (50.0, 95.0, 1000.0), (50.0, 30.0, float("nan"))])

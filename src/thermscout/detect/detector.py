@@ -297,7 +297,7 @@ class Detector:
         if self.keep_merges and self.mode != "single":
             blobs = self._merges.apply(blobs, frame.shape)
         if view is not None and blobs:
-            ok = view.plausible(np.array([b.box_xywh for b in blobs], dtype=np.float64), frame.shape[0])
+            ok = view.plausible(np.array([b.box_xywh for b in blobs], dtype=np.float64), frame.shape)
             blobs = [b if k else replace(b, score=min(b.score, SIZE_CAP)) for b, k in zip(blobs, ok)]
             blobs = [b for b in blobs if b.score >= self.min_score]
         # Motion evidence per detection, before the verifier (0 in single mode).

@@ -79,18 +79,23 @@ class GroundView:
         body = np.sqrt(BODY_W_M * (BODY_H_M * np.cos(view) + BODY_D_M * np.sin(view)))
         return np.where(ok, self.focal_px / rng * body, np.nan)
 
-    def plausible(self, boxes_xywh: np.ndarray, image_h: int) -> np.ndarray:
-        """Per box: could a person be that size there? Read from the box's bottom row as the feet
-        or, where they may be hidden, its top row as the head: either reading will do.  (True
-        where the feet reading says nothing: above the horizon.)"""
+    def plausible(self, boxes_xywh: np.ndarray, shape: tuple[int, int]) -> np.ndarray:
+        """Per box in an image of ``shape`` (H, W): could a person be that size there? Read from
+        the box's bottom row as the feet or, where they may be hidden, its top row as the head:
+        either reading will do.  A box on the image's edge may hold part of a person only, so
+        only the upper bound applies to it.  (True where the feet reading says nothing: above
+        the horizon.)"""
         b = np.asarray(boxes_xywh, dtype=np.float64).reshape(-1, 4)
         if len(b) == 0:
             return np.zeros(0, bool)
+        image_h, image_w = shape
+        cut = (b[:, 0] <= 0) | (b[:, 1] <= 0) | (b[:, 0] + b[:, 2] >= image_w) | (b[:, 1] + b[:, 3] >= image_h)
+        lo = np.where(cut, 0.0, SIZE_LO)
         size = np.sqrt(b[:, 2] * b[:, 3])
         ok = np.zeros(len(b), bool)
         for e, silent in ((self.person_px(b[:, 1] + b[:, 3], image_h), True),
                           (self.person_px_from_head(b[:, 1], image_h), False)):
             known = np.isfinite(e)
             q = size / np.where(known, e, 1.0)
-            ok |= (known & (q >= SIZE_LO) & (q <= SIZE_HI)) | (~known & silent)
+            ok |= (known & (q >= lo) & (q <= SIZE_HI)) | (~known & silent)
         return ok
