@@ -19,3 +19,10 @@ def test_known_values_and_forms_agree() -> None:
             assert iou(a[i], b[j]) == pytest.approx(m[i, j])
     assert intersection(a[0], b[0]) == 50.0
     assert inside_fraction(a[:1], b)[0] == pytest.approx([0.5, 1.0])
+
+
+def test_union_holds_every_box():
+    from thermscout.boxes import union
+
+    assert union(np.array([[2, 3, 4, 5], [10, 1, 2, 2], [0, 6, 1, 1]])) == (0.0, 1.0, 12.0, 7.0)
+    assert union([[5, 5, 0, 0]]) == (5.0, 5.0, 0.0, 0.0)

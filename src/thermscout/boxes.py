@@ -43,3 +43,10 @@ def iou(a, b) -> float:
     """Intersection over union of two boxes (``intersection``'s plain-float form)."""
     inter = intersection(a, b)
     return inter / max(a[2] * a[3] + b[2] * b[3] - inter, 1e-9)
+
+
+def union(a: np.ndarray) -> tuple[float, float, float, float]:
+    """The box (x, y, w, h) holding every box of ``a`` (N ≥ 1, 4 xywh)."""
+    b = np.asarray(a, dtype=np.float64).reshape(-1, 4)
+    x0, y0 = float(b[:, 0].min()), float(b[:, 1].min())
+    return x0, y0, float((b[:, 0] + b[:, 2]).max()) - x0, float((b[:, 1] + b[:, 3]).max()) - y0

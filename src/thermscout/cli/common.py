@@ -47,18 +47,20 @@ def add_pose_args(p: argparse.ArgumentParser) -> None:
     p.add_argument("--pitch", type=float, default=None, metavar="DEG", help="camera tilt below the horizon (90 = straight down)")
 
 
-def ground_from_args(args: argparse.Namespace, *, per_image: bool = False) -> Any:
-    """The GroundView of ``add_pose_args`` (None without a pose); ``per_image``: poses may also
-    come per image (``--poses``), so --focal-px alone is fine there."""
+def ground_from_args(args: argparse.Namespace) -> Any:
+    """The constant GroundView of ``add_pose_args`` (None without one).  A command with
+    ``--poses`` (per-image poses) may give --focal-px without a constant pose."""
     from thermscout.detect import GroundView
 
     pose = args.camera_height is not None or args.pitch is not None
+    per_image = bool(getattr(args, "poses", None))
     if pose and (args.camera_height is None or args.pitch is None):
         raise ConfigError("give --camera-height and --pitch together")
-    if pose and args.focal_px is None:
-        raise ConfigError("a camera pose (--camera-height/--pitch) needs --focal-px")
-    if args.focal_px is not None and not pose and not per_image:
-        raise ConfigError("--focal-px needs a camera pose: --camera-height and --pitch")
+    if (pose or per_image) and args.focal_px is None:
+        raise ConfigError("a camera pose (--camera-height/--pitch or --poses) needs --focal-px")
+    if args.focal_px is not None and not (pose or per_image):
+        raise ConfigError("--focal-px needs a camera pose: --camera-height and --pitch"
+                          + (", or --poses" if hasattr(args, "poses") else ""))
     return GroundView(args.camera_height, args.pitch, args.focal_px) if pose else None
 
 

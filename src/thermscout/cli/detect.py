@@ -54,7 +54,8 @@ def run(args: argparse.Namespace) -> int:
         if src.count == 1 and args.mode in ("still", "moving"):
             raise DetectError(f"{args.source}: a single frame shows no motion; use --mode single or auto")
         extra = {} if args.min_area_frac is None else {"min_area_frac": args.min_area_frac}
-        ground, poses = _ground_from_args(args)
+        ground = ground_from_args(args)
+        poses = read_poses(Path(args.poses), args.focal_px) if args.poses else {}
         det = Detector(mode=args.mode, fps=src.fps, min_score=args.min_score,
                        paper_fusion=args.paper_fusion,
                        background_frac="auto" if args.background_frac is None else args.background_frac,
@@ -105,16 +106,6 @@ def run(args: argparse.Namespace) -> int:
     print(f"{n} frames, {sum(1 for r in rows if float(r.split(',')[6]) >= OPERATING_SCORE)} detections "
           f"at score >= {OPERATING_SCORE} ({len(rows)} candidates written)")
     return 0
-
-
-def _ground_from_args(args: argparse.Namespace) -> tuple[Any, dict[str, Any]]:
-    """(constant GroundView or None, {file name: GroundView}) of the scale-prior options."""
-    ground = ground_from_args(args, per_image=True)
-    if args.poses and args.focal_px is None:
-        raise ConfigError("--poses needs --focal-px")
-    if args.focal_px is not None and ground is None and not args.poses:
-        raise ConfigError("--focal-px needs a camera pose: --camera-height and --pitch, or --poses")
-    return ground, ({} if not args.poses else read_poses(Path(args.poses), args.focal_px))
 
 
 def read_poses(path: Path, focal_px: float) -> dict[str, Any]:

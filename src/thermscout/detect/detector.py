@@ -9,6 +9,7 @@ from dataclasses import replace
 import cv2
 import numpy as np
 
+from thermscout.boxes import union
 from thermscout.detect.difference import DIFF_THRESHOLD, moving_mask
 from thermscout.detect.errors import DetectError
 from thermscout.detect.flow import (
@@ -108,8 +109,7 @@ class Detector:
             raise ConfigError(f"background_frac must be in (0, 1], got {background_frac}")
         if agc_threshold not in AGC_THRESHOLDS:
             raise ConfigError(f"agc_threshold must be one of {', '.join(AGC_THRESHOLDS)}, got {agc_threshold!r}")
-        if ground is not None and not isinstance(ground, GroundView):
-            raise ConfigError(f"ground must be a GroundView, got {type(ground).__name__}")
+        _check_ground(ground)
         if verifier is not None and not callable(verifier):
             raise ConfigError("verifier must be callable (frame, detections) -> Detections")
         self.mode = mode
@@ -158,9 +158,7 @@ class Detector:
         camera pose of this frame (default: the detector's ``ground``)."""
         frame = check_frame(_as_frame(frame))
         self._check_stream(frame)
-        if ground is not None and not isinstance(ground, GroundView):
-            raise ConfigError(f"ground must be a GroundView, got {type(ground).__name__}")
-        view = ground or self.ground
+        view = _check_ground(ground) or self.ground
         shape = frame.shape
         img = static_image(frame)
         if frame.units is Units.AGC and self.agc_threshold == "contrast":
@@ -323,12 +321,16 @@ def _candidate_box(st: StaticResult, scale: tuple[float, float], margin: int,
     s = s[s[:, 4] >= SUB_AREA_FRAC * st.min_area]
     if len(s) == 0:
         return None
+    x, y, w, h = union(s[:, :4])
     fx, fy = scale
-    x0 = max(0, int(np.floor(s[:, 0].min() * fx)) - margin)
-    y0 = max(0, int(np.floor(s[:, 1].min() * fy)) - margin)
-    x1 = min(shape[1], int(np.ceil((s[:, 0] + s[:, 2]).max() * fx)) + margin)
-    y1 = min(shape[0], int(np.ceil((s[:, 1] + s[:, 3]).max() * fy)) + margin)
-    return x0, y0, x1, y1
+    return (max(0, int(np.floor(x * fx)) - margin), max(0, int(np.floor(y * fy)) - margin),
+            min(shape[1], int(np.ceil((x + w) * fx)) + margin), min(shape[0], int(np.ceil((y + h) * fy)) + margin))
+
+
+def _check_ground(ground: object) -> GroundView | None:
+    if ground is not None and not isinstance(ground, GroundView):
+        raise ConfigError(f"ground must be a GroundView, got {type(ground).__name__}")
+    return ground
 
 
 def _as_frame(data: Frame | np.ndarray) -> Frame:

@@ -27,6 +27,7 @@ from dataclasses import dataclass
 import cv2
 import numpy as np
 
+from thermscout.boxes import union
 from thermscout.detect.split import split_columns
 from thermscout.detect.static import SUB_AREA_FRAC, StaticResult
 
@@ -64,13 +65,6 @@ def _crop(labels: np.ndarray, ids: np.ndarray | list[int], box: tuple[int, int, 
     cols = np.flatnonzero(m.any(axis=0))
     y0, y1, x0, x1 = rows[0], rows[-1] + 1, cols[0], cols[-1] + 1
     return (x + int(x0), y + int(y0), int(x1 - x0), int(y1 - y0)), m[y0:y1, x0:x1]
-
-
-def _union_box(boxes: list[np.ndarray]) -> tuple[int, int, int, int]:
-    b = np.array(boxes)
-    x0, y0 = b[:, 0].min(), b[:, 1].min()
-    x1, y1 = (b[:, 0] + b[:, 2]).max(), (b[:, 1] + b[:, 3]).max()
-    return int(x0), int(y0), int(x1 - x0), int(y1 - y0)
 
 
 def static_quality(excess: np.ndarray, area: np.ndarray, min_area: int) -> np.ndarray:
@@ -149,7 +143,7 @@ def fuse(
                 # Paper eq. (8): the subtraction spot replaces the blob.  The default keeps the
                 # static blob's shape: at 30 fps the spot is only the leading edge of the body.
                 if paper:
-                    box, m = _crop(dlab, spots.tolist(), _union_box([dstats[j, :4] for j in spots]))
+                    box, m = _crop(dlab, spots.tolist(), tuple(int(v) for v in union(dstats[spots, :4])))
                 else:
                     box, m = _crop(labels, [int(i)], tuple(stats[i, :4]))
             if score[i] >= min_score:

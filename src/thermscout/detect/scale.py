@@ -56,19 +56,15 @@ class GroundView:
     def person_px(self, feet_row: np.ndarray | float, image_h: int) -> np.ndarray:
         """Expected √(w·h) in pixels of a standing person whose feet are at ``feet_row``
         (NaN where the ray is under ``MIN_DEPRESSION_DEG`` below the horizon)."""
-        v = np.asarray(feet_row, dtype=np.float64)
-        alpha = np.radians(self.pitch_deg) + np.arctan((v - 0.5 * image_h) / self.focal_px)
-        alpha = np.minimum(alpha, np.pi / 2)
+        alpha = self._depression(feet_row, image_h)
         rng = self.height_m / np.sin(np.maximum(alpha, np.radians(MIN_DEPRESSION_DEG)))
-        body = np.sqrt(BODY_W_M * (BODY_H_M * np.cos(alpha) + BODY_D_M * np.sin(alpha)))
-        return np.where(alpha >= np.radians(MIN_DEPRESSION_DEG), self.focal_px / rng * body, np.nan)
+        return np.where(alpha >= np.radians(MIN_DEPRESSION_DEG), self.focal_px / rng * _body_m(alpha), np.nan)
 
     def person_px_from_head(self, head_row: np.ndarray | float, image_h: int) -> np.ndarray:
         """Expected √(w·h) in pixels of a standing person whose head top is at ``head_row``: the
         ray through it reaches ``BODY_H_M`` above the ground at one distance (NaN where it never
         does, or where the camera is within 0.2 m of that height)."""
-        v = np.asarray(head_row, dtype=np.float64)
-        alpha = np.minimum(np.radians(self.pitch_deg) + np.arctan((v - 0.5 * image_h) / self.focal_px), np.pi / 2)
+        alpha = self._depression(head_row, image_h)
         drop = self.height_m - BODY_H_M  # camera above (> 0) or below (< 0) the head
         tan = np.tan(alpha)
         with np.errstate(divide="ignore", invalid="ignore"):
@@ -76,8 +72,12 @@ class GroundView:
         ok = (abs(drop) >= 0.2) & np.isfinite(dist) & (dist > 0)
         rng = np.hypot(np.where(ok, dist, 1.0), drop)
         view = np.clip(np.arctan2(self.height_m - 0.5 * BODY_H_M, np.where(ok, dist, 1.0)), 0.0, np.pi / 2)
-        body = np.sqrt(BODY_W_M * (BODY_H_M * np.cos(view) + BODY_D_M * np.sin(view)))
-        return np.where(ok, self.focal_px / rng * body, np.nan)
+        return np.where(ok, self.focal_px / rng * _body_m(view), np.nan)
+
+    def _depression(self, row: np.ndarray | float, image_h: int) -> np.ndarray:
+        """Angle (radians, at most 90°) below the horizon of the ray through image ``row``."""
+        v = np.asarray(row, dtype=np.float64)
+        return np.minimum(np.radians(self.pitch_deg) + np.arctan((v - 0.5 * image_h) / self.focal_px), np.pi / 2)
 
     def plausible(self, boxes_xywh: np.ndarray, shape: tuple[int, int]) -> np.ndarray:
         """Per box in an image of ``shape`` (H, W): could a person be that size there? Read from
@@ -99,3 +99,8 @@ class GroundView:
             q = size / np.where(known, e, 1.0)
             ok |= (known & (q >= lo) & (q <= SIZE_HI)) | (~known & silent)
         return ok
+
+
+def _body_m(alpha: np.ndarray) -> np.ndarray:
+    """√(w·h) in metres of a standing person's box seen from ``alpha`` below the horizontal."""
+    return np.sqrt(BODY_W_M * (BODY_H_M * np.cos(alpha) + BODY_D_M * np.sin(alpha)))
