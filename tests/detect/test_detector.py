@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import cv2
 import numpy as np
 import pytest
 
@@ -185,3 +186,25 @@ def test_low_min_score_only_adds_candidates(make_scene):
         keep = a.scores >= 0.5
         assert np.array_equal(a.boxes_xywh[keep], b.boxes_xywh)
         assert np.allclose(a.scores[keep], b.scores)
+
+
+def test_pipes_and_radiators_are_not_people_but_a_person_cut_by_the_frame_is():
+    rng = np.random.default_rng(3)
+    img = np.full((256, 320), 293.0, np.float32)
+    yy, xx = np.mgrid[0:256, 0:320]
+    cv2.line(img, (20, 30), (300, 52), 316.0, 3)               # a sloped pipe under 45 °C
+    img[100:118, 200:240] = 312.0                              # a radiator whose top fins
+    img[100:101, 200:240:8] = 330.0                            # are incandescent
+    img[((xx - 100) / 10.0) ** 2 + ((yy - 150) / 32.0) ** 2 < 1.0] = 305.0  # a person
+    img[160:220, 0:4] = 305.0                                  # a person cut by the frame
+    img += rng.normal(0, 0.05, img.shape).astype(np.float32)
+    dets = Detector(mode="single", min_score=0.0).update(Frame(img, 0.0, Units.KELVIN, 0))
+    by_place = {}
+    for (x, y, w, h), s in zip(dets.boxes_xywh, dets.scores):
+        key = ("pipe" if w > 200 else "radiator" if 190 < x < 210 and w > 30 else
+               "person" if 85 < x < 95 else "edge" if x == 0 and h > 50 else None)
+        if key:
+            by_place[key] = max(s, by_place.get(key, 0.0))
+    assert set(by_place) == {"pipe", "radiator", "person", "edge"}, dets.boxes_xywh
+    assert by_place["pipe"] < 0.5 and by_place["radiator"] < 0.5
+    assert by_place["person"] >= 0.5 and by_place["edge"] >= 0.5

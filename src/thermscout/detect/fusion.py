@@ -47,6 +47,10 @@ SUB_CAP = 0.49
 RECT_FILL = 0.9
 RECT_MIN_SIDE_PX = 5
 RECT_CAP = 0.45
+# No person is this many times longer than thick (second moments: a standing person ~4, a
+# forearm with its hand ~5): a pipe or a cable, scored at most RECT_CAP by heat alone.  A blob
+# along the image edge it touches is exempt (a person cut by the frame).
+THIN_RATIO = 10.0
 
 
 @dataclass(frozen=True)
@@ -65,6 +69,27 @@ def _crop(labels: np.ndarray, ids: np.ndarray | list[int], box: tuple[int, int, 
     cols = np.flatnonzero(m.any(axis=0))
     y0, y1, x0, x1 = rows[0], rows[-1] + 1, cols[0], cols[-1] + 1
     return (x + int(x0), y + int(y0), int(x1 - x0), int(y1 - y0)), m[y0:y1, x0:x1]
+
+
+def _thin(labels: np.ndarray, stats: np.ndarray, ids: np.ndarray) -> np.ndarray:
+    """Which of blobs ``ids`` are longer than THIN_RATIO × their thickness (bool per blob)."""
+    out = np.zeros(len(stats), bool)
+    big_h, big_w = labels.shape
+    for i in ids:
+        x, y, w, h, area = (int(v) for v in stats[i])
+        if max(w, h) ** 2 < 0.5 * THIN_RATIO * area:  # even along the diagonal it is thicker
+            continue
+        mo = cv2.moments((labels[y:y + h, x:x + w] == i).view(np.uint8), True)
+        a, b, c = mo["mu20"], mo["mu02"], mo["mu11"]
+        r = np.hypot(0.5 * (a - b), c)
+        major, minor = 0.5 * (a + b) + r, max(0.5 * (a + b) - r, 1e-9)
+        if major < THIN_RATIO ** 2 * minor:
+            continue
+        # long axis within 22.5 degrees of the edge it touches: cut by the frame
+        along_side = (x == 0 or x + w == big_w) and b - a > 2 * abs(c)
+        along_end = (y == 0 or y + h == big_h) and a - b > 2 * abs(c)
+        out[i] = not (along_side or along_end)
+    return out
 
 
 def static_quality(excess: np.ndarray, area: np.ndarray, min_area: int) -> np.ndarray:
@@ -111,6 +136,8 @@ def fuse(
     fill = area / np.maximum(bw * bh, 1.0) if st.fill is None else st.fill  # grown blobs: their seed's
     rect = (fill >= RECT_FILL) & (np.minimum(bw, bh) >= RECT_MIN_SIDE_PX)
     s_static[rect] = np.minimum(s_static[rect], RECT_CAP)
+    thin = _thin(labels, stats, np.flatnonzero(st.keep & (s_static > RECT_CAP)))
+    s_static[thin] = np.minimum(s_static[thin], RECT_CAP)
     sub = (~st.keep) & (area >= SUB_AREA_FRAC * st.min_area)
     sub[0] = False
     s_static[sub] = np.minimum(s_static[sub], STATIC_MIN) * area[sub] / st.min_area

@@ -75,6 +75,9 @@ GLOW_BAND_PX = 3
 GLOW_FAR_PX = 10
 GLOW_DECAY = 1.5
 GLOW_MIN_FAR = 0.1
+# Removed pixels count towards a blob's fill up to this share of its box (more: a person in
+# front of a hot object, not a hot object's rim).
+REMOVED_FILL_MAX = 0.25
 
 
 @dataclass(frozen=True)
@@ -264,10 +267,12 @@ def static_blobs(
     if ties is not None:
         mask = cv2.morphologyEx(mask, cv2.MORPH_CLOSE, ties)
     any_hot = bool(hot.any())
+    removed = None
     if GLOW_BAND_PX > 0 and any_hot:
         # The glow band right next to an incandescent pixel is dropped, so a person in front of a
         # hot object is not joined to it by that band.
         outside = cv2.compare(cv2.dilate(hot.view(np.uint8), _chamfer_disc(GLOW_BAND_PX)), 0, cv2.CMP_EQ)
+        removed = cv2.integral(cv2.bitwise_not(outside) // 255)
         mask = cv2.bitwise_and(mask, outside)
         if soft is not None:
             soft = cv2.bitwise_and(soft, outside)
@@ -294,8 +299,10 @@ def static_blobs(
     if soft is None or n <= 1:
         sums = np.bincount(labels.ravel(), weights=contrast.ravel(), minlength=n)
         excess = sums / np.maximum(area, 1.0) - 1.0
+        if removed is not None:
+            fill = _fill(stats, removed)
     else:
-        fill = area / np.maximum(stats[:, 2].astype(np.float64) * stats[:, 3], 1.0)
+        fill = _fill(stats, removed)
         labels, stats = grow(labels, stats, soft, contrast, min_seed=max(1, int(min_area * SEED_MIN_FRAC)))
         area = stats[:, cv2.CC_STAT_AREA].astype(np.float64)
         # Contrast of each grown blob over its pixels past the threshold (not the eroded core).
@@ -322,6 +329,19 @@ def static_blobs(
         stats = stats.copy()
         stats[halo, cv2.CC_STAT_AREA] = 0
     return StaticResult(labels, stats, excess, keep, min_area, hot, fill)
+
+
+def _fill(stats: np.ndarray, removed: np.ndarray | None) -> np.ndarray:
+    """Each blob's share of its box; pixels removed as incandescent or their glow band count as
+    filled (``removed``: their integral image) up to ``REMOVED_FILL_MAX`` of the box, so a
+    radiator whose hottest fins were removed is still a filled rectangle."""
+    x, y, w, h = (stats[:, i].astype(np.int64) for i in range(4))
+    box = np.maximum(w * h, 1).astype(np.float64)
+    area = stats[:, cv2.CC_STAT_AREA].astype(np.float64)
+    if removed is not None:
+        r = removed
+        area = area + np.minimum(r[y + h, x + w] - r[y, x + w] - r[y + h, x] + r[y, x], REMOVED_FILL_MAX * box)
+    return np.minimum(area / box, 1.0)
 
 
 def _components_box(mask: np.ndarray) -> tuple[int, np.ndarray, np.ndarray, int, int]:
