@@ -63,6 +63,25 @@ def test_side_by_side_people_are_split_at_the_dip_between_heads():
     assert split_columns(one.astype(np.uint8)) == []
 
 
+def test_people_of_different_height_are_split_by_their_warm_faces():
+    # the left person's crown (row 8) is only a few pixels above the right one's shoulders
+    # (row 11): too shallow a dip for the outline alone
+    m = np.zeros((80, 40), bool)
+    m[11:80, 18:38] = True   # right person, shoulders to feet
+    m[0:11, 23:33] = True    # right head
+    m[13:80, 2:22] = True    # left person, shoulders to feet
+    m[8:13, 7:17] = True     # left head
+    heat = np.where(m, 302.0, 293.0).astype(np.float32)  # clothing
+    heat[0:13, 23:33] = 306.0                           # faces
+    heat[8:15, 7:17] = 306.0
+    assert split_columns(m.astype(np.uint8)) == []
+    cuts = split_columns(m.astype(np.uint8), heat)
+    assert len(cuts) == 1 and 16 <= cuts[0] <= 23
+    warm_shoulder = heat.copy()
+    warm_shoulder[11:19, 17:23] = 306.0  # skin between the two: no clothing-cool gap
+    assert split_columns(m.astype(np.uint8), warm_shoulder) == []
+
+
 def test_person_in_front_of_a_hot_object_is_found_and_the_glow_is_not():
     t = _room()
     t[60:110, 150:250] = 340.0  # a hot screen

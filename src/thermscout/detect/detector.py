@@ -179,7 +179,7 @@ class Detector:
                           ties=ties, soft=soft)
         if self.mode == "single":
             self.camera_shift = None
-            return self._finish(frame, fuse(st, None, kind="static", min_score=self.min_score), view)
+            return self._finish(frame, fuse(st, None, kind="static", min_score=self.min_score), view, img)
 
         mimg = motion_image(frame, img)
         self._measure_shift(mimg, exclude, moving)
@@ -204,7 +204,7 @@ class Detector:
                 blobs = fuse(st, motion, kind="subtraction", paper=self.paper_fusion,
                              min_score=self.min_score, motion_labels=(dl[0], dl[1], dl[2]))
         self._remember(mimg)
-        return self._finish(frame, blobs, view)
+        return self._finish(frame, blobs, view, img)
 
     # -- stages -----------------------------------------------------------------------------
 
@@ -289,9 +289,10 @@ class Detector:
             raise DetectError(f"frame {frame.index} is {frame.units.value}, the stream started in {self._units.value}")
         self._size, self._units = size, frame.units
 
-    def _finish(self, frame: Frame, blobs: list[Blob], view: GroundView | None) -> Detections:
+    def _finish(self, frame: Frame, blobs: list[Blob], view: GroundView | None,
+                heat: np.ndarray | None = None) -> Detections:
         if self.split:
-            blobs = split_people(blobs)
+            blobs = split_people(blobs, heat)
         if self.keep_merges and self.mode != "single":
             blobs = self._merges.apply(blobs, frame.shape)
         if view is not None and blobs:

@@ -191,15 +191,16 @@ def fuse(
     return blobs
 
 
-def split_people(blobs: list[Blob]) -> list[Blob]:
-    """Cut upright multi-person blobs (``split.split_columns``) into one blob per person."""
+def split_people(blobs: list[Blob], heat: np.ndarray | None = None) -> list[Blob]:
+    """Cut upright multi-person blobs (``split.split_columns``) into one blob per person;
+    ``heat``: the frame (kelvin or AGC levels) whose crowns also tell people apart."""
     out: list[Blob] = []
     for b in blobs:
-        cuts = split_columns(b.mask)
+        x, y, w, h = b.box_xywh
+        cuts = split_columns(b.mask, None if heat is None else heat[y:y + h, x:x + w])
         if not cuts:
             out.append(b)
             continue
-        x, y, w, h = b.box_xywh
         edges = [0, *cuts, w]
         for c0, c1 in zip(edges[:-1], edges[1:]):
             part = np.zeros_like(b.mask)

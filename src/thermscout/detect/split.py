@@ -8,6 +8,12 @@ leave about half of that), and only when every part is shaped like an upright pe
 than ``PART_ASPECT`` × its height: a lying body with a raised arm is not cut).  People who overlap
 fill every column, so the column's pixel count need not be a valley (``VALLEY_FRAC`` = 1).
 Lying or crawling people (wider than tall) are left whole.
+
+With the frame's heat, a shallower dip (``HEAT_DIP_FRAC``) is enough where the crowns differ in
+temperature: each peak's crown (the top ``CROWN_FRAC`` of the blob below its outline) reaches a
+face's warmth, the crown at the cut only clothing's (under half-way from the blob's median to the
+cooler face).  Two people of different height standing close leave only a few pixels of dip, but
+a shoulder is never as warm as the two faces beside it.
 """
 
 from __future__ import annotations
@@ -21,15 +27,21 @@ MIN_HEIGHT_PX = 16
 VALLEY_FRAC = 1.0
 # An upright person (arms down, legs apart) is at most this wide for its height.
 PART_ASPECT = 0.8
+HEAT_DIP_FRAC = 0.03
+CROWN_FRAC = 0.1
+CROWN_COOL = 0.5
 
 
-def split_columns(mask: np.ndarray) -> list[int]:
-    """Columns (in the mask crop) at which to cut an upright multi-person blob; [] to keep it."""
+def split_columns(mask: np.ndarray, heat: np.ndarray | None = None) -> list[int]:
+    """Columns (in the mask crop) at which to cut an upright multi-person blob; [] to keep it.
+    ``heat``: the frame's temperature (or AGC level) over the same crop."""
     h, w = mask.shape
     if h < MIN_HEIGHT_PX or w < 2 * MIN_PART_FRAC * h or w > 1.5 * h:
         return []
     filled = mask.any(axis=0)
-    top = np.where(filled, h - np.argmax(mask, axis=0), 0).astype(np.float64)  # height of the outline
+    first = np.argmax(mask, axis=0)
+    top = np.where(filled, h - first, 0).astype(np.float64)  # height of the outline
+    crown = None if heat is None else _crowns(mask, heat, first, filled)
     count = mask.sum(axis=0).astype(np.float64)
     k = max(1, int(round(0.05 * h)))
     if k > 1:
@@ -50,7 +62,9 @@ def split_columns(mask: np.ndarray) -> list[int]:
             break
         dip = min(left.max(), right.max()) - top[c]
         valley = count[c] < VALLEY_FRAC * min(count[start:c].max(), count[c:].max())
-        if dip < DIP_FRAC * h or not valley:
+        deep = dip >= DIP_FRAC * h or (crown is not None and dip >= HEAT_DIP_FRAC * h
+                                       and _cool_between(crown, start, c))
+        if not deep or not valley:
             break
         cuts.append(c)
         start = c
@@ -69,3 +83,23 @@ def _upright_parts(mask: np.ndarray, cuts: list[int]) -> bool:
         if len(rows) == 0 or (c1 - c0) > PART_ASPECT * (rows[-1] - rows[0] + 1):
             return False
     return True
+
+
+def _crowns(mask: np.ndarray, heat: np.ndarray, first: np.ndarray, filled: np.ndarray) -> tuple[np.ndarray, float]:
+    """(warmest value in the top CROWN_FRAC of each column below the outline, the blob's median)."""
+    h, w = mask.shape
+    depth = max(2, int(round(CROWN_FRAC * h)))
+    rows = np.arange(h)[:, None]
+    band = mask.astype(bool) & (rows >= first[None, :]) & (rows < first[None, :] + depth)
+    vals = np.where(band, heat, -np.inf).max(axis=0)
+    vals[~filled] = -np.inf
+    return vals, float(np.median(heat[mask.astype(bool)]))
+
+
+def _cool_between(crown: tuple[np.ndarray, float], start: int, c: int) -> bool:
+    """Is the crown at column ``c`` clothing-cool between two face-warm crowns?"""
+    vals, med = crown
+    k = max(1, int(round(0.02 * len(vals))))
+    at = vals[max(start, c - k):c + k + 1].max()
+    face = min(vals[start:c].max(), vals[c:].max())
+    return bool(face > med and at < med + CROWN_COOL * (face - med))
