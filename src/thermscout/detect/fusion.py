@@ -75,10 +75,11 @@ def _thin(labels: np.ndarray, stats: np.ndarray, ids: np.ndarray) -> np.ndarray:
     """Which of blobs ``ids`` are longer than THIN_RATIO × their thickness (bool per blob)."""
     out = np.zeros(len(stats), bool)
     big_h, big_w = labels.shape
+    s = stats[ids].astype(np.float64)
+    # even along its box's diagonal a blob with a shorter box is thicker than that
+    ids = ids[np.maximum(s[:, 2], s[:, 3]) ** 2 >= 0.5 * THIN_RATIO * s[:, 4]]
     for i in ids:
-        x, y, w, h, area = (int(v) for v in stats[i])
-        if max(w, h) ** 2 < 0.5 * THIN_RATIO * area:  # even along the diagonal it is thicker
-            continue
+        x, y, w, h = (int(v) for v in stats[i, :4])
         mo = cv2.moments((labels[y:y + h, x:x + w] == i).view(np.uint8), True)
         a, b, c = mo["mu20"], mo["mu02"], mo["mu11"]
         r = np.hypot(0.5 * (a - b), c)

@@ -41,7 +41,7 @@ def split_columns(mask: np.ndarray, heat: np.ndarray | None = None) -> list[int]
     filled = mask.any(axis=0)
     first = np.argmax(mask, axis=0)
     top = np.where(filled, h - first, 0).astype(np.float64)  # height of the outline
-    crown = None if heat is None else _crowns(mask, heat, first, filled)
+    crown = None  # the crowns' heat, read only where an outline dip is too shallow alone
     count = mask.sum(axis=0).astype(np.float64)
     k = max(1, int(round(0.05 * h)))
     if k > 1:
@@ -62,8 +62,10 @@ def split_columns(mask: np.ndarray, heat: np.ndarray | None = None) -> list[int]
             break
         dip = min(left.max(), right.max()) - top[c]
         valley = count[c] < VALLEY_FRAC * min(count[start:c].max(), count[c:].max())
-        deep = dip >= DIP_FRAC * h or (crown is not None and dip >= HEAT_DIP_FRAC * h
-                                       and _cool_between(crown, start, c))
+        deep = dip >= DIP_FRAC * h
+        if not deep and heat is not None and dip >= HEAT_DIP_FRAC * h:
+            crown = crown or _crowns(mask, heat, first, filled)
+            deep = _cool_between(crown, start, c)
         if not deep or not valley:
             break
         cuts.append(c)
