@@ -27,6 +27,8 @@ MIN_HEIGHT_PX = 16
 VALLEY_FRAC = 1.0
 # An upright person (arms down, legs apart) is at most this wide for its height.
 PART_ASPECT = 0.8
+# With the heat (module docstring): the shallower dip, the crown's depth as a fraction of the
+# blob height, and how far from clothing to face the crown at a cut may reach.
 HEAT_DIP_FRAC = 0.03
 CROWN_FRAC = 0.1
 CROWN_COOL = 0.5
@@ -64,7 +66,8 @@ def split_columns(mask: np.ndarray, heat: np.ndarray | None = None) -> list[int]
         valley = count[c] < VALLEY_FRAC * min(count[start:c].max(), count[c:].max())
         deep = dip >= DIP_FRAC * h
         if not deep and heat is not None and dip >= HEAT_DIP_FRAC * h:
-            crown = crown or _crowns(mask, heat, first, filled)
+            if crown is None:
+                crown = _crowns(mask, heat, first, filled)
             deep = _cool_between(crown, start, c)
         if not deep or not valley:
             break

@@ -295,14 +295,11 @@ def static_blobs(
         mask = eroded
     n, labels, stats = components(mask)
     area = stats[:, cv2.CC_STAT_AREA].astype(np.float64)
-    fill = None
+    fill = _fill(stats, removed)  # of the seeds, before they grow
     if soft is None or n <= 1:
         sums = np.bincount(labels.ravel(), weights=contrast.ravel(), minlength=n)
         excess = sums / np.maximum(area, 1.0) - 1.0
-        if removed is not None:
-            fill = _fill(stats, removed)
     else:
-        fill = _fill(stats, removed)
         labels, stats = grow(labels, stats, soft, contrast, min_seed=max(1, int(min_area * SEED_MIN_FRAC)))
         area = stats[:, cv2.CC_STAT_AREA].astype(np.float64)
         # Contrast of each grown blob over its pixels past the threshold (not the eroded core).
