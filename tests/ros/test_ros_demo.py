@@ -38,3 +38,21 @@ def test_demo_runs_the_scene_and_leaves_nothing_running(tmp_path) -> None:
     db.close()
     assert (out / "report.html").is_file()
     assert _rosmasters() <= before  # the demo's master is gone
+
+
+def test_demo_takes_the_camera_pose(tmp_path) -> None:
+    """A pose under which the victim cannot be a person (a drone 60 m up, looking down: people
+    are a few pixels there) leaves the demo without alarms: the pose reached the station."""
+    reason = missing_ros(need_master=True)
+    if reason is not None:
+        pytest.skip(reason)
+    out = tmp_path / "out"
+    env = {**os.environ, "ROS_HOME": str(tmp_path / "ros_home")}
+    p = subprocess.run([sys.executable, "-m", "thermscout.cli", "ros", "demo", "--out", str(out),
+                        "--frames", "60", "--camera-height", "60", "--pitch", "90", "--focal-px", "360"],
+                       capture_output=True, text=True, timeout=300, env=env)
+    assert p.returncode == 0, p.stderr[-3000:]
+    db = sqlite3.connect(out / "events.sqlite")
+    assert db.execute("SELECT COUNT(*) FROM alarms").fetchone()[0] == 0
+    assert json.loads((out / "victims.json").read_text())["frames"] >= 50
+    db.close()

@@ -84,6 +84,7 @@ def register(subparsers: argparse._SubParsersAction, source_parent: argparse.Arg
     dm.add_argument("--seed", type=int, default=0)
     dm.add_argument("--port", type=int, default=None, help="master port (default: a free one)")
     dm.add_argument("--console", default=None, metavar="[HOST:]PORT", help="serve the operator console")
+    add_pose_args(dm)
     dm.set_defaults(func=_demo)
 
     bg = sub.add_parser(
@@ -213,7 +214,7 @@ def _demo(args: argparse.Namespace) -> int:
     try:
         station = run_demo(args.out, scenario=args.scenario, frames=args.frames, seed=args.seed,
                            port=args.port, mode=args.mode, mcap_path=args.mcap,
-                           palette=args.palette, console=console)
+                           palette=args.palette, console=console, config=_pose_config(args))
     finally:
         if console is not None:
             console.stop()

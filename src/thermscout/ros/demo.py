@@ -35,8 +35,9 @@ def search_module_command(source: str, uri: str, *, seed: int = 0, frames: int |
 def run_demo(out_dir: str | Path, *, scenario: str = "victim-rubble", frames: int | None = None,
              seed: int = 0, port: int | None = None, mode: str = "auto",
              mcap_path: str | Path | None = None, palette: str = "iron", console: Any = None,
-             idle_s: float = 1.0, queue_s: float = 60.0) -> Any:
-    """Run the demo; returns the closed Station. ``idle_s``: quiet time after the module ends.
+             idle_s: float = 1.0, queue_s: float = 60.0, config: Any = None) -> Any:
+    """Run the demo; returns the closed Station. ``idle_s``: quiet time after the module ends;
+    ``config``: the station's ScanConfig options (e.g. a camera pose).
 
     The station holds up to ``queue_s`` of images, so a machine slower than the scene's frame
     rate still processes all of it (later than real time) rather than dropping frames.
@@ -68,7 +69,7 @@ def run_demo(out_dir: str | Path, *, scenario: str = "victim-rubble", frames: in
         stop = stack.enter_context(stop_on_signals())
         station = run_station(out_dir, uri=master.uri, mode=mode, mcap_path=mcap_path,
                               palette=palette, console=console, queue_s=queue_s, stop=stop,
-                              until=finished)
+                              until=finished, config=config)
         code = proc.wait()
         err = log_path.read_text(errors="replace").strip()
         if code != 0 and not stop.is_set():
