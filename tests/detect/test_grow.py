@@ -82,6 +82,19 @@ def test_people_of_different_height_are_split_by_their_warm_faces():
     assert split_columns(m.astype(np.uint8), warm_shoulder) == []
 
 
+def test_a_neck_crossing_a_hot_edge_keeps_head_and_body_one_person():
+    t = _room(5)
+    t[120:180, 100:220] = 340.0                 # a hot engine
+    t[_ellipse(160, 106, 7, 7)] = 306.0         # the head above its top edge
+    t[110:126, 157:164] = 305.0                 # the neck, crossing the edge
+    t[124:210, 148:172] = 303.0                 # the body in front of the engine
+    boxes = _single(t, min_score=0.0)
+    person = [tuple(int(v) for v in b) for b in boxes if 140 < b[0] < 160]
+    assert len(person) == 1, boxes              # the glow band alone would cut the neck
+    x, y, w, h = person[0]
+    assert y <= 101 and y + h >= 208 and x <= 149 and x + w >= 171  # head to feet
+
+
 def test_person_in_front_of_a_hot_object_is_found_and_the_glow_is_not():
     t = _room()
     t[60:110, 150:250] = 340.0  # a hot screen

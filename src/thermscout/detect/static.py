@@ -276,6 +276,11 @@ def static_blobs(
         mask = cv2.bitwise_and(mask, outside)
         if soft is not None:
             soft = cv2.bitwise_and(soft, outside)
+        # A body crossing a hot object's edge (a neck over an engine's top) is cut by the band: a
+        # vertical closing across the band joins it again, in band pixels only (not hot ones).
+        band = cv2.bitwise_and(cv2.bitwise_not(outside), cv2.compare(hot.view(np.uint8), 0, cv2.CMP_EQ))
+        across = cv2.morphologyEx(mask, cv2.MORPH_CLOSE, _bridge_kernel())
+        mask = cv2.max(mask, cv2.bitwise_and(across, band))
     hard = mask
     if soft is not None:
         soft = cv2.max(soft, mask)
@@ -364,6 +369,12 @@ def components(mask: np.ndarray) -> tuple[int, np.ndarray, np.ndarray]:
     stats[1:, 1] += y0
     stats[0] = 0, 0, ww, hh, hh * ww - int(stats[1:, 4].sum())
     return n, labels, stats
+
+
+@functools.lru_cache(maxsize=1)
+def _bridge_kernel() -> np.ndarray:
+    """Vertical line spanning a band on both sides of a hot edge, with a pixel to spare each way."""
+    return cv2.getStructuringElement(cv2.MORPH_RECT, (1, 2 * GLOW_BAND_PX + 3))
 
 
 @functools.lru_cache(maxsize=4)
