@@ -80,7 +80,7 @@ def _thin(labels: np.ndarray, stats: np.ndarray, ids: np.ndarray) -> np.ndarray:
     ids = ids[np.maximum(s[:, 2], s[:, 3]) ** 2 >= 0.5 * THIN_RATIO * s[:, 4]]
     for i in ids:
         x, y, w, h = (int(v) for v in stats[i, :4])
-        mo = cv2.moments((labels[y:y + h, x:x + w] == i).view(np.uint8), True)
+        mo = cv2.moments((labels[y:y + h, x:x + w] == i).view(np.uint8))  # 0/1: as binary, faster
         a, b, c = mo["mu20"], mo["mu02"], mo["mu11"]
         r = np.hypot(0.5 * (a - b), c)
         major, minor = 0.5 * (a + b) + r, max(0.5 * (a + b) - r, 1e-9)

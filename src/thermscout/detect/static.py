@@ -271,16 +271,13 @@ def static_blobs(
     if GLOW_BAND_PX > 0 and any_hot:
         # The glow band right next to an incandescent pixel is dropped, so a person in front of a
         # hot object is not joined to it by that band.
-        outside = cv2.compare(cv2.dilate(hot.view(np.uint8), _chamfer_disc(GLOW_BAND_PX)), 0, cv2.CMP_EQ)
-        removed = cv2.integral(cv2.bitwise_not(outside) // 255)
+        near = cv2.dilate(hot.view(np.uint8), _chamfer_disc(GLOW_BAND_PX))  # 1 near a hot pixel
+        removed = cv2.integral(near)
+        outside = cv2.compare(near, 0, cv2.CMP_EQ)
         mask = cv2.bitwise_and(mask, outside)
         if soft is not None:
             soft = cv2.bitwise_and(soft, outside)
-        # A body crossing a hot object's edge (a neck over an engine's top) is cut by the band: a
-        # vertical closing across the band joins it again, in band pixels only (not hot ones).
-        band = cv2.bitwise_and(cv2.bitwise_not(outside), cv2.compare(hot.view(np.uint8), 0, cv2.CMP_EQ))
-        across = cv2.morphologyEx(mask, cv2.MORPH_CLOSE, _bridge_kernel())
-        mask = cv2.max(mask, cv2.bitwise_and(across, band))
+        mask = _bridge(mask, near, hot)
     hard = mask
     if soft is not None:
         soft = cv2.max(soft, mask)
@@ -369,6 +366,23 @@ def components(mask: np.ndarray) -> tuple[int, np.ndarray, np.ndarray]:
     stats[1:, 1] += y0
     stats[0] = 0, 0, ww, hh, hh * ww - int(stats[1:, 4].sum())
     return n, labels, stats
+
+
+def _bridge(mask: np.ndarray, near: np.ndarray, hot: np.ndarray) -> np.ndarray:
+    """``mask`` with the glow band bridged where a body crosses it: a body crossing a hot
+    object's edge (a neck over an engine's top) is cut by the band, and a vertical closing over
+    the band's width on both sides joins it again, in band pixels only (never hot ones).  Works
+    in the band's box."""
+    k = 2 * GLOW_BAND_PX + 3
+    x, y, w, h = cv2.boundingRect(near)
+    hh, ww = mask.shape
+    x0, y0, x1, y1 = x, max(0, y - k), x + w, min(hh, y + h + k)
+    box = np.s_[y0:y1, x0:x1]
+    band = cv2.compare(near[box] - hot[box].view(np.uint8), 0, cv2.CMP_GT)
+    across = cv2.morphologyEx(mask[box], cv2.MORPH_CLOSE, _bridge_kernel())
+    out = mask.copy()
+    out[box] = cv2.max(mask[box], cv2.bitwise_and(across, band))
+    return out
 
 
 @functools.lru_cache(maxsize=1)
