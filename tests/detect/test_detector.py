@@ -208,3 +208,23 @@ def test_pipes_and_radiators_are_not_people_but_a_person_cut_by_the_frame_is():
     assert set(by_place) == {"pipe", "radiator", "person", "edge"}, dets.boxes_xywh
     assert by_place["pipe"] < 0.5 and by_place["radiator"] < 0.5
     assert by_place["person"] >= 0.5 and by_place["edge"] >= 0.5
+
+
+def test_a_pipe_with_a_lamp_hanging_from_it_is_not_a_person():
+    # the lamp's glow and stem make the pipe's blob compact; beyond the glow's reach it is a pipe
+    rng = np.random.default_rng(2)
+    img = np.full((256, 320), 293.0, np.float32)
+    yy, xx = np.mgrid[0:256, 0:320]
+    r = np.hypot(xx - 100, yy - 14)
+    glow = (abs(xx - 100) <= 17) & (abs(yy - 14) <= 14)
+    img[glow] = np.maximum(293.0, 312.0 - 0.8 * r[glow])    # the lamp's glow
+    img[r < 4] = 450.0                                       # the lamp
+    img[28:40, 99:102] = 305.0                               # its stem
+    img[40:47, 0:250] = 316.0                                # the pipe (under 45 °C)
+    img[((xx - 200) / 10.0) ** 2 + ((yy - 150) / 32.0) ** 2 < 1.0] = 305.0  # a person
+    img += rng.normal(0, 0.05, img.shape).astype(np.float32)
+    dets = Detector(mode="single", min_score=0.0).update(Frame(img, 0.0, Units.KELVIN, 0))
+    pipe = [s for b, s in zip(dets.boxes_xywh, dets.scores) if b[2] > 200]
+    person = [s for b, s in zip(dets.boxes_xywh, dets.scores) if 185 < b[0] < 200]
+    assert len(pipe) == 1 and pipe[0] < 0.5
+    assert len(person) == 1 and person[0] >= 0.5

@@ -29,7 +29,7 @@ import numpy as np
 
 from thermscout.boxes import union
 from thermscout.detect.split import split_columns
-from thermscout.detect.static import SUB_AREA_FRAC, StaticResult
+from thermscout.detect.static import HALO_FRAC, SUB_AREA_FRAC, StaticResult
 
 MOTION_FULL_FRAC = 0.1
 # Heat alone scores STATIC_MIN…STATIC_MAX; motion lifts a blob above it.  A blob of 2·B_min
@@ -71,26 +71,54 @@ def _crop(labels: np.ndarray, ids: np.ndarray | list[int], box: tuple[int, int, 
     return (x + int(x0), y + int(y0), int(x1 - x0), int(y1 - y0)), m[y0:y1, x0:x1]
 
 
-def _thin(labels: np.ndarray, stats: np.ndarray, ids: np.ndarray) -> np.ndarray:
-    """Which of blobs ``ids`` are longer than THIN_RATIO × their thickness (bool per blob)."""
+def _thin(labels: np.ndarray, stats: np.ndarray, ids: np.ndarray, hot: np.ndarray | None = None) -> np.ndarray:
+    """Which of blobs ``ids`` are longer than THIN_RATIO × their thickness (bool per blob); with
+    ``hot`` (the incandescent pixels) also a blob whose part beyond the glow's reach of them, at
+    least half of it, is that thin: a pipe with a lamp's halo on it."""
     out = np.zeros(len(stats), bool)
     big_h, big_w = labels.shape
     s = stats[ids].astype(np.float64)
-    # even along its box's diagonal a blob with a shorter box is thicker than that
-    ids = ids[np.maximum(s[:, 2], s[:, 3]) ** 2 >= 0.5 * THIN_RATIO * s[:, 4]]
-    for i in ids:
+    longest2 = np.maximum(s[:, 2], s[:, 3]) ** 2
+    # a box shorter than this holds nothing that thin (for a half: a quarter), even on its diagonal
+    keep = longest2 >= (0.25 if hot is not None else 0.5) * THIN_RATIO * s[:, 4]
+    reach = max(1, int(round(min(big_h, big_w) * HALO_FRAC)))
+    for i, whole in zip(ids[keep], longest2[keep] >= 0.5 * THIN_RATIO * s[keep, 4]):
         x, y, w, h = (int(v) for v in stats[i, :4])
-        mo = cv2.moments((labels[y:y + h, x:x + w] == i).view(np.uint8))  # 0/1: as binary, faster
-        a, b, c = mo["mu20"], mo["mu02"], mo["mu11"]
-        r = np.hypot(0.5 * (a - b), c)
-        major, minor = 0.5 * (a + b) + r, max(0.5 * (a + b) - r, 1e-9)
-        if major < THIN_RATIO ** 2 * minor:
-            continue
-        # long axis within 22.5 degrees of the edge it touches: cut by the frame
-        along_side = (x == 0 or x + w == big_w) and b - a > 2 * abs(c)
-        along_end = (y == 0 or y + h == big_h) and a - b > 2 * abs(c)
-        out[i] = not (along_side or along_end)
+        m = labels[y:y + h, x:x + w] == i
+        if whole and _elongated(m, x, y, big_w, big_h):
+            out[i] = True
+        elif hot is not None:
+            x0, y0 = max(0, x - reach), max(0, y - reach)
+            near = hot[y0:min(big_h, y + h + reach), x0:min(big_w, x + w + reach)]
+            if not near.any():
+                continue
+            far = cv2.distanceTransform(cv2.compare(near.view(np.uint8), 0, cv2.CMP_EQ), cv2.DIST_L2, 3)
+            part = m & (far[y - y0:y - y0 + h, x - x0:x - x0 + w] > reach)
+            out[i] = 2 * int(part.sum()) >= int(stats[i, 4]) and _elongated(part, x, y, big_w, big_h)
     return out
+
+
+def _elongated(m: np.ndarray, x: int, y: int, big_w: int, big_h: int) -> bool:
+    """Is the crop ``m`` (at x, y in a big_w × big_h frame) longer than THIN_RATIO × its thickness
+    by its second moments, and not lying along an image edge it touches (cut by the frame)?"""
+    mo = cv2.moments(m.view(np.uint8))  # 0/1: as binary, faster
+    a, b, c = mo["mu20"], mo["mu02"], mo["mu11"]
+    r = np.hypot(0.5 * (a - b), c)
+    major, minor = 0.5 * (a + b) + r, max(0.5 * (a + b) - r, 1e-9)
+    if major < THIN_RATIO ** 2 * minor:
+        return False
+    rows, cols = np.flatnonzero(m.any(axis=1)), np.flatnonzero(m.any(axis=0))
+    # cut by the frame: long axis within 22.5 degrees of an image edge it touches over half its
+    # length there
+    if b - a > 2 * abs(c):
+        edges = [m[:, k] for k, at in ((cols[0], x + cols[0] == 0), (cols[-1], x + cols[-1] + 1 == big_w)) if at]
+        span = rows[-1] - rows[0] + 1
+    elif a - b > 2 * abs(c):
+        edges = [m[k] for k, at in ((rows[0], y + rows[0] == 0), (rows[-1], y + rows[-1] + 1 == big_h)) if at]
+        span = cols[-1] - cols[0] + 1
+    else:
+        return True
+    return not any(2 * int(np.count_nonzero(e)) >= span for e in edges)
 
 
 def static_quality(excess: np.ndarray, area: np.ndarray, min_area: int) -> np.ndarray:
@@ -137,7 +165,7 @@ def fuse(
     fill = area / np.maximum(bw * bh, 1.0) if st.fill is None else st.fill  # grown blobs: their seed's
     rect = (fill >= RECT_FILL) & (np.minimum(bw, bh) >= RECT_MIN_SIDE_PX)
     s_static[rect] = np.minimum(s_static[rect], RECT_CAP)
-    thin = _thin(labels, stats, np.flatnonzero(st.keep & (s_static > RECT_CAP)))
+    thin = _thin(labels, stats, np.flatnonzero(st.keep & (s_static > RECT_CAP)), st.hot if st.hot.any() else None)
     s_static[thin] = np.minimum(s_static[thin], RECT_CAP)
     sub = (~st.keep) & (area >= SUB_AREA_FRAC * st.min_area)
     sub[0] = False
