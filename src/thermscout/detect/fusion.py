@@ -29,7 +29,7 @@ import numpy as np
 
 from thermscout.boxes import union
 from thermscout.detect.split import split_columns
-from thermscout.detect.static import HALO_FRAC, SUB_AREA_FRAC, StaticResult
+from thermscout.detect.static import HALO_FRAC, SUB_AREA_FRAC, StaticResult, hot_distance
 
 MOTION_FULL_FRAC = 0.1
 # Heat alone scores STATIC_MIN…STATIC_MAX; motion lifts a blob above it.  A blob of 2·B_min
@@ -84,17 +84,13 @@ def _thin(labels: np.ndarray, stats: np.ndarray, ids: np.ndarray, hot: np.ndarra
     reach = max(1, int(round(min(big_h, big_w) * HALO_FRAC)))
     for i, whole in zip(ids[keep], longest2[keep] >= 0.5 * THIN_RATIO * s[keep, 4]):
         x, y, w, h = (int(v) for v in stats[i, :4])
-        m = labels[y:y + h, x:x + w] == i
-        if whole and _elongated(m, x, y, big_w, big_h):
+        if whole and _elongated(labels[y:y + h, x:x + w] == i, x, y, big_w, big_h):
             out[i] = True
-        elif hot is not None:
-            x0, y0 = max(0, x - reach), max(0, y - reach)
-            near = hot[y0:min(big_h, y + h + reach), x0:min(big_w, x + w + reach)]
-            if not near.any():
-                continue
-            far = cv2.distanceTransform(cv2.compare(near.view(np.uint8), 0, cv2.CMP_EQ), cv2.DIST_L2, 3)
-            part = m & (far[y - y0:y - y0 + h, x - x0:x - x0 + w] > reach)
-            out[i] = 2 * int(part.sum()) >= int(stats[i, 4]) and _elongated(part, x, y, big_w, big_h)
+            continue
+        dist = None if hot is None else hot_distance(hot, (x, y, w, h), reach)
+        if dist is not None:
+            part = (labels[y:y + h, x:x + w] == i) & (dist > reach)
+            out[i] = 2 * np.count_nonzero(part) >= int(stats[i, 4]) and _elongated(part, x, y, big_w, big_h)
     return out
 
 

@@ -404,25 +404,17 @@ def _chamfer_disc(r: int) -> np.ndarray:
     return disc
 
 
-def _is_glow(labels: np.ndarray, contrast: np.ndarray, hot: np.ndarray, i: int, box: np.ndarray, reach: int) -> bool:
-    """Is blob ``i`` (``box`` its stats row) the glow round an incandescent spot?
-
-    Glow lies mostly within ``reach`` pixels of the spot and fades within a few: a blob with half
-    its pixels in reach and under ``GLOW_MIN_FAR`` of them beyond ``GLOW_FAR_PX``, or whose
-    contrast there is under 1/``GLOW_DECAY`` of that nearer, is glow.  (A person in front of a
-    hot engine has most of their pixels near it but keeps their warmth away from it.)  The
-    distances come from the blob's box widened by ``reach`` only: every hot pixel within reach
-    of the blob is in it, so they are those of the whole frame up to ``reach`` (farther ones are
-    not needed).
-    """
+def hot_distance(hot: np.ndarray, box: tuple[int, int, int, int], reach: int) -> np.ndarray | None:
+    """Distance (3×3 chamfer) from each pixel of ``box`` (x, y, w, h) to the nearest incandescent
+    pixel, exact up to ``reach`` and inf beyond; None when none lies within ``reach`` of the box.
+    The transform runs only in the box of the hot pixels within reach, widened by ``reach`` (a
+    pipe across a large blob is a thin band of it): every distance up to ``reach`` lies there."""
     hh, ww = hot.shape
-    x, y, w, h = (int(v) for v in box[:4])
+    x, y, w, h = box
     x0, y0, x1, y1 = max(0, x - reach), max(0, y - reach), min(ww, x + w + reach), min(hh, y + h + reach)
     near_hot = hot[y0:y1, x0:x1].view(np.uint8)
     if not near_hot.any():
-        return False
-    # Only distances up to ``reach`` matter, and they lie within ``reach`` of the box of the hot
-    # pixels: the transform runs there (a pipe across a large blob is a thin band of it).
+        return None
     hx, hy, hw, hh_ = cv2.boundingRect(near_hot)
     dx0, dy0 = max(x0, x0 + hx - reach), max(y0, y0 + hy - reach)
     dx1, dy1 = min(x1, x0 + hx + hw + reach), min(y1, y0 + hy + hh_ + reach)
@@ -431,6 +423,23 @@ def _is_glow(labels: np.ndarray, contrast: np.ndarray, hot: np.ndarray, i: int, 
     ix0, iy0, ix1, iy1 = max(x, dx0), max(y, dy0), min(x + w, dx1), min(y + h, dy1)
     if ix0 < ix1 and iy0 < iy1:
         dist[iy0 - y:iy1 - y, ix0 - x:ix1 - x] = near[iy0 - dy0:iy1 - dy0, ix0 - dx0:ix1 - dx0]
+    return dist
+
+
+def _is_glow(labels: np.ndarray, contrast: np.ndarray, hot: np.ndarray, i: int, box: np.ndarray, reach: int) -> bool:
+    """Is blob ``i`` (``box`` its stats row) the glow round an incandescent spot?
+
+    Glow lies mostly within ``reach`` pixels of the spot and fades within a few: a blob with half
+    its pixels in reach and under ``GLOW_MIN_FAR`` of them beyond ``GLOW_FAR_PX``, or whose
+    contrast there is under 1/``GLOW_DECAY`` of that nearer, is glow.  (A person in front of a
+    hot engine has most of their pixels near it but keeps their warmth away from it.)  The
+    distances come from the blob's box widened by ``reach`` only: every hot pixel within reach
+    of the blob is in it, so they are those of the whole frame up to ``reach`` (``hot_distance``).
+    """
+    x, y, w, h = (int(v) for v in box[:4])
+    dist = hot_distance(hot, (x, y, w, h), reach)
+    if dist is None:
+        return False
     on = labels[y:y + h, x:x + w] == i
     d = dist[on]
     if d.size == 0 or np.count_nonzero(d <= reach) < 0.5 * d.size:
