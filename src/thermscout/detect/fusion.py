@@ -29,7 +29,7 @@ import numpy as np
 
 from thermscout.boxes import union
 from thermscout.detect.split import split_columns
-from thermscout.detect.static import HALO_FRAC, SUB_AREA_FRAC, StaticResult, hot_distance
+from thermscout.detect.static import SUB_AREA_FRAC, StaticResult, glow_reach, hot_distance
 
 MOTION_FULL_FRAC = 0.1
 # Heat alone scores STATIC_MIN…STATIC_MAX; motion lifts a blob above it.  A blob of 2·B_min
@@ -49,7 +49,7 @@ RECT_MIN_SIDE_PX = 5
 RECT_CAP = 0.45
 # No person is this many times longer than thick (second moments: a standing person ~4, a
 # forearm with its hand ~5): a pipe or a cable, scored at most RECT_CAP by heat alone.  A blob
-# along the image edge it touches is exempt (a person cut by the frame).
+# lying along an image edge it touches over half its length is exempt (a person cut by the frame).
 THIN_RATIO = 10.0
 
 
@@ -81,7 +81,7 @@ def _thin(labels: np.ndarray, stats: np.ndarray, ids: np.ndarray, hot: np.ndarra
     longest2 = np.maximum(s[:, 2], s[:, 3]) ** 2
     # a box shorter than this holds nothing that thin (for a half: a quarter), even on its diagonal
     keep = longest2 >= (0.25 if hot is not None else 0.5) * THIN_RATIO * s[:, 4]
-    reach = max(1, int(round(min(big_h, big_w) * HALO_FRAC)))
+    reach = glow_reach(labels.shape)
     for i, whole in zip(ids[keep], longest2[keep] >= 0.5 * THIN_RATIO * s[keep, 4]):
         x, y, w, h = (int(v) for v in stats[i, :4])
         if whole and _elongated(labels[y:y + h, x:x + w] == i, x, y, big_w, big_h):

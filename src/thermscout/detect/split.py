@@ -92,13 +92,13 @@ def _upright_parts(mask: np.ndarray, cuts: list[int]) -> bool:
 
 def _crowns(mask: np.ndarray, heat: np.ndarray, first: np.ndarray, filled: np.ndarray) -> tuple[np.ndarray, float]:
     """(warmest value in the top CROWN_FRAC of each column below the outline, the blob's median)."""
-    h, w = mask.shape
-    depth = max(2, int(round(CROWN_FRAC * h)))
-    rows = np.arange(h)[:, None]
-    band = mask.astype(bool) & (rows >= first[None, :]) & (rows < first[None, :] + depth)
+    on = mask.astype(bool)
+    depth = max(2, int(round(CROWN_FRAC * mask.shape[0])))
+    rows = np.arange(mask.shape[0])[:, None]
+    band = on & (rows >= first[None, :]) & (rows < first[None, :] + depth)
     vals = np.where(band, heat, -np.inf).max(axis=0)
     vals[~filled] = -np.inf
-    return vals, float(np.median(heat[mask.astype(bool)]))
+    return vals, float(np.median(heat[on]))
 
 
 def _cool_between(crown: tuple[np.ndarray, float], start: int, c: int) -> bool:

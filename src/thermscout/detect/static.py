@@ -78,6 +78,9 @@ GLOW_MIN_FAR = 0.1
 # Removed pixels count towards a blob's fill up to this share of its box (more: a person in
 # front of a hot object, not a hot object's rim).
 REMOVED_FILL_MAX = 0.25
+# The glow band is bridged vertically over this many pixels: a band on both sides of a hot edge,
+# with a pixel to spare each way.
+BRIDGE_PX = 2 * GLOW_BAND_PX + 3
 
 
 @dataclass(frozen=True)
@@ -318,7 +321,7 @@ def static_blobs(
         # The optics blur an incandescent spot into a glow that passes through the person range:
         # a blob lying mostly within the glow's reach whose warmth fades away from the spot is
         # that halo.  (Smaller blobs than SUB_AREA_FRAC × B_min are never used.)
-        reach = max(1, int(round(min(hot.shape) * halo_frac)))
+        reach = glow_reach(hot.shape, halo_frac)
         halo = np.zeros(n, bool)
         used = area >= SUB_AREA_FRAC * min_area
         used[0] = False
@@ -328,6 +331,11 @@ def static_blobs(
         stats = stats.copy()
         stats[halo, cv2.CC_STAT_AREA] = 0
     return StaticResult(labels, stats, excess, keep, min_area, hot, fill)
+
+
+def glow_reach(shape: tuple[int, int], halo_frac: float = HALO_FRAC) -> int:
+    """How far (pixels) an incandescent spot's glow reaches in an image of ``shape``."""
+    return max(1, int(round(min(shape) * halo_frac)))
 
 
 def _fill(stats: np.ndarray, removed: np.ndarray | None) -> np.ndarray:
@@ -373,7 +381,7 @@ def _bridge(mask: np.ndarray, near: np.ndarray, hot: np.ndarray) -> np.ndarray:
     object's edge (a neck over an engine's top) is cut by the band, and a vertical closing over
     the band's width on both sides joins it again, in band pixels only (never hot ones).  Works
     in the band's box."""
-    k = 2 * GLOW_BAND_PX + 3
+    k = BRIDGE_PX
     x, y, w, h = cv2.boundingRect(near)
     hh, ww = mask.shape
     x0, y0, x1, y1 = x, max(0, y - k), x + w, min(hh, y + h + k)
@@ -387,8 +395,8 @@ def _bridge(mask: np.ndarray, near: np.ndarray, hot: np.ndarray) -> np.ndarray:
 
 @functools.lru_cache(maxsize=1)
 def _bridge_kernel() -> np.ndarray:
-    """Vertical line spanning a band on both sides of a hot edge, with a pixel to spare each way."""
-    return cv2.getStructuringElement(cv2.MORPH_RECT, (1, 2 * GLOW_BAND_PX + 3))
+    """The vertical line of ``_bridge``'s closing, BRIDGE_PX long."""
+    return cv2.getStructuringElement(cv2.MORPH_RECT, (1, BRIDGE_PX))
 
 
 @functools.lru_cache(maxsize=4)
