@@ -143,6 +143,36 @@ def test_detect_and_evaluate_cli(tmp_path, capsys):
     assert main(["evaluate", "detection", "--truth", str(gt), str(gt), "--pred", str(pred)]) == 2
 
 
+def test_detect_skips_bad_frames_and_keeps_source_numbers(tmp_path, capsys):
+    from thermscout.io import write_frames
+    from thermscout.radiometry import kelvin_to_centikelvin
+
+    frames, boxes = _walking_person()
+    src = tmp_path / "seq"
+    write_frames(src, [kelvin_to_centikelvin(f) for f in frames], fps=30.0, units="centikelvin")
+    (src / "000004.png").write_bytes(b"not a png")  # a corrupt frame
+    arr = np.stack(frames).astype(np.float32)
+    arr[6, 5, 5] = np.nan  # a frame with a dead pixel exported as NaN
+    np.save(tmp_path / "seq.npy", arr)
+    gt = _write(tmp_path / "gt.txt", "".join(
+        f"{i + 1},1,{x},{y},{w},{h},1,-1,-1,-1\n" for i, (x, y, w, h) in enumerate(boxes)))
+    for source, bad in ((src, 4), (tmp_path / "seq.npy", 7)):
+        pred = tmp_path / "pred.txt"
+        assert main(["detect", str(source), "--units", "kelvin" if source.suffix else "auto",
+                     "--mot", str(pred), "--mode", "still"]) == 0
+        assert "1 skipped" in capsys.readouterr().out
+        rows = [r.split(",") for r in pred.read_text().splitlines()]
+        seen = {int(r[0]) for r in rows if float(r[6]) >= 0.5}
+        assert bad not in seen and seen == set(range(1, len(frames) + 1)) - {bad}
+        for r in rows:  # numbered in source order: each box on its own frame's person
+            if float(r[6]) >= 0.5:
+                x, y, w, h = boxes[int(r[0]) - 1]
+                assert abs(float(r[2]) - x) <= 3 and abs(float(r[3]) - y) <= 3
+    # every frame unusable: an error, not an empty result
+    np.save(tmp_path / "all_nan.npy", np.full((3, 24, 32), np.nan, np.float32))
+    assert main(["detect", str(tmp_path / "all_nan.npy"), "--units", "kelvin", "--mot", str(pred)]) == 2
+
+
 def test_hit_uav_truth_loads():
     path = HIT_UAV / "annotations" / "test.json"
     if not path.exists():

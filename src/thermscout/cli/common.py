@@ -34,8 +34,9 @@ def add_source_options(p: argparse.ArgumentParser) -> None:
     p.add_argument("--topic", default=None, help="sensor_msgs/Image topic of a bag (auto when one)")
 
 
-def open_from_args(args: argparse.Namespace) -> FrameSource:
-    return open_source(args.source, fps=args.fps, units=args.units, topic=args.topic)
+def open_from_args(args: argparse.Namespace, *, on_error: str = "raise") -> FrameSource:
+    """The source of ``args``; ``on_error="skip"``: unreadable frames are logged and skipped."""
+    return open_source(args.source, fps=args.fps, units=args.units, topic=args.topic, on_error=on_error)
 
 
 def add_pose_args(p: argparse.ArgumentParser) -> None:

@@ -4,13 +4,15 @@ from __future__ import annotations
 
 import argparse
 import json
+import logging
 from pathlib import Path
 from typing import Any
 
 from thermscout.cli.common import add_pose_args, ground_from_args, open_from_args, progress
-from thermscout.errors import ConfigError, SourceError
+from thermscout.errors import ConfigError, FrameError, SourceError
 
 OPERATING_SCORE = 0.5
+log = logging.getLogger("thermscout.detect")
 
 
 def register(sub: argparse._SubParsersAction, parent: argparse.ArgumentParser) -> None:
@@ -50,7 +52,7 @@ def run(args: argparse.Namespace) -> int:
     writer = None
     rows: list[str] = []
     frames: list[dict[str, Any]] = []
-    with open_from_args(args) as src:
+    with open_from_args(args, on_error="skip") as src:
         if src.count == 1 and args.mode in ("still", "moving"):
             raise DetectError(f"{args.source}: a single frame shows no motion; use --mode single or auto")
         extra = {} if args.min_area_frac is None else {"min_area_frac": args.min_area_frac}
@@ -60,15 +62,36 @@ def run(args: argparse.Namespace) -> int:
                        paper_fusion=args.paper_fusion,
                        background_frac="auto" if args.background_frac is None else args.background_frac,
                        agc_threshold=args.agc_threshold, ground=ground, **extra)
-        n = 0
-        for frame in progress(src, total=src.count, desc="detect"):
+        n = rejected = 0  # frames read; of them, frames the detector could not use
+        failed: SourceError | None = None
+        interrupted = False
+        frames_in = iter(progress(src, total=src.count, desc="detect"))
+        while True:
+            # A source that breaks off or a Ctrl-C (the end of a live camera) stops the loop; the
+            # outputs keep every frame read before it.
+            try:
+                frame = next(frames_in)
+            except StopIteration:
+                break
+            except SourceError as err:
+                failed = err
+                break
+            except KeyboardInterrupt:
+                interrupted = True
+                break
             n += 1
-            dets = det.update(frame, ground=poses.get(str(frame.meta.get("file", ""))))
+            num = frame.index + 1  # 1-based in source order, frames the reader skipped counted
+            try:
+                dets = det.update(frame, ground=poses.get(str(frame.meta.get("file", ""))))
+            except FrameError as err:  # a frame the detector cannot use: this frame only
+                rejected += 1
+                log.warning("skipped frame %d: %s", num, err)
+                continue
             for (x, y, w, h), s in zip(dets.boxes_xywh, dets.scores):
-                rows.append(f"{n},-1,{x:.0f},{y:.0f},{w:.0f},{h:.0f},{s:.4f},-1,-1,-1")
+                rows.append(f"{num},-1,{x:.0f},{y:.0f},{w:.0f},{h:.0f},{s:.4f},-1,-1,-1")
             if args.json:
                 frames.append({
-                    "frame": n, "file": frame.meta.get("file"), "t_s": round(frame.t_s, 6),
+                    "frame": num, "file": frame.meta.get("file"), "t_s": round(frame.t_s, 6),
                     "mode": det.mode_now,
                     "camera_shift": None if det.camera_shift is None else [round(v, 3) for v in det.camera_shift],
                     "detections": [
@@ -91,21 +114,30 @@ def run(args: argparse.Namespace) -> int:
                     if not writer.isOpened():
                         raise SourceError(f"{args.render}: cannot open a video writer")
                 writer.write(img)
+        if writer is not None:
+            writer.release()
+        skipped = rejected + src.skipped
+        if n == 0 and failed is not None:
+            raise failed
         if n == 0:
             raise SourceError(f"{args.source}: no frames")
-        if n == 1 and args.mode in ("still", "moving"):
+        if n == rejected:
+            raise FrameError(f"{args.source}: no usable frame ({skipped} skipped)")
+        if n == 1 and args.mode in ("still", "moving") and not interrupted:
             raise DetectError(f"{args.source}: a single frame shows no motion; use --mode single or auto")
-    if writer is not None:
-        writer.release()
     if args.mot:
         _write(Path(args.mot), "\n".join(rows) + ("\n" if rows else ""))
     if args.json:
         doc = {"source": str(args.source), "mode": args.mode, "fps": src.fps, "min_score": args.min_score,
                "frames": frames}
         _write(Path(args.json), json.dumps(doc, indent=1))
-    print(f"{n} frames, {sum(1 for r in rows if float(r.split(',')[6]) >= OPERATING_SCORE)} detections "
+    print(f"{n + src.skipped} frames{f' ({skipped} skipped)' if skipped else ''}, "
+          f"{sum(1 for r in rows if float(r.split(',')[6]) >= OPERATING_SCORE)} detections "
           f"at score >= {OPERATING_SCORE} ({len(rows)} candidates written)")
-    return 0
+    if failed is not None:
+        log.error("%s (the outputs hold the frames read before it)", failed)
+        return 2
+    return 130 if interrupted else 0
 
 
 def read_poses(path: Path, focal_px: float) -> dict[str, Any]:
