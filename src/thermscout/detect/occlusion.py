@@ -99,16 +99,15 @@ class MergeKeeper:
         """For each remembered person: the blob that swallowed them (None: not in a merge)."""
         boxes = [np.asarray(b.box_xywh, dtype=np.float64) for b in blobs]
         owner: list[int | None] = [None] * len(preds)
-        for i, (p, pb) in enumerate(zip(self._people, preds)):
-            if p.age < MIN_AGE or p.merged >= self.max_merged or self._at_edge(p.box):
-                continue
-            area = max(pb[2] * pb[3], 1e-9)
-            best, best_f = None, INSIDE_FRAC
-            for j, bb in enumerate(boxes):
-                f = intersection(pb, bb) / area
-                if f >= best_f:
-                    best, best_f = j, f
-            owner[i] = best
+        ready = [i for i, p in enumerate(self._people)
+                 if not (p.age < MIN_AGE or p.merged >= self.max_merged or self._at_edge(p.box))]
+        if ready and boxes:
+            a = np.array([preds[i] for i in ready], dtype=np.float64)
+            inside = _inter(a, np.array(boxes, dtype=np.float64)) / np.maximum(a[:, 2] * a[:, 3], 1e-9)[:, None]
+            last = inside.shape[1] - 1 - np.argmax(inside[:, ::-1], axis=1)  # the last of equals, as a loop keeps
+            for row, i in enumerate(ready):
+                if inside[row, last[row]] >= INSIDE_FRAC:
+                    owner[i] = int(last[row])
         for j, bb in enumerate(boxes):
             ids = [i for i, o in enumerate(owner) if o == j]
             if len(ids) < 2:
@@ -143,8 +142,7 @@ class MergeKeeper:
             if i is not None:
                 matched[i] = k
                 taken.add(k)
-        pairs = sorted(((iou(preds[i], boxes[k]), i, k) for i in range(len(preds)) if i not in matched
-                        for k in range(len(boxes)) if k not in taken), reverse=True)
+        pairs = sorted(_pairs(preds, boxes, matched, taken), reverse=True)
         for v, i, k in pairs:
             if v < MATCH_IOU:
                 break
@@ -182,6 +180,31 @@ class MergeKeeper:
             if k not in taken:
                 people.append(_Person(b, np.zeros(2)))
         self._people = people
+
+
+def _inter(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """``boxes.intersection`` of every box of ``a`` (N, 4) with every box of ``b`` (M, 4), the
+    same arithmetic (so the same floats)."""
+    iw = np.minimum(a[:, 0:1] + a[:, 2:3], b[:, 0] + b[:, 2]) - np.maximum(a[:, 0:1], b[:, 0])
+    ih = np.minimum(a[:, 1:2] + a[:, 3:4], b[:, 1] + b[:, 3]) - np.maximum(a[:, 1:2], b[:, 1])
+    return np.maximum(iw, 0.0) * np.maximum(ih, 0.0)
+
+
+def _pairs(preds: list[np.ndarray], boxes: list[np.ndarray], matched: dict[int, int],
+           taken: set[int]) -> list[tuple[float, int, int]]:
+    """(IoU, person, box) of every free person and free box with IoU ≥ ``MATCH_IOU``: ``iou``'s
+    arithmetic on whole arrays (tens of people × tens of candidates a frame)."""
+    if not preds or not boxes:
+        return []
+    a, b = np.array(preds, dtype=np.float64), np.array(boxes, dtype=np.float64)
+    inter = _inter(a, b)
+    v = inter / np.maximum((a[:, 2] * a[:, 3])[:, None] + (b[:, 2] * b[:, 3])[None, :] - inter, 1e-9)
+    if matched:
+        v[list(matched)] = -1.0
+    if taken:
+        v[:, list(taken)] = -1.0
+    ii, kk = np.nonzero(v >= MATCH_IOU)
+    return [(float(v[i, k]), int(i), int(k)) for i, k in zip(ii, kk)]
 
 
 def _step(old: np.ndarray, new: np.ndarray) -> np.ndarray:
