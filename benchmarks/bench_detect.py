@@ -9,9 +9,11 @@ radiators, lamps, pipes, sensor noise; the frames the accuracy figures come from
 written as a kelvin ``.npy``, read back through ``thermscout.io.open_source``, and timed with
 ``Detector.update`` per mode beside ``cv2.createBackgroundSubtractorMOG2().apply`` (on the 8-bit
 view of the same frames).
-Prints frames/s and the ratio detector/MOG2 (> 1: faster than MOG2).  Each figure is the best of
-``--repeats`` runs, the detector's and MOG2's alternating, so a busy moment of the machine does
-not fall on one side only (timeit's rule: the fastest run is the one least disturbed).
+Prints frames/s and the ratio detector/MOG2 (> 1: faster than MOG2).  The two run interleaved in
+chunks of ``CHUNK`` frames (MOG2 on a chunk, then the detector on the same chunk), each with its
+own state over the whole clip, ``--repeats`` times; each chunk's time is its best over the repeats
+(timeit's rule: the fastest run is the one least disturbed).  A busy moment of the machine then
+falls on both sides alike: MOG2's own rate moves up to 2× between runs here, the ratio far less.
 """
 
 from __future__ import annotations
@@ -61,18 +63,36 @@ def read(path: Path) -> list:
         return list(src)
 
 
-def fps_of(fn, items) -> float:
-    fn(items[0])  # warm-up
-    t0 = time.perf_counter()
-    for it in items[1:]:
-        fn(it)
-    return (len(items) - 1) / (time.perf_counter() - t0)
+CHUNK = 10
+
+
+def paired_fps(make_det, make_mog, frames: list, eight: list, repeats: int) -> tuple[float, float]:
+    """(detector fps, MOG2 fps) over ``frames`` (MOG2 on ``eight``), interleaved by chunks."""
+    n = len(frames) - 1
+    chunks = [range(i, min(i + CHUNK, n + 1)) for i in range(1, n + 1, CHUNK)]
+    best_det = np.full(len(chunks), np.inf)
+    best_mog = np.full(len(chunks), np.inf)
+    for _ in range(max(1, repeats)):
+        det, mog = make_det(), make_mog()
+        det.update(frames[0])  # warm-up
+        mog.apply(eight[0])
+        for k, idx in enumerate(chunks):
+            t0 = time.perf_counter()
+            for i in idx:
+                mog.apply(eight[i])
+            t1 = time.perf_counter()
+            for i in idx:
+                det.update(frames[i])
+            t2 = time.perf_counter()
+            best_mog[k] = min(best_mog[k], t1 - t0)
+            best_det[k] = min(best_det[k], t2 - t1)
+    return n / best_det.sum(), n / best_mog.sum()
 
 
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--frames", type=int, default=150)
-    ap.add_argument("--repeats", type=int, default=3)
+    ap.add_argument("--repeats", type=int, default=5)
     ap.add_argument("--clips", default="plain,scene", help="comma list of plain, scene")
     args = ap.parse_args()
     kinds = [k for k in args.clips.split(",") if k]
@@ -94,12 +114,8 @@ def main() -> None:
             for mode, clip in (("still", "still"), ("moving", "moving"), ("single", "still"), ("auto", "moving")):
                 frames = clips[clip]
                 eight = [to_display8(f, span_k=span) for f in frames]
-                mog_fps = det_fps = 0.0
-                for _ in range(max(1, args.repeats)):
-                    mog = cv2.createBackgroundSubtractorMOG2()
-                    mog_fps = max(mog_fps, fps_of(mog.apply, eight))
-                    det = Detector(mode=mode, fps=30.0)
-                    det_fps = max(det_fps, fps_of(det.update, frames))
+                det_fps, mog_fps = paired_fps(lambda: Detector(mode=mode, fps=30.0),
+                                              cv2.createBackgroundSubtractorMOG2, frames, eight, args.repeats)
                 label = f"{size[0]}x{size[1]}"
                 print(f"{kind:>6} {label:>9} {mode:>7} {det_fps:13.0f} {mog_fps:9.0f} {det_fps / mog_fps:6.2f}")
 
