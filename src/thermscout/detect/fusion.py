@@ -71,6 +71,12 @@ def _crop(labels: np.ndarray, ids: np.ndarray | list[int], box: tuple[int, int, 
     return (x + int(x0), y + int(y0), int(x1 - x0), int(y1 - y0)), m[y0:y1, x0:x1]
 
 
+def _crop_one(labels: np.ndarray, i: int, row: np.ndarray) -> tuple[tuple[int, int, int, int], np.ndarray]:
+    """``_crop`` of one blob whose stats row is its tight box (components and growth keep it so)."""
+    x, y, w, h = (int(v) for v in row[:4])
+    return (x, y, w, h), labels[y:y + h, x:x + w] == i
+
+
 def _thin(labels: np.ndarray, stats: np.ndarray, ids: np.ndarray, hot: np.ndarray | None = None) -> np.ndarray:
     """Which of blobs ``ids`` are longer than THIN_RATIO × their thickness (bool per blob); with
     ``hot`` (the incandescent pixels) also a blob whose part beyond the glow's reach of them, at
@@ -190,14 +196,14 @@ def fuse(
         for i in np.flatnonzero(keep):
             spots = np.flatnonzero(owner == i)
             if len(spots) == 0:
-                box, m = _crop(labels, [int(i)], tuple(stats[i, :4]))
+                box, m = _crop_one(labels, int(i), stats[i])
             else:
                 # Paper eq. (8): the subtraction spot replaces the blob.  The default keeps the
                 # static blob's shape: at 30 fps the spot is only the leading edge of the body.
                 if paper:
                     box, m = _crop(dlab, spots.tolist(), tuple(int(v) for v in union(dstats[spots, :4])))
                 else:
-                    box, m = _crop(labels, [int(i)], tuple(stats[i, :4]))
+                    box, m = _crop_one(labels, int(i), stats[i])
             if score[i] >= min_score:
                 blobs.append(Blob(box, m, float(score[i]), float(frac[i])))
         min_area = st.min_area
@@ -207,11 +213,11 @@ def fuse(
                 continue
             s = 0.5 + 0.5 * min(1.0, darea[j] / (4.0 * min_area)) if paper else 0.25 + 0.2 * min(1.0, darea[j] / (4.0 * min_area))
             if s >= min_score:
-                box, m = _crop(dlab, [int(j)], tuple(dstats[j, :4]))
+                box, m = _crop_one(dlab, int(j), dstats[j])
                 blobs.append(Blob(box, m, float(s), 1.0))
         return blobs
     for i in np.flatnonzero(keep & (score >= min_score)):
-        box, m = _crop(labels, [int(i)], tuple(stats[i, :4]))
+        box, m = _crop_one(labels, int(i), stats[i])
         blobs.append(Blob(box, m, float(score[i]), float(frac[i])))
     return blobs
 
