@@ -10,7 +10,8 @@ written as a kelvin ``.npy``, read back through ``thermscout.io.open_source``, a
 ``Detector.update`` per mode beside ``cv2.createBackgroundSubtractorMOG2().apply`` (on the 8-bit
 view of the same frames).
 Prints frames/s and the ratio detector/MOG2 (> 1: faster than MOG2).  The two run interleaved in
-chunks of ``CHUNK`` frames (MOG2 on a chunk, then the detector on the same chunk), each with its
+chunks of ``CHUNK`` frames (MOG2 on a chunk, then the detector on the same chunk; longer chunks
+leave each less of the other's cache misses), each with its
 own state over the whole clip, ``--repeats`` times; each chunk's time is its best over the repeats
 (timeit's rule: the fastest run is the one least disturbed).  A busy moment of the machine then
 falls on both sides alike: MOG2's own rate moves up to 2× between runs here, the ratio far less.
@@ -63,7 +64,7 @@ def read(path: Path) -> list:
         return list(src)
 
 
-CHUNK = 10
+CHUNK = 25
 
 
 def paired_fps(make_det, make_mog, frames: list, eight: list, repeats: int) -> tuple[float, float]:
