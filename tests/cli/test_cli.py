@@ -61,6 +61,23 @@ def test_render_one_png_video_and_frames(ck_dir: Path, tmp_path: Path) -> None:
     assert len(list((tmp_path / "pngs").glob("*.png"))) == 5
 
 
+def test_render_and_info_skip_a_corrupt_frame(ck_dir: Path, tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    (ck_dir / "000003.png").write_bytes(b"not a png")
+    assert main(["info", str(ck_dir), "--json"]) == 0
+    facts = json.loads(capsys.readouterr().out)
+    assert facts["frames"] == 4 and facts["skipped"] == 1
+    assert main(["render", str(ck_dir), "--out", str(tmp_path / "pngs")]) == 0
+    assert "1 unreadable" in capsys.readouterr().out
+    names = sorted(p.name for p in (tmp_path / "pngs").glob("*.png"))
+    assert names == ["000001.png", "000002.png", "000004.png", "000005.png"]  # source numbering
+    assert main(["render", str(ck_dir), "--out", str(tmp_path / "v.avi")]) == 0
+    cap = cv2.VideoCapture(str(tmp_path / "v.avi"))
+    assert int(cap.get(cv2.CAP_PROP_FRAME_COUNT)) == 4
+    cap.release()
+    assert main(["render", str(ck_dir), "--out", str(tmp_path / "x.png"), "--frame", "2"]) == 2
+    assert "unreadable" in capsys.readouterr().err
+
+
 @pytest.mark.parametrize(
     "args,needle",
     [

@@ -78,14 +78,20 @@ def run(args: argparse.Namespace) -> int:
     out = Path(args.out)
     fixed = parse_span(args.span_c)
     smooth = SmoothSpan()
-    with open_from_args(args) as src:
+    with open_from_args(args, on_error="skip") as src:  # unreadable frames: logged, left out
         if args.frame is not None:
+            last = -1
             for frame in src:
                 if frame.index == args.frame:
                     img = _frame_image(frame, args, fixed or smooth(frame))
                     _write_image(out if out.suffix else out.with_suffix(".png"), img)
                     return 0
-            raise ConfigError(f"--frame {args.frame}: the source has frames 0..{frame.index}")
+                if frame.index > args.frame:  # the reader skipped it
+                    raise SourceError(f"--frame {args.frame}: that frame is unreadable (skipped)")
+                last = frame.index
+            if src.skipped and args.frame < (src.count or 0):  # skipped at the end
+                raise SourceError(f"--frame {args.frame}: that frame is unreadable (skipped)")
+            raise ConfigError(f"--frame {args.frame}: the source has frames 0..{last}")
         suffix = out.suffix.lower()
         writer = None
         if suffix and suffix not in VIDEO_CODECS:
@@ -108,10 +114,10 @@ def run(args: argparse.Namespace) -> int:
                             raise SourceError(f"{out}: cannot open a video writer")
                     writer.write(img)
                 else:
-                    _write_image(out / f"{n + 1:06d}.png", img)
+                    _write_image(out / f"{frame.index + 1:06d}.png", img)  # source numbering
                 n += 1
         finally:
             if writer is not None:
                 writer.release()
-    print(f"wrote {n} frames to {out}")
+    print(f"wrote {n} frames to {out}" + (f" ({src.skipped} unreadable, skipped)" if src.skipped else ""))
     return 0
