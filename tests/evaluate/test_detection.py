@@ -173,6 +173,17 @@ def test_detect_skips_bad_frames_and_keeps_source_numbers(tmp_path, capsys):
     assert main(["detect", str(tmp_path / "all_nan.npy"), "--units", "kelvin", "--mot", str(pred)]) == 2
 
 
+def test_raw_counts_without_constants_are_one_clear_error(tmp_path, capsys):
+    counts = np.full((4, 32, 40), 8000, np.uint16)  # 14-bit sensor counts, no Planck constants
+    np.save(tmp_path / "raw.npy", counts)
+    for cmd in (["detect", str(tmp_path / "raw.npy"), "--mot", str(tmp_path / "p.txt")],
+                ["scan", str(tmp_path / "raw.npy"), "--out", str(tmp_path / "out")]):
+        assert main(cmd) == 2
+        err = capsys.readouterr().err
+        assert "without Planck constants" in err and "skipped frame" not in err
+    assert not (tmp_path / "p.txt").exists()
+
+
 def test_hit_uav_truth_loads():
     path = HIT_UAV / "annotations" / "test.json"
     if not path.exists():

@@ -39,6 +39,15 @@ def open_from_args(args: argparse.Namespace, *, on_error: str = "raise") -> Fram
     return open_source(args.source, fps=args.fps, units=args.units, topic=args.topic, on_error=on_error)
 
 
+def require_temperatures(src: FrameSource) -> None:
+    """A clear error, once, for raw sensor counts without Planck constants (not frame by frame)."""
+    if not src.calibrated:
+        raise ConfigError(
+            f"{src.name}: raw sensor counts without Planck constants cannot be read as temperatures; "
+            "stream the camera's temperature-linear format (--units centikelvin or decikelvin), "
+            "or use a FLIR radiometric JPEG, which carries its constants")
+
+
 def add_pose_args(p: argparse.ArgumentParser) -> None:
     """--focal-px, --camera-height, --pitch: the camera's pose over flat ground (a scale prior)."""
     p.add_argument("--focal-px", type=float, default=None,

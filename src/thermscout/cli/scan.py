@@ -17,7 +17,14 @@ from collections.abc import Iterator
 from pathlib import Path
 from typing import Any
 
-from thermscout.cli.common import StopSignals, add_pose_args, add_source_options, ground_from_args, progress
+from thermscout.cli.common import (
+    StopSignals,
+    add_pose_args,
+    add_source_options,
+    ground_from_args,
+    progress,
+    require_temperatures,
+)
 from thermscout.errors import ConfigError, FrameError, SourceError, ThermscoutError
 from thermscout.io import open_source
 from thermscout.radiometry.palette import PALETTES
@@ -87,6 +94,11 @@ def _open(args: argparse.Namespace) -> tuple[Any, float, int | None, str, bool, 
     if args.frames is not None:
         raise ConfigError("--frames only applies to --demo")
     src = open_source(args.source, fps=args.fps, units=args.units, topic=args.topic, on_error="skip")
+    try:
+        require_temperatures(src)
+    except ConfigError:
+        src.close()
+        raise
     return src, float(src.fps), src.count, str(args.source), bool(src.live), src
 
 

@@ -69,6 +69,12 @@ class FrameSource(ABC):
         return self._first.units
 
     @property
+    def calibrated(self) -> bool:
+        """Can the frames be read as temperatures (kelvin, or counts with Planck constants)?"""
+        assert self._first is not None
+        return self._first.units is not Units.COUNTS or self._first.calib is not None
+
+    @property
     def size(self) -> tuple[int, int] | None:
         if self._first is None:
             return None
