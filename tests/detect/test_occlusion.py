@@ -82,11 +82,12 @@ def test_two_people_side_by_side_are_cut_back_and_released() -> None:
     keep = MergeKeeper(30.0)
     for _ in range(10):
         keep.apply([_blob(20, 30, 12, 40), _blob(60, 30, 12, 40)], (120, 160))
-    out = keep.apply([_blob(20, 30, 52, 40)], (120, 160))
+    merged = _merged([(20, 30, 12, 40), (60, 30, 12, 40), (32, 50, 28, 4)])  # joined by their arms
+    out = keep.apply([merged], (120, 160))
     assert sorted(b.box_xywh for b in out) == [(20, 30, 12, 40), (60, 30, 12, 40)]
     # a merge that never ends is taken as it is after MAX_MERGED_S
     for _ in range(int(3.0 * 30)):
-        out = keep.apply([_blob(20, 30, 52, 40)], (120, 160))
+        out = keep.apply([merged], (120, 160))
     assert [b.box_xywh for b in out] == [(20, 30, 52, 40)]
 
 
@@ -101,3 +102,29 @@ def test_remembered_size_resists_a_jump_and_follows_a_lasting_change() -> None:
         keep.apply([_blob(20, 30, 17, 40)], (120, 160))
     (p,) = keep._people
     assert abs(p.box[2] - 17) < 1
+
+
+def _merged(parts: list[tuple[int, int, int, int]]) -> Blob:
+    """One blob of filled rectangles (the merge of several people)."""
+    x0, y0 = min(p[0] for p in parts), min(p[1] for p in parts)
+    x1, y1 = max(p[0] + p[2] for p in parts), max(p[1] + p[3] for p in parts)
+    m = np.zeros((y1 - y0, x1 - x0), bool)
+    for x, y, w, h in parts:
+        m[y - y0:y - y0 + h, x - x0:x - x0 + w] = True
+    return Blob((x0, y0, x1 - x0, y1 - y0), m, 1.0)
+
+
+def test_a_newcomer_in_a_merge_is_kept() -> None:
+    """Two people seen apart, then one blob with a third, smaller person standing above them
+    (farther away) and an arm sticking out: cut back into the two, the third kept on their own,
+    the arm not made a person."""
+    keep = MergeKeeper(30.0)
+    a, b = (40, 60, 16, 50), (58, 60, 16, 50)
+    for _ in range(10):
+        keep.apply([_blob(*a), _blob(*b)], (160, 200))
+    newcomer, arm = (50, 34, 10, 24), (74, 75, 10, 3)
+    out = keep.apply([_merged([a, b, (56, 60, 2, 50), newcomer, arm])], (160, 200))
+    boxes = sorted(o.box_xywh for o in out)
+    assert len(boxes) == 3
+    assert max(iou(bx, newcomer) for bx in boxes) >= 0.9
+    assert max(iou(bx, a) for bx in boxes) >= 0.8 and max(iou(bx, b) for bx in boxes) >= 0.8

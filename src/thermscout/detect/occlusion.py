@@ -4,7 +4,9 @@ Two warm people who overlap in the image make one blob, however far apart they s
 stream, the frames before the overlap saw them apart: a person seen on their own for
 ``MIN_AGE`` frames is remembered with their box and velocity, and a blob that swallows the
 predicted boxes of two or more remembered people is cut back into those boxes (clipped to the
-blob) instead of being reported as one wide person. This is the merge handling of classical
+blob) instead of being reported as one wide person; what the cut leaves outside those boxes and
+shaped like a person (someone who joined the group unseen, or stands farther away above another's
+head) is kept as a blob of its own. This is the merge handling of classical
 blob trackers (e.g. W4, Haritaoglu et al. 2000) in its simplest form: constant velocity for at
 most ``MAX_MERGED_S``, after which a merge that has not ended is taken as it is.
 
@@ -16,6 +18,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+import cv2
 import numpy as np
 
 from thermscout.boxes import intersection, iou
@@ -42,6 +45,13 @@ MAX_MERGED_S = 3.0
 # Two boxes sharing this much of their columns and under this much of their rows are stacked.
 STACKED_X_FRAC = 0.5
 STACKED_Y_FRAC = 0.3
+# What a cut leaves outside the remembered people's boxes is a blob of its own when shaped like
+# a person: at least this fraction of the smallest part's pixels (an arm or a stride is less),
+# upright but no sliver (width between LEFTOVER_MIN_ASPECT × its height and its height), and
+# filling this much of its box.
+LEFTOVER_FRAC = 0.25
+LEFTOVER_MIN_ASPECT = 0.3
+LEFTOVER_FILL = 0.4
 
 
 @dataclass
@@ -92,6 +102,9 @@ class MergeKeeper:
             for i, p in parts:
                 out.append(p)
                 cut_from.append(i)
+            for p in _leftover(b, [q for _, q in parts]):  # someone no one remembered
+                out.append(p)
+                cut_from.append(None)
         self._remember(out, cut_from, preds)
         return out
 
@@ -220,6 +233,27 @@ def _stacked(a: np.ndarray, b: np.ndarray) -> bool:
     ox = min(a[0] + a[2], b[0] + b[2]) - max(a[0], b[0])
     oy = min(a[1] + a[3], b[1] + b[3]) - max(a[1], b[1])
     return ox >= STACKED_X_FRAC * min(a[2], b[2]) and oy < STACKED_Y_FRAC * min(a[3], b[3])
+
+
+def _leftover(blob: Blob, parts: list[Blob]) -> list[Blob]:
+    """The pieces of a cut ``blob`` outside every part's box shaped like someone else (a newcomer
+    who walked into the merge, a farther person standing above another's head), as blobs."""
+    x, y, w, h = blob.box_xywh
+    m = blob.mask.astype(np.uint8)
+    for p in parts:
+        px, py, pw, ph = p.box_xywh
+        m[py - y:py - y + ph, px - x:px - x + pw] = 0
+    if not m.any():
+        return []
+    least = min(int(np.count_nonzero(p.mask)) for p in parts)
+    n, lab, stats, _ = cv2.connectedComponentsWithStats(m, connectivity=8)
+    out = []
+    for k in range(1, n):
+        bx, by, bw, bh = (int(v) for v in stats[k, :4])
+        area = int(stats[k, cv2.CC_STAT_AREA])
+        if area >= LEFTOVER_FRAC * least and LEFTOVER_MIN_ASPECT * bh <= bw <= bh and area >= LEFTOVER_FILL * bw * bh:
+            out.append(Blob((x + bx, y + by, bw, bh), lab[by:by + bh, bx:bx + bw] == k, blob.score, blob.motion_frac))
+    return out
 
 
 def _clip(blob: Blob, box: np.ndarray) -> Blob | None:
