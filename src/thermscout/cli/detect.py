@@ -66,55 +66,49 @@ def run(args: argparse.Namespace) -> int:
         n = rejected = 0  # frames read; of them, frames the detector could not use
         failed: SourceError | None = None
         interrupted = False
-        frames_in = iter(progress(src, total=src.count, desc="detect"))
-        while True:
-            # A source that breaks off or a Ctrl-C (the end of a live camera) stops the loop; the
-            # outputs keep every frame read before it.
-            try:
-                frame = next(frames_in)
-            except StopIteration:
-                break
-            except SourceError as err:
-                failed = err
-                break
-            except KeyboardInterrupt:
-                interrupted = True
-                break
-            n += 1
-            num = frame.index + 1  # 1-based in source order, frames the reader skipped counted
-            try:
-                dets = det.update(frame, ground=poses.get(str(frame.meta.get("file", ""))))
-            except FrameError as err:  # a frame the detector cannot use: this frame only
-                rejected += 1
-                log.warning("skipped frame %d: %s", num, err)
-                continue
-            for (x, y, w, h), s in zip(dets.boxes_xywh, dets.scores):
-                rows.append(f"{num},-1,{x:.0f},{y:.0f},{w:.0f},{h:.0f},{s:.4f},-1,-1,-1")
-            if args.json:
-                frames.append({
-                    "frame": num, "file": frame.meta.get("file"), "t_s": round(frame.t_s, 6),
-                    "mode": det.mode_now,
-                    "camera_shift": None if det.camera_shift is None else [round(v, 3) for v in det.camera_shift],
-                    "detections": [
-                        {"box_xywh": [float(v) for v in b], "score": round(float(s), 4), "motion_frac": round(float(m), 4)}
-                        for b, s, m in zip(dets.boxes_xywh, dets.scores, det.motion_frac)
-                    ],
-                })
-            if args.render:
-                img = render_frame(frame, args.palette)
+        # A source that breaks off or a Ctrl-C (the end of a live camera) stops the loop; the
+        # outputs keep every frame read before it.
+        try:
+            for frame in progress(src, total=src.count, desc="detect"):
+                n += 1
+                num = frame.index + 1  # 1-based in source order, frames the reader skipped counted
+                try:
+                    dets = det.update(frame, ground=poses.get(str(frame.meta.get("file", ""))))
+                except FrameError as err:  # a frame the detector cannot use: this frame only
+                    rejected += 1
+                    log.warning("skipped frame %d: %s", num, err)
+                    continue
                 for (x, y, w, h), s in zip(dets.boxes_xywh, dets.scores):
-                    if s < OPERATING_SCORE:
-                        continue
-                    p0, p1 = (int(x), int(y)), (int(x + w) - 1, int(y + h) - 1)
-                    cv2.rectangle(img, p0, p1, (0, 255, 0), 1)
-                    cv2.putText(img, f"{s:.2f}", (p0[0], max(8, p0[1] - 2)), cv2.FONT_HERSHEY_SIMPLEX, 0.3,
-                                (0, 255, 0), 1, cv2.LINE_AA)
-                if writer is None:
-                    writer = cv2.VideoWriter(args.render, cv2.VideoWriter_fourcc(*"mp4v"), src.fps,
-                                             (img.shape[1], img.shape[0]))
-                    if not writer.isOpened():
-                        raise SourceError(f"{args.render}: cannot open a video writer")
-                writer.write(img)
+                    rows.append(f"{num},-1,{x:.0f},{y:.0f},{w:.0f},{h:.0f},{s:.4f},-1,-1,-1")
+                if args.json:
+                    frames.append({
+                        "frame": num, "file": frame.meta.get("file"), "t_s": round(frame.t_s, 6),
+                        "mode": det.mode_now,
+                        "camera_shift": None if det.camera_shift is None else [round(v, 3) for v in det.camera_shift],
+                        "detections": [
+                            {"box_xywh": [float(v) for v in b], "score": round(float(s), 4), "motion_frac": round(float(m), 4)}
+                            for b, s, m in zip(dets.boxes_xywh, dets.scores, det.motion_frac)
+                        ],
+                    })
+                if args.render:
+                    img = render_frame(frame, args.palette)
+                    for (x, y, w, h), s in zip(dets.boxes_xywh, dets.scores):
+                        if s < OPERATING_SCORE:
+                            continue
+                        p0, p1 = (int(x), int(y)), (int(x + w) - 1, int(y + h) - 1)
+                        cv2.rectangle(img, p0, p1, (0, 255, 0), 1)
+                        cv2.putText(img, f"{s:.2f}", (p0[0], max(8, p0[1] - 2)), cv2.FONT_HERSHEY_SIMPLEX, 0.3,
+                                    (0, 255, 0), 1, cv2.LINE_AA)
+                    if writer is None:
+                        writer = cv2.VideoWriter(args.render, cv2.VideoWriter_fourcc(*"mp4v"), src.fps,
+                                                 (img.shape[1], img.shape[0]))
+                        if not writer.isOpened():
+                            raise SourceError(f"{args.render}: cannot open a video writer")
+                    writer.write(img)
+        except SourceError as err:
+            failed = err
+        except KeyboardInterrupt:
+            interrupted = True
         if writer is not None:
             writer.release()
         skipped = rejected + src.skipped
