@@ -184,6 +184,30 @@ def test_raw_counts_without_constants_are_one_clear_error(tmp_path, capsys):
     assert not (tmp_path / "p.txt").exists()
 
 
+def test_raw_counts_read_with_the_cameras_planck_constants(tmp_path, capsys):
+    from thermscout.radiometry.convert import kelvin_to_counts
+    from thermscout.types import PlanckCalib
+
+    frames, boxes = _walking_person()
+    calib = PlanckCalib(r1=17_000.0, r2=0.05, b=1_430.0, f=1.0, o=-6_000.0)  # not the default constants
+    counts = np.round(kelvin_to_counts(np.stack(frames), calib)).astype(np.uint16)
+    np.save(tmp_path / "raw.npy", counts)
+    planck = "17000,0.05,1430,1,-6000"
+    assert main(["info", str(tmp_path / "raw.npy"), "--json", "--planck", planck]) == 0
+    facts = json.loads(capsys.readouterr().out)
+    assert facts["units"] == "counts"
+    assert facts["max_c"] == pytest.approx(305.0 - 273.15, abs=0.1)
+    pred = tmp_path / "p.txt"
+    assert main(["detect", str(tmp_path / "raw.npy"), "--planck", planck, "--mot", str(pred), "--mode", "still"]) == 0
+    rows = [r.split(",") for r in pred.read_text().splitlines() if float(r.split(",")[6]) >= 0.5]
+    assert {int(r[0]) for r in rows} == set(range(1, len(frames) + 1))
+    for r in rows:
+        x, y, w, h = boxes[int(r[0]) - 1]
+        assert abs(float(r[2]) - x) <= 3 and abs(float(r[3]) - y) <= 3
+    assert main(["detect", str(tmp_path / "raw.npy"), "--planck", "1,2,3", "--mot", str(pred)]) == 2
+    assert "five numbers" in capsys.readouterr().err
+
+
 def test_hit_uav_truth_loads():
     path = HIT_UAV / "annotations" / "test.json"
     if not path.exists():

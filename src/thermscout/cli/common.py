@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import math
 import signal
 import sys
 import threading
@@ -32,11 +33,31 @@ def add_source_options(p: argparse.ArgumentParser) -> None:
     p.add_argument("--fps", type=float, default=None, help="frame rate where the source has none (default 30)")
     p.add_argument("--units", choices=UNITS_CHOICES, default="auto", help="what the pixel values mean")
     p.add_argument("--topic", default=None, help="sensor_msgs/Image topic of a bag (auto when one)")
+    p.add_argument("--planck", metavar="R1,R2,B,F,O", default=None,
+                   help="the camera's Planck constants, for raw counts that do not carry them "
+                        "(T = B / ln(R1 / (R2 (S + O)) + F))")
+
+
+def calib_from_args(args: argparse.Namespace) -> Any:
+    """The ``PlanckCalib`` of ``--planck`` (None without it)."""
+    from thermscout.types import PlanckCalib
+
+    text = getattr(args, "planck", None)
+    if text is None:
+        return None
+    try:
+        r1, r2, b, f, o = (float(v) for v in text.split(","))
+    except ValueError as err:
+        raise ConfigError(f"--planck wants five numbers R1,R2,B,F,O, got {text!r}") from err
+    if not all(math.isfinite(v) for v in (r1, r2, b, f, o)) or r1 <= 0 or r2 <= 0 or b <= 0:
+        raise ConfigError(f"--planck: R1, R2 and B must be positive and all finite, got {text!r}")
+    return PlanckCalib(r1=r1, r2=r2, b=b, f=f, o=o)
 
 
 def open_from_args(args: argparse.Namespace, *, on_error: str = "raise") -> FrameSource:
     """The source of ``args``; ``on_error="skip"``: unreadable frames are logged and skipped."""
-    return open_source(args.source, fps=args.fps, units=args.units, topic=args.topic, on_error=on_error)
+    return open_source(args.source, fps=args.fps, units=args.units, topic=args.topic, on_error=on_error,
+                       calib=calib_from_args(args))
 
 
 def require_temperatures(src: FrameSource) -> None:
@@ -44,8 +65,8 @@ def require_temperatures(src: FrameSource) -> None:
     if not src.calibrated:
         raise ConfigError(
             f"{src.name}: raw sensor counts without Planck constants cannot be read as temperatures; "
-            "stream the camera's temperature-linear format (--units centikelvin or decikelvin), "
-            "or use a FLIR radiometric JPEG, which carries its constants")
+            "give the camera's constants (--planck R1,R2,B,F,O), stream its temperature-linear format "
+            "(--units centikelvin or decikelvin), or use FLIR radiometric JPEGs, which carry them")
 
 
 def add_pose_args(p: argparse.ArgumentParser) -> None:

@@ -21,6 +21,7 @@ from thermscout.cli.common import (
     StopSignals,
     add_pose_args,
     add_source_options,
+    calib_from_args,
     ground_from_args,
     progress,
     require_temperatures,
@@ -93,7 +94,8 @@ def _open(args: argparse.Namespace) -> tuple[Any, float, int | None, str, bool, 
         raise ConfigError("give a SOURCE to scan, or --demo")
     if args.frames is not None:
         raise ConfigError("--frames only applies to --demo")
-    src = open_source(args.source, fps=args.fps, units=args.units, topic=args.topic, on_error="skip")
+    src = open_source(args.source, fps=args.fps, units=args.units, topic=args.topic, on_error="skip",
+                      calib=calib_from_args(args))
     try:
         require_temperatures(src)
     except ConfigError:

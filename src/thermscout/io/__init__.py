@@ -18,6 +18,7 @@ from thermscout.io.images import IMAGE_SUFFIXES, ImageDirSource, ImageFileSource
 from thermscout.io.rosbag import BAG_SUFFIXES, RosbagSource, image_to_array
 from thermscout.io.units import UNITS_CHOICES
 from thermscout.io.video import VIDEO_SUFFIXES, VideoSource
+from thermscout.types import PlanckCalib
 
 __all__ = [
     "DEFAULT_FPS",
@@ -36,14 +37,19 @@ def open_source(
     units: str = "auto",
     topic: str | None = None,
     on_error: str = "raise",
+    calib: PlanckCalib | None = None,
 ) -> FrameSource:
     """Open ``spec`` as a lazy stream of frames.
 
     ``units`` says what pixel values mean (see ``thermscout.io.units``); ``topic`` picks a bag's
-    image topic; ``on_error="skip"`` logs and skips unreadable frames instead of raising.
+    image topic; ``on_error="skip"`` logs and skips unreadable frames instead of raising;
+    ``calib``: the Planck constants for raw counts that do not carry their own.
     """
     try:
-        return _open(spec, fps=fps, units=units, topic=topic, on_error=on_error)
+        src = _open(spec, fps=fps, units=units, topic=topic, on_error=on_error)
+        if calib is not None:
+            src.set_calib(calib)
+        return src
     except ThermscoutError:
         raise
     except OSError as err:  # e.g. a folder or file we may not read

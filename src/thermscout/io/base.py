@@ -8,6 +8,7 @@ either raises on a bad frame or logs and skips it (``on_error="skip"``, used by 
 
 from __future__ import annotations
 
+import dataclasses
 import logging
 from abc import ABC, abstractmethod
 from collections.abc import Iterator
@@ -67,6 +68,12 @@ class FrameSource(ABC):
     def units(self) -> Units:
         assert self._first is not None
         return self._first.units
+
+    def set_calib(self, calib: PlanckCalib) -> None:
+        """Read raw counts with these Planck constants (a camera's own, when its stream lacks them)."""
+        self._resolver.calib = calib
+        if self._first is not None and self._first.units is Units.COUNTS:
+            self._first = dataclasses.replace(self._first, calib=calib)
 
     @property
     def calibrated(self) -> bool:
