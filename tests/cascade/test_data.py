@@ -59,7 +59,6 @@ def test_coco_errors(tmp_path):
 
 
 def test_augment_keeps_originals_and_varies_copies():
-    rng = np.random.default_rng(0)
     win = np.zeros((10, 20, 12), np.uint8)
     win[:, 5:15, 2:6] = 200  # asymmetric: a flip moves it
     out = data.augment(win, copies=2, rng=1)

@@ -154,8 +154,6 @@ def test_detect_skips_bad_frames_and_keeps_source_numbers(tmp_path, capsys):
     arr = np.stack(frames).astype(np.float32)
     arr[6, 5, 5] = np.nan  # a frame with a dead pixel exported as NaN
     np.save(tmp_path / "seq.npy", arr)
-    gt = _write(tmp_path / "gt.txt", "".join(
-        f"{i + 1},1,{x},{y},{w},{h},1,-1,-1,-1\n" for i, (x, y, w, h) in enumerate(boxes)))
     for source, bad in ((src, 4), (tmp_path / "seq.npy", 7)):
         pred = tmp_path / "pred.txt"
         assert main(["detect", str(source), "--units", "kelvin" if source.suffix else "auto",

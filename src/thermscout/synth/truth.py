@@ -58,11 +58,11 @@ def solid_box(mask: np.ndarray, x0: int = 0, y0: int = 0) -> list[int] | None:
     if box is None:
         return None
     bx, by, bw, bh = box
-    l, t, r, b = bx, by, bx + bw, by + bh
-    while r > l and b > t:
-        sub = mask[t:b, l:r]
+    left, t, r, b = bx, by, bx + bw, by + bh
+    while r > left and b > t:
+        sub = mask[t:b, left:r]
         if sub.all():
-            return [int(x0 + l), int(y0 + t), int(r - l), int(b - t)]
+            return [int(x0 + left), int(y0 + t), int(r - left), int(b - t)]
         bad = ((~sub[0]).sum(), (~sub[-1]).sum(), (~sub[:, 0]).sum(), (~sub[:, -1]).sum())
         k = int(np.argmax(bad))
         if k == 0:
@@ -70,7 +70,7 @@ def solid_box(mask: np.ndarray, x0: int = 0, y0: int = 0) -> list[int] | None:
         elif k == 1:
             b -= 1
         elif k == 2:
-            l += 1
+            left += 1
         else:
             r -= 1
     return None

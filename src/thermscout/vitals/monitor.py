@@ -19,7 +19,7 @@ from thermscout.vitals.breathing import (
     BREATH_BAND_PER_MIN, BREATH_MIN_DURATION_S, best_breathing_rate,
 )
 from thermscout.vitals.pulsemap import (
-    SELECTION_MARGIN_DB, breath_dominated, cell_fft, choose_cells, fill_gaps,
+    SELECTION_MARGIN_DB, cell_fft, choose_cells, fill_gaps,
     inverse_variance_signal,
 )
 from thermscout.vitals.rate import (
