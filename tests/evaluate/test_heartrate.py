@@ -55,12 +55,14 @@ def test_heartrate_cli_with_roi_and_plots(tmp_path, scenes):
     d = write_case(tmp_path, fl, tl, "live")
     out = tmp_path / "hr.json"
     x, y, w, h = tl["frames"][0]["people"][0]["arteries"]["carotid"]
+    (d / "000100.png").write_bytes(b"not a png")  # one corrupt frame: skipped, one sample fewer
     rc = main(["heartrate", str(d), "--json", str(out), "--roi", f"{x},{y},{w},{h}",
                "--plot", str(tmp_path / "figs")])
     assert rc == 0
     res = json.loads(out.read_text())
     assert res["bpm"] == pytest.approx(66.0, abs=2.0)
     assert res["roi"] == [x, y, w, h] and 0.5 < res["confidence"] <= 1.0
+    assert res["skipped_frames"] == 1
     assert {"breaths_per_min", "series"} <= set(res) and res["series"][-1]["bpm"] is not None
     assert res["series"][-1]["t"] == pytest.approx(11.0, abs=0.1)
     assert sorted(p.name for p in (tmp_path / "figs").iterdir()) == [

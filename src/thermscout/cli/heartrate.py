@@ -47,7 +47,7 @@ def run(args: argparse.Namespace) -> int:
     if args.window <= 0:
         raise ConfigError(f"--window must be > 0, got {args.window}")
     series = []
-    with open_from_args(args) as src:
+    with open_from_args(args, on_error="skip") as src:  # a lost frame: one sample fewer, logged
         fps = float(src.fps)
         mon = VitalsMonitor(fps, window_s=args.window, roi_xywh=args.roi, method=args.method,
                             equalize=args.equalize)
@@ -79,7 +79,8 @@ def run(args: argparse.Namespace) -> int:
         "roi": list(reading.roi_xywh) if reading.roi_xywh is not None else None,
         "breaths_per_min": reading.breaths_per_min, "breath_confidence": reading.breath_confidence,
         "breath_reason": reading.breath_reason, "peak_skin_k": reading.peak_skin_k,
-        "n_samples": reading.n_samples, "fps": fps, "frames": n, "method": args.method,
+        "n_samples": reading.n_samples, "fps": fps, "frames": n, "skipped_frames": src.skipped,
+        "method": args.method,
         "equalize": bool(args.equalize), "series": series,
     }
     with open(args.json_out, "w") as fh:
