@@ -11,7 +11,13 @@ import logging
 from pathlib import Path
 from typing import Any
 
-from thermscout.cli.common import add_pose_args, add_source_options, ground_from_args, open_from_args
+from thermscout.cli.common import (
+    add_pose_args,
+    add_source_options,
+    calib_from_args,
+    ground_from_args,
+    open_from_args,
+)
 from thermscout.errors import ConfigError
 from thermscout.types import Frame
 
@@ -227,7 +233,8 @@ def _bag(args: argparse.Namespace) -> int:
 
     result = process_bag(args.source, out_dir=args.out, fps=args.fps, units=args.units,
                          topic=args.topic, mode=args.mode, mcap_path=args.mcap,
-                         palette=args.palette, odom_topic=args.odom_topic, config=_pose_config(args))
+                         palette=args.palette, odom_topic=args.odom_topic, config=_pose_config(args),
+                         calib=calib_from_args(args))
     print(f"{result['processed']} images processed, {result['alarms']} alarms "
           f"({result['moving_frames']} moving by odometry); results in {args.out}")
     return 0

@@ -16,6 +16,7 @@ from thermscout.errors import SourceError
 from thermscout.io import open_source
 from thermscout.io.rosbag import BAG_SUFFIXES, _bag_paths
 from thermscout.ros.motion import OdomMotion
+from thermscout.types import PlanckCalib
 
 log = logging.getLogger(__name__)
 
@@ -60,15 +61,19 @@ def _moving_flags(frames: Any, twists: list[Any], motion: OdomMotion) -> Iterato
 def process_bag(source: str | Path, *, out_dir: Path, fps: float | None = None,
                 units: str = "auto", topic: str | None = None, mode: str = "auto",
                 mcap_path: Path | None = None, palette: str = "iron",
-                odom_topic: str = "/odom", config: dict[str, Any] | None = None) -> dict[str, Any]:
+                odom_topic: str = "/odom", config: dict[str, Any] | None = None,
+                calib: PlanckCalib | None = None) -> dict[str, Any]:
     """Run the scan pipeline over ``source`` (a bag, or any thermscout source); what it did.
-    ``config``: ScanConfig options (e.g. ``{"detector": {"ground": GroundView(...)}}``)."""
+    ``config``: ScanConfig options (e.g. ``{"detector": {"ground": GroundView(...)}}``);
+    ``calib``: Planck constants for raw counts.  Unreadable images are logged and skipped."""
     from thermscout.ros.mcap_out import McapResults
     from thermscout.scan import ScanPipeline
 
     path = Path(source)
     counts = {"processed": 0, "alarms": 0, "moving_frames": 0}
-    with open_source(source, fps=fps, units=units, topic=topic) as src:
+    with open_source(source, fps=fps, units=units, topic=topic, on_error="skip", calib=calib) as src:
+        if not src.calibrated:
+            raise SourceError(f"{path}: raw sensor counts without Planck constants (give --planck R1,R2,B,F,O)")
         try:
             twists = odometry_twists(path, odom_topic) if _is_bag(path) else []
         except Exception as err:  # rosbags has its own error types for damaged bags
