@@ -60,15 +60,6 @@ def open_from_args(args: argparse.Namespace, *, on_error: str = "raise") -> Fram
                        calib=calib_from_args(args))
 
 
-def require_temperatures(src: FrameSource) -> None:
-    """A clear error, once, for raw sensor counts without Planck constants (not frame by frame)."""
-    if not src.calibrated:
-        raise ConfigError(
-            f"{src.name}: raw sensor counts without Planck constants cannot be read as temperatures; "
-            "give the camera's constants (--planck R1,R2,B,F,O), stream its temperature-linear format "
-            "(--units centikelvin or decikelvin), or use FLIR radiometric JPEGs, which carry them")
-
-
 def add_pose_args(p: argparse.ArgumentParser) -> None:
     """--focal-px, --camera-height, --pitch: the camera's pose over flat ground (a scale prior)."""
     p.add_argument("--focal-px", type=float, default=None,

@@ -8,7 +8,7 @@ import logging
 from pathlib import Path
 from typing import Any
 
-from thermscout.cli.common import add_pose_args, ground_from_args, open_from_args, progress, require_temperatures
+from thermscout.cli.common import add_pose_args, ground_from_args, open_from_args, progress
 from thermscout.errors import ConfigError, FrameError, SourceError
 
 OPERATING_SCORE = 0.5
@@ -53,7 +53,7 @@ def run(args: argparse.Namespace) -> int:
     rows: list[str] = []
     frames: list[dict[str, Any]] = []
     with open_from_args(args, on_error="skip") as src:
-        require_temperatures(src)
+        src.require_temperatures()
         if src.count == 1 and args.mode in ("still", "moving"):
             raise DetectError(f"{args.source}: a single frame shows no motion; use --mode single or auto")
         extra = {} if args.min_area_frac is None else {"min_area_frac": args.min_area_frac}

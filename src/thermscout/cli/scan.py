@@ -24,7 +24,6 @@ from thermscout.cli.common import (
     calib_from_args,
     ground_from_args,
     progress,
-    require_temperatures,
 )
 from thermscout.errors import ConfigError, FrameError, SourceError, ThermscoutError
 from thermscout.io import open_source
@@ -97,8 +96,8 @@ def _open(args: argparse.Namespace) -> tuple[Any, float, int | None, str, bool, 
     src = open_source(args.source, fps=args.fps, units=args.units, topic=args.topic, on_error="skip",
                       calib=calib_from_args(args))
     try:
-        require_temperatures(src)
-    except ConfigError:
+        src.require_temperatures()
+    except SourceError:
         src.close()
         raise
     return src, float(src.fps), src.count, str(args.source), bool(src.live), src

@@ -75,11 +75,15 @@ class FrameSource(ABC):
         if self._first is not None and self._first.units is Units.COUNTS:
             self._first = dataclasses.replace(self._first, calib=calib)
 
-    @property
-    def calibrated(self) -> bool:
-        """Can the frames be read as temperatures (kelvin, or counts with Planck constants)?"""
+    def require_temperatures(self) -> None:
+        """A ``SourceError``, once, when the frames are raw counts without Planck constants (rather
+        than a skipped frame each): they cannot be read as temperatures."""
         assert self._first is not None
-        return self._first.units is not Units.COUNTS or self._first.calib is not None
+        if self._first.units is Units.COUNTS and self._first.calib is None:
+            raise SourceError(
+                f"{self.name}: raw sensor counts without Planck constants cannot be read as temperatures; "
+                "give the camera's constants (--planck R1,R2,B,F,O), stream its temperature-linear format "
+                "(--units centikelvin or decikelvin), or use FLIR radiometric JPEGs, which carry them")
 
     @property
     def size(self) -> tuple[int, int] | None:

@@ -72,8 +72,7 @@ def process_bag(source: str | Path, *, out_dir: Path, fps: float | None = None,
     path = Path(source)
     counts = {"processed": 0, "alarms": 0, "moving_frames": 0}
     with open_source(source, fps=fps, units=units, topic=topic, on_error="skip", calib=calib) as src:
-        if not src.calibrated:
-            raise SourceError(f"{path}: raw sensor counts without Planck constants (give --planck R1,R2,B,F,O)")
+        src.require_temperatures()
         try:
             twists = odometry_twists(path, odom_topic) if _is_bag(path) else []
         except Exception as err:  # rosbags has its own error types for damaged bags
