@@ -54,9 +54,10 @@ def calib_from_args(args: argparse.Namespace) -> Any:
     return PlanckCalib(r1=r1, r2=r2, b=b, f=f, o=o)
 
 
-def open_from_args(args: argparse.Namespace, *, on_error: str = "raise") -> FrameSource:
-    """The source of ``args``; ``on_error="skip"``: unreadable frames are logged and skipped."""
-    return open_source(args.source, fps=args.fps, units=args.units, topic=args.topic, on_error=on_error,
+def open_from_args(args: argparse.Namespace) -> FrameSource:
+    """The source of ``args``.  Unreadable frames (corrupt, truncated, another size, NaN) are
+    logged and skipped, counted in ``source.skipped``: a command never stops for one frame."""
+    return open_source(args.source, fps=args.fps, units=args.units, topic=args.topic, on_error="skip",
                        calib=calib_from_args(args))
 
 

@@ -52,7 +52,7 @@ def run(args: argparse.Namespace) -> int:
     writer = None
     rows: list[str] = []
     frames: list[dict[str, Any]] = []
-    with open_from_args(args, on_error="skip") as src:
+    with open_from_args(args) as src:
         src.require_temperatures()
         if src.count == 1 and args.mode in ("still", "moving"):
             raise DetectError(f"{args.source}: a single frame shows no motion; use --mode single or auto")

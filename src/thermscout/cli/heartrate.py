@@ -47,7 +47,7 @@ def run(args: argparse.Namespace) -> int:
     if args.window <= 0:
         raise ConfigError(f"--window must be > 0, got {args.window}")
     series = []
-    with open_from_args(args, on_error="skip") as src:  # a lost frame: one sample fewer, logged
+    with open_from_args(args) as src:  # a skipped frame: one sample fewer
         fps = float(src.fps)
         mon = VitalsMonitor(fps, window_s=args.window, roi_xywh=args.roi, method=args.method,
                             equalize=args.equalize)

@@ -25,7 +25,7 @@ def _has_temperature(frame: Frame) -> bool:
 
 
 def describe(args: argparse.Namespace) -> dict[str, Any]:
-    with open_from_args(args, on_error="skip") as src:  # unreadable frames: counted in "skipped"
+    with open_from_args(args) as src:
         n, lo, hi, known = 0, np.inf, -np.inf, False
         for frame in progress(src, total=src.count, desc="info"):
             known = _has_temperature(frame)

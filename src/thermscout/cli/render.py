@@ -78,7 +78,7 @@ def run(args: argparse.Namespace) -> int:
     out = Path(args.out)
     fixed = parse_span(args.span_c)
     smooth = SmoothSpan()
-    with open_from_args(args, on_error="skip") as src:  # unreadable frames: logged, left out
+    with open_from_args(args) as src:
         if args.frame is not None:
             last = -1
             for frame in src:

@@ -130,11 +130,11 @@ def _frames_of(args: argparse.Namespace):  # type: ignore[no-untyped-def]
         scene = generate(args.source[len("synth:"):], seed=args.seed, fps=args.fps,
                          frames=args.max_frames)
         return scene.frames, float(scene.fps), False
-    src = open_from_args(args, on_error="skip")  # a corrupt frame is logged, the module keeps going
+    src = open_from_args(args)
     unused = [src]  # the first replay reads it; --loop reopens SOURCE for each further one
 
     def frames():  # type: ignore[no-untyped-def]
-        with unused.pop() if unused else open_from_args(args, on_error="skip") as s:
+        with unused.pop() if unused else open_from_args(args) as s:
             yield from itertools.islice(s, args.max_frames)
 
     return frames, float(src.fps), bool(src.live)
