@@ -230,6 +230,16 @@ def test_units_that_do_not_fit_the_data(tmp_path: Path) -> None:
         open_source(tmp_path / "u.npy", units="agc")
 
 
+def test_units_that_never_fit_are_one_error_when_skipping(tmp_path: Path) -> None:
+    """Skipping bad frames does not turn a wrong --units into a warning per frame."""
+    np.save(tmp_path / "u.npy", np.repeat(stack("u16"), 4, axis=0))
+    with pytest.raises(SourceError, match="the first 10 frames are unreadable: .*agc needs 8-bit"):
+        open_source(tmp_path / "u.npy", units="agc", on_error="skip")
+    np.save(tmp_path / "short.npy", stack("u16")[:3])
+    with pytest.raises(SourceError, match=r"no readable frame \(3 unreadable\)"):
+        open_source(tmp_path / "short.npy", units="agc", on_error="skip")
+
+
 def test_unknown_units(tmp_path: Path) -> None:
     np.save(tmp_path / "u.npy", stack("u8"))
     with pytest.raises(SourceError, match="unknown units"):

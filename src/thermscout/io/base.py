@@ -24,6 +24,9 @@ from thermscout.types import Frame, PlanckCalib, Units
 log = logging.getLogger(__name__)
 
 DEFAULT_FPS = 30.0
+# With on_error="skip", this many unreadable frames before the first good one end the opening:
+# wrong --units, or a file that is not what it claims to be.
+PEEK_LIMIT = 10
 RawItem = tuple[np.ndarray, float, dict[str, Any]] | Exception
 
 
@@ -122,15 +125,27 @@ class FrameSource(ABC):
     def _peek(self) -> None:
         """Read the first good frame now, so units and size are known at open time."""
         self._pending = iter(self._raw())
+        first_err: ThermscoutError | None = None
+        held: list[str] = []  # warnings for the frames skipped here, logged once a good one comes
         for index, item in enumerate(self._pending):
             try:
-                self._first = self._to_frame(item, index, None, raise_always=index == 0 and self.on_error == "raise")
-            except ThermscoutError as err:
-                self.close()
-                raise SourceError(f"{self.name}: first frame unreadable: {err}") from err
-            if self._first is not None:
+                self._first = self._to_frame(item, index, None, raise_always=True)
+                for msg in held:
+                    log.warning("%s", msg)
                 return
+            except ThermscoutError as err:
+                if self.on_error == "raise":
+                    self.close()
+                    raise SourceError(f"{self.name}: first frame unreadable: {err}") from err
+                first_err = first_err or err
+                self.skipped += 1
+                if self.skipped >= PEEK_LIMIT:  # that many in a row, none good: the source, not a frame
+                    self.close()
+                    raise SourceError(f"{self.name}: the first {self.skipped} frames are unreadable: {first_err}") from err
+                held.append(f"{self.name}: skipped frame {index}: {err}")
         self.close()
+        if first_err is not None:
+            raise SourceError(f"{self.name}: no readable frame ({self.skipped} unreadable): {first_err}")
         raise SourceError(f"{self.name}: no frames")
 
     def _to_frame(
