@@ -13,6 +13,7 @@ from typing import Any, TypeVar
 
 from thermscout.errors import ConfigError
 from thermscout.io import UNITS_CHOICES, FrameSource, open_source
+from thermscout.types import PlanckCalib
 
 T = TypeVar("T")
 
@@ -38,10 +39,8 @@ def add_source_options(p: argparse.ArgumentParser) -> None:
                         "(T = B / ln(R1 / (R2 (S + O)) + F))")
 
 
-def calib_from_args(args: argparse.Namespace) -> Any:
+def calib_from_args(args: argparse.Namespace) -> PlanckCalib | None:
     """The ``PlanckCalib`` of ``--planck`` (None without it)."""
-    from thermscout.types import PlanckCalib
-
     text = getattr(args, "planck", None)
     if text is None:
         return None

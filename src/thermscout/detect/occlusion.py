@@ -21,7 +21,7 @@ from dataclasses import dataclass
 import cv2
 import numpy as np
 
-from thermscout.boxes import intersection, iou
+from thermscout.boxes import inside_fraction, intersection, iou, iou_matrix
 from thermscout.detect.fusion import Blob
 
 # Frames a person must be seen on their own before a merge is cut back into them.
@@ -116,7 +116,7 @@ class MergeKeeper:
                  if not (p.age < MIN_AGE or p.merged >= self.max_merged or self._at_edge(p.box))]
         if ready and boxes:
             a = np.array([preds[i] for i in ready], dtype=np.float64)
-            inside = _inter(a, np.array(boxes, dtype=np.float64)) / np.maximum(a[:, 2] * a[:, 3], 1e-9)[:, None]
+            inside = inside_fraction(a, np.array(boxes))
             last = inside.shape[1] - 1 - np.argmax(inside[:, ::-1], axis=1)  # the last of equals, as a loop keeps
             for row, i in enumerate(ready):
                 if inside[row, last[row]] >= INSIDE_FRAC:
@@ -195,23 +195,13 @@ class MergeKeeper:
         self._people = people
 
 
-def _inter(a: np.ndarray, b: np.ndarray) -> np.ndarray:
-    """``boxes.intersection`` of every box of ``a`` (N, 4) with every box of ``b`` (M, 4), the
-    same arithmetic (so the same floats)."""
-    iw = np.minimum(a[:, 0:1] + a[:, 2:3], b[:, 0] + b[:, 2]) - np.maximum(a[:, 0:1], b[:, 0])
-    ih = np.minimum(a[:, 1:2] + a[:, 3:4], b[:, 1] + b[:, 3]) - np.maximum(a[:, 1:2], b[:, 1])
-    return np.maximum(iw, 0.0) * np.maximum(ih, 0.0)
-
-
 def _pairs(preds: list[np.ndarray], boxes: list[np.ndarray], matched: dict[int, int],
            taken: set[int]) -> list[tuple[float, int, int]]:
-    """(IoU, person, box) of every free person and free box with IoU ≥ ``MATCH_IOU``: ``iou``'s
-    arithmetic on whole arrays (tens of people × tens of candidates a frame)."""
+    """(IoU, person, box) of every free person and free box with IoU ≥ ``MATCH_IOU`` (tens of
+    people × tens of candidates a frame: one array pass, not a loop)."""
     if not preds or not boxes:
         return []
-    a, b = np.array(preds, dtype=np.float64), np.array(boxes, dtype=np.float64)
-    inter = _inter(a, b)
-    v = inter / np.maximum((a[:, 2] * a[:, 3])[:, None] + (b[:, 2] * b[:, 3])[None, :] - inter, 1e-9)
+    v = iou_matrix(np.array(preds), np.array(boxes))
     if matched:
         v[list(matched)] = -1.0
     if taken:
