@@ -11,7 +11,7 @@ def intersection_matrix(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     b = np.asarray(b, dtype=np.float64).reshape(-1, 4)
     iw = np.minimum(a[:, 0:1] + a[:, 2:3], b[:, 0] + b[:, 2]) - np.maximum(a[:, 0:1], b[:, 0])
     ih = np.minimum(a[:, 1:2] + a[:, 3:4], b[:, 1] + b[:, 3]) - np.maximum(a[:, 1:2], b[:, 1])
-    return np.clip(iw, 0, None) * np.clip(ih, 0, None)
+    return np.maximum(iw, 0.0) * np.maximum(ih, 0.0)
 
 
 def areas(a: np.ndarray) -> np.ndarray:

@@ -7,6 +7,7 @@ import numpy as np
 import pytest
 
 from thermscout.detect import DetectError, Detector, KOfN
+from thermscout.detect.static import kelvin_masks, masks_with_background
 from thermscout.errors import ConfigError, FrameError
 from thermscout.radiometry import kelvin_to_counts
 from thermscout.types import Detections, Frame, PlanckCalib, Units
@@ -228,3 +229,32 @@ def test_a_pipe_with_a_lamp_hanging_from_it_is_not_a_person():
     person = [s for b, s in zip(dets.boxes_xywh, dets.scores) if 185 < b[0] < 200]
     assert len(pipe) == 1 and pipe[0] < 0.5
     assert len(person) == 1 and person[0] >= 0.5
+
+
+@pytest.mark.parametrize("units", ["kelvin", "agc"])
+def test_still_background_measured_again_after_a_step(make_scene, to_agc, iou, units):
+    # A still camera's background is reused between frames; a flat-field step of the whole image
+    # (+1.5 K, over the 1 K threshold) must not turn the frame into one blob.
+    frames, boxes = make_scene(12, pipe=False)
+    if units == "agc":
+        frames = to_agc(frames)
+    step = np.float32(1.5) if units == "kelvin" else np.uint8(12)
+    stepped = [Frame(f.data + step, f.t_s, f.units, f.index) if f.index >= 6 else f for f in frames]
+    det = Detector(mode="still")
+    for (dets, _, _, _), box, f in list(zip(_run(det, stepped), boxes, stepped))[2:]:
+        assert len(dets) == 1, (f.index, dets.boxes_xywh)
+        assert iou(dets.boxes_xywh[0], box) > 0.7
+
+
+def test_reused_background_gives_the_measured_masks(make_scene):
+    frames, _ = make_scene(3, pipe=True)
+    *_, bg = masks_with_background(frames[0].data, None)
+    mask, soft, contrast, hot, again = masks_with_background(frames[1].data, bg)
+    assert again is bg  # the same scene: reused
+    fresh = kelvin_masks(frames[1].data)
+    assert np.mean(mask != fresh[0]) < 1e-3 and np.mean(soft != fresh[1]) < 1e-3
+    assert np.array_equal(hot, fresh[3])
+    warmer = frames[1].data + np.float32(1.5)
+    out = masks_with_background(warmer, bg)
+    assert out[4] is not bg
+    assert all(np.array_equal(a, b) for a, b in zip(out[:4], kelvin_masks(warmer)))

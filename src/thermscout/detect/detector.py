@@ -24,16 +24,18 @@ from thermscout.detect.flow import (
     refined_moments,
 )
 from thermscout.detect.fusion import Blob, fuse, split_people
-from thermscout.detect.motion import ModeSwitch, Reduced, ShiftEstimator, compensate, valid_mask
+from thermscout.detect.motion import MOVING_LEAVE_PX, ModeSwitch, Reduced, ShiftEstimator, compensate, valid_mask
 from thermscout.detect.occlusion import MergeKeeper
 from thermscout.detect.scale import SIZE_CAP, GroundView
 from thermscout.detect.static import (
+    BACKGROUND_EVERY,
     BACKGROUND_FRAC,
     MIN_AREA_FRAC,
     SUB_AREA_FRAC,
+    Background,
     StaticResult,
     agc_masks,
-    kelvin_masks,
+    masks_with_background,
     min_area_px,
     paper_threshold,
     soft_mask,
@@ -145,6 +147,8 @@ class Detector:
         self._ridge: float | None = None
         self._ridge_age = 0
         self._offset = (0.0, 0.0)
+        self._background: Background | None = None
+        self._background_age = 0
         self._switch.reset()
         self._shift.reset()
         self._merges.reset()
@@ -163,7 +167,8 @@ class Detector:
         img = static_image(frame)
         if frame.units is Units.AGC and self.agc_threshold == "contrast":
             bf = BACKGROUND_FRAC if self.background_frac == "auto" else self.background_frac
-            mask, soft, contrast, hot = agc_masks(img, background_frac=bf)
+            mask, soft, contrast, hot, bg = agc_masks(img, background_frac=bf, known=self._known_background())
+            self._keep_background(bg)
             soft = soft if self.grow else None
         elif frame.units is Units.AGC:
             bf = None if self.background_frac == "auto" else self.background_frac
@@ -171,7 +176,8 @@ class Detector:
             soft = soft_mask(contrast) if self.grow else None
         else:
             bf = BACKGROUND_FRAC if self.background_frac == "auto" else self.background_frac
-            mask, soft, contrast, hot = kelvin_masks(img, background_frac=bf)
+            mask, soft, contrast, hot, bg = masks_with_background(img, self._known_background(), background_frac=bf)
+            self._keep_background(bg)
             soft = soft if self.grow else None
         ties = tie_kernel(shape)
         exclude = mask
@@ -207,6 +213,20 @@ class Detector:
         return self._finish(frame, blobs, view, img)
 
     # -- stages -----------------------------------------------------------------------------
+
+    def _known_background(self) -> Background | None:
+        """The background measured on an earlier frame, while the camera stands still (and did not
+        move since the last frame) and it is under ``BACKGROUND_EVERY`` frames old (in single
+        mode every frame is a new scene)."""
+        if self.mode == "single" or self.mode_now != "still" or self._background_age >= BACKGROUND_EVERY:
+            return None
+        if self.camera_shift is not None and float(np.hypot(*self.camera_shift)) >= MOVING_LEAVE_PX:
+            return None
+        return self._background
+
+    def _keep_background(self, bg: Background) -> None:
+        self._background_age = self._background_age + 1 if bg is self._background else 1
+        self._background = bg
 
     def _measure_shift(self, mimg: np.ndarray, exclude: np.ndarray, moving: bool | None) -> None:
         if self.mode == "still":

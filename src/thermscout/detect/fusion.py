@@ -125,7 +125,9 @@ def _elongated(m: np.ndarray, x: int, y: int, big_w: int, big_h: int) -> bool:
 
 def static_quality(excess: np.ndarray, area: np.ndarray, min_area: int) -> np.ndarray:
     """0…1: contrast (mean excess over the threshold, full at ``EXCESS_FULL``) × size."""
-    return np.clip(excess / EXCESS_FULL, 0.0, 1.0) * np.sqrt(np.clip(area / (AREA_FULL * min_area), 0.0, 1.0))
+    # (np.minimum / np.maximum: np.clip's per-call cost is twice theirs on these short arrays)
+    c = np.minimum(np.maximum(excess / EXCESS_FULL, 0.0), 1.0)
+    return c * np.sqrt(np.minimum(np.maximum(area / (AREA_FULL * min_area), 0.0), 1.0))
 
 
 def static_score(excess: np.ndarray, area: np.ndarray, min_area: int) -> np.ndarray:
@@ -160,7 +162,7 @@ def fuse(
     else:
         frac = np.zeros(n)
     frac[0] = 0.0
-    s_motion = np.clip(frac / MOTION_FULL_FRAC, 0.0, 1.0)
+    s_motion = np.minimum(np.maximum(frac / MOTION_FULL_FRAC, 0.0), 1.0)
     s_static = static_score(st.excess, area, st.min_area)
     # A filled rectangle (window, screen, radiator, pipe) is not a person's silhouette.
     bw, bh = stats[:, 2].astype(np.float64), stats[:, 3].astype(np.float64)

@@ -50,6 +50,11 @@ AGC_MIN_CONTRAST = 3.0
 # 170 to 230 on the 8-bit synthetic scenes).
 AGC_HOT_FLOOR = 200.0
 CONTRAST_SIGMAS = 4.0
+# A still camera's background (level, local background, threshold) is measured again every
+# BACKGROUND_EVERY frames, or sooner when the sampled mean moves by BACKGROUND_SHIFT × the
+# threshold (an FFC, an AGC step, someone large walking in).
+BACKGROUND_EVERY = 8
+BACKGROUND_SHIFT = 0.1
 # Local background window, as a fraction of the shorter image side.
 BACKGROUND_FRAC = 0.25
 # The blurred glow round an incandescent spot: a blob lying mostly within this fraction of the
@@ -186,6 +191,24 @@ def kelvin_threshold(temp_k: np.ndarray, **kwargs: float | None) -> tuple[np.nda
     return mask, contrast, hot
 
 
+@dataclass(frozen=True)
+class Background:
+    """What ``kelvin_masks`` measured of a frame's background, for the next frames of a still
+    camera: the robust level, the local background (None: the level) and the threshold."""
+
+    level: float
+    band: float
+    local: np.ndarray | None
+    contrast_k: float
+    sample_mean: float  # of the level's sample: a scene that shifted needs a new measurement
+
+    def fits(self, sample_mean: float, shape: tuple[int, int]) -> bool:
+        """Still this frame's background: the same size, the sampled mean within
+        ``BACKGROUND_SHIFT`` × the threshold of the measured one."""
+        return ((self.local is None or self.local.shape == shape)
+                and abs(sample_mean - self.sample_mean) <= BACKGROUND_SHIFT * self.contrast_k)
+
+
 def kelvin_masks(
     temp_k: np.ndarray,
     *,
@@ -206,47 +229,74 @@ def kelvin_masks(
     |T − background| in units of that threshold, so 1 at the threshold.  Returns (mask, soft
     mask at ``soft_frac`` × the threshold with the same sign rule, contrast, hot).
     """
+    return masks_with_background(temp_k, None, max_person_k=max_person_k, min_person_k=min_person_k,
+                                 min_contrast_k=min_contrast_k, contrast_sigmas=contrast_sigmas,
+                                 background_frac=background_frac, soft_frac=soft_frac)[:4]
+
+
+def masks_with_background(
+    temp_k: np.ndarray,
+    known: Background | None,
+    *,
+    max_person_k: float = MAX_PERSON_K,
+    min_person_k: float = MIN_PERSON_K,
+    min_contrast_k: float = MIN_CONTRAST_K,
+    contrast_sigmas: float = CONTRAST_SIGMAS,
+    background_frac: float | None = BACKGROUND_FRAC,
+    soft_frac: float = SOFT_FRAC,
+) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, Background]:
+    """``kelvin_masks`` and the ``Background`` it used: ``known`` (measured on an earlier frame of
+    a still camera) when it still fits this frame (``Background.fits``), else measured anew."""
     hot = temp_k > np.float32(max_person_k)
     step = max(1, min(temp_k.shape) // 32)
     sample = temp_k[::step, ::step]
     sample = sample[sample <= max_person_k]
     if sample.size < 16:
         sample = temp_k[::step, ::step].ravel()
-    level, spread = _robust_level(sample)
+    sample_mean = float(sample.mean())
+    bg = known if known is not None and known.fits(sample_mean, temp_k.shape) else None
+    level = bg.level if bg is not None else None
+    if level is None:
+        level, spread = _robust_level(sample)
+        band = 3.0 * spread + 0.5
+    else:
+        band = bg.band
     t = temp_k
-    any_hot = bool(hot.any())
-    if any_hot:
+    if bool(hot.any()):
         t = temp_k.copy()
         t[hot] = level  # eq. (3), kelvin form: incandescent pixels take the background level
-    band = 3.0 * spread + 0.5
-    if background_frac is not None:
-        resid = cv2.subtract(t, local_background(t, level, band, background_frac))
+    if bg is None:
+        local = local_background(t, level, band, background_frac) if background_frac is not None else None
     else:
-        resid = t - np.float32(level)
-    rs = resid[::step, ::step]
-    r = rs[np.abs(t[::step, ::step] - np.float32(level)) < np.float32(band)]
-    r_spread = 1.4826 * median(np.abs(r - median(r))) if r.size >= 16 else spread
-    contrast_k = max(min_contrast_k, contrast_sigmas * r_spread)
+        local = bg.local
+    resid = cv2.subtract(t, local) if local is not None else t - np.float32(level)
+    if bg is None:
+        rs = resid[::step, ::step]
+        r = rs[np.abs(t[::step, ::step] - np.float32(level)) < np.float32(band)]
+        r_spread = 1.4826 * median(np.abs(r - median(r))) if r.size >= 16 else (band - 0.5) / 3.0
+        bg = Background(level, band, local, max(min_contrast_k, contrast_sigmas * r_spread), sample_mean)
     rel = resid
-    rel *= np.float32(1.0 / contrast_k)
+    rel *= np.float32(1.0 / bg.contrast_k)
     mask = cv2.compare(rel, 1.0, cv2.CMP_GT)
     soft = cv2.compare(rel, soft_frac, cv2.CMP_GT)
     if level + band > min_person_k:  # a room warm enough for people to look cool in it
         person_range = t >= np.float32(min_person_k)
         mask[(rel < -1.0) & person_range] = 255
         soft[(rel < -soft_frac) & person_range] = 255
-    return mask, soft, np.abs(rel), hot
+    return mask, soft, np.abs(rel), hot, bg
 
 
 def agc_masks(levels: np.ndarray, *, gamma: float = GAMMA, min_contrast: float = AGC_MIN_CONTRAST,
-              background_frac: float | None = BACKGROUND_FRAC) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+              background_frac: float | None = BACKGROUND_FRAC,
+              known: Background | None = None) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, Background]:
     """``kelvin_masks`` on 8-bit AGC levels: the same contrast to the local background in units of
     the background's own spread, with the paper's incandescent rule (eq. 2: above 3·(5/4)·γ on
     the mean-normalised scale) for the hot spots and ``min_contrast`` grey levels as the floor;
-    no absolute temperatures (an AGC level has none)."""
+    no absolute temperatures (an AGC level has none).  Also returns the ``Background`` used
+    (``known`` when it fits, as in ``masks_with_background``)."""
     theta_i = max(INCANDESCENT_FACTOR * max(float(levels.mean()), 1.0), AGC_HOT_FLOOR)
-    return kelvin_masks(levels, max_person_k=theta_i, min_person_k=np.inf, min_contrast_k=min_contrast,
-                        background_frac=background_frac)
+    return masks_with_background(levels, known, max_person_k=theta_i, min_person_k=np.inf,
+                                 min_contrast_k=min_contrast, background_frac=background_frac)
 
 
 def static_blobs(
@@ -325,7 +375,8 @@ def static_blobs(
         halo = np.zeros(n, bool)
         used = area >= SUB_AREA_FRAC * min_area
         used[0] = False
-        for i in np.flatnonzero(used):
+        ids = np.flatnonzero(used)
+        for i in ids[hot_within(hot, stats[ids], reach)]:
             halo[i] = _is_glow(labels, contrast, hot, i, stats[i], reach)
         keep &= ~halo
         stats = stats.copy()
@@ -410,6 +461,20 @@ def _chamfer_disc(r: int) -> np.ndarray:
     disc = ((lo * 1.3693 + (hi - lo) * 0.955) <= r + 1e-6).astype(np.uint8)
     disc.flags.writeable = False  # shared by every call (cached)
     return disc
+
+
+def hot_within(hot: np.ndarray, stats: np.ndarray, reach: int) -> np.ndarray:
+    """For each box of ``stats`` (rows x, y, w, h, …): does an incandescent pixel lie within
+    ``reach`` of it (in the box widened by ``reach``, as ``hot_distance`` looks)?  One integral
+    image for every box instead of a look per box."""
+    if len(stats) == 0:
+        return np.zeros(0, bool)
+    hh, ww = hot.shape
+    ii = cv2.integral(hot.view(np.uint8))
+    x, y, w, h = (stats[:, k].astype(np.int64) for k in range(4))
+    x0, y0 = np.maximum(x - reach, 0), np.maximum(y - reach, 0)
+    x1, y1 = np.minimum(x + w + reach, ww), np.minimum(y + h + reach, hh)
+    return ii[y1, x1] - ii[y0, x1] - ii[y1, x0] + ii[y0, x0] > 0
 
 
 def hot_distance(hot: np.ndarray, box: tuple[int, int, int, int], reach: int) -> np.ndarray | None:
@@ -521,7 +586,8 @@ def grow(
     out = stats.copy()
     if idx.size == 0:
         return labels, out
-    out[:, cv2.CC_STAT_AREA] += np.bincount(got, minlength=n)[:n] - np.bincount(old, minlength=n)[:n]
+    lost = np.bincount(old, minlength=n)[:n]
+    out[:, cv2.CC_STAT_AREA] += np.bincount(got, minlength=n)[:n] - lost
     ys, xs = np.divmod(idx, bw)
     lab[ys, xs] = got  # (a view: writes into labels)
     # Grown seeds: their box and that of the pixels they took (per-label min / max in one pass
@@ -538,7 +604,7 @@ def grow(
     out[g, 0], out[g, 1] = nx0, ny0
     out[g, 2] = np.maximum(sx + stats[g, 2], hi_x[g] + x0 + 1) - nx0
     out[g, 3] = np.maximum(sy + stats[g, 3], hi_y[g] + y0 + 1) - ny0
-    for i in np.unique(old[old > 0]):  # small seeds that lost pixels: box afresh, where any are left
+    for i in np.flatnonzero(lost[1:]) + 1:  # small seeds that lost pixels: box afresh, where any are left
         sx, sy, sw, sh = (int(v) for v in stats[i, :4])
         sub = labels[sy:sy + sh, sx:sx + sw] == i
         if sub.any():
