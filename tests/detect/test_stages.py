@@ -6,7 +6,7 @@ import cv2
 import numpy as np
 import pytest
 
-from thermscout.detect.difference import moving_mask
+from thermscout.detect.difference import close_in_box, moving_mask
 from thermscout.detect.flow import lucas_kanade, moments_image, refined_moments
 from thermscout.detect.motion import ModeSwitch, ShiftEstimator, compensate
 from thermscout.detect.static import (
@@ -85,6 +85,17 @@ def test_subtraction_keeps_the_new_position_not_the_ghost():
     assert (m[40:60, 60:70] == 255).all()
     assert m[40:60, 20:30].max() == 0
     assert (m > 0).sum() == 200
+
+
+def test_ties_in_the_moving_pixels_box_are_the_full_frames():
+    rng = np.random.default_rng(3)
+    for _ in range(300):
+        h, w = (int(v) for v in rng.integers(8, 60, 2))
+        m = np.where(rng.random((h, w)) < 0.03, 255, 0).astype(np.uint8)
+        y, x = int(rng.integers(0, h)), int(rng.integers(0, w))
+        m[y:y + 6, x:x + 3] = 255  # a blob, often at the frame's edge
+        ker = cv2.getStructuringElement(cv2.MORPH_RECT, (1, int(rng.choice([3, 5, 7]))))
+        assert np.array_equal(close_in_box(m, ker, cv2.boundingRect(m)), cv2.morphologyEx(m, cv2.MORPH_CLOSE, ker))
 
 
 def test_subtraction_ignores_flat_field_step_and_sub_pixel_shake():

@@ -56,6 +56,19 @@ def moving_mask(
         mask[y0:y1, x0:x1] = cv2.compare(d, theta, cv2.CMP_GT)
     if valid is not None:
         mask = cv2.bitwise_and(mask, valid)
-    if ties is not None:
-        mask = cv2.morphologyEx(mask, cv2.MORPH_CLOSE, ties)
+    if ties is not None and w > 0:
+        mask = close_in_box(mask, ties, (x, y, w, h))
     return mask
+
+
+def close_in_box(mask: np.ndarray, kernel: np.ndarray, box: tuple[int, int, int, int]) -> np.ndarray:
+    """``cv2.morphologyEx(mask, MORPH_CLOSE, kernel)`` for a vertical line ``kernel`` and a mask
+    whose nonzero pixels all lie in ``box`` (x, y, w, h): the closing in that box's columns and
+    in its rows widened by twice the kernel's reach, the same pixels as on the whole frame (where
+    the moving pixels are a small part of it)."""
+    x, y, w, h = box
+    r = kernel.shape[0] // 2
+    y0, y1 = max(0, y - 2 * r), min(mask.shape[0], y + h + 2 * r)
+    out = np.zeros_like(mask)
+    out[y0:y1, x:x + w] = cv2.morphologyEx(mask[y0:y1, x:x + w], cv2.MORPH_CLOSE, kernel)
+    return out

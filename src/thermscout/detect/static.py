@@ -283,7 +283,7 @@ def masks_with_background(
         person_range = t >= np.float32(min_person_k)
         mask[(rel < -1.0) & person_range] = 255
         soft[(rel < -soft_frac) & person_range] = 255
-    return mask, soft, np.abs(rel), hot, bg
+    return mask, soft, np.abs(rel, out=rel), hot, bg
 
 
 def agc_masks(levels: np.ndarray, *, gamma: float = GAMMA, min_contrast: float = AGC_MIN_CONTRAST,
@@ -332,6 +332,7 @@ def static_blobs(
             soft = cv2.bitwise_and(soft, outside)
         mask = _bridge(mask, near, hot)
     hard = mask
+    hard_box = None
     if soft is not None:
         soft = cv2.max(soft, mask)
     if soft is not None and SEED_ERODE_PX > 0:
@@ -340,7 +341,8 @@ def static_blobs(
         # erosion would shrink them under B_min.
         k = 2 * SEED_ERODE_PX + 1
         eroded = cv2.erode(mask, cv2.getStructuringElement(cv2.MORPH_ELLIPSE, (k, k)))
-        _, lab0, st0, bx, by = _components_box(mask)
+        hard_box = cv2.boundingRect(mask)
+        _, lab0, st0, bx, by = _components_box(mask, hard_box)
         small = st0[:, cv2.CC_STAT_AREA] < ERODE_MIN_AREA * min_area
         small[0] = False
         for i in np.flatnonzero(small):  # per box: a full-frame label lookup costs more
@@ -358,7 +360,7 @@ def static_blobs(
         labels, stats = grow(labels, stats, soft, contrast, min_seed=max(1, int(min_area * SEED_MIN_FRAC)))
         area = stats[:, cv2.CC_STAT_AREA].astype(np.float64)
         # Contrast of each grown blob over its pixels past the threshold (not the eroded core).
-        x, y, w, h = cv2.boundingRect(hard)  # (same pixels in the same order as the full frame)
+        x, y, w, h = hard_box or cv2.boundingRect(hard)  # (same pixels in the same order as the full frame)
         box = np.s_[y:y + h, x:x + w]
         on = hard[box] > 0
         lab_on = labels[box][on]
@@ -402,10 +404,11 @@ def _fill(stats: np.ndarray, removed: np.ndarray | None) -> np.ndarray:
     return np.minimum(area / box, 1.0)
 
 
-def _components_box(mask: np.ndarray) -> tuple[int, np.ndarray, np.ndarray, int, int]:
-    """(n, labels, stats, x0, y0): connected components of the box of ``mask``'s nonzero pixels,
-    whose corner is (x0, y0); labels and stats in box coordinates."""
-    x, y, w, h = cv2.boundingRect(mask)
+def _components_box(mask: np.ndarray, rect: tuple[int, int, int, int] | None = None) -> tuple[int, np.ndarray, np.ndarray, int, int]:
+    """(n, labels, stats, x0, y0): connected components of the box of ``mask``'s nonzero pixels
+    (``rect``: that box, when known), whose corner is (x0, y0); labels and stats in box
+    coordinates."""
+    x, y, w, h = rect if rect is not None else cv2.boundingRect(mask)
     if w == 0:
         return 1, np.zeros((0, 0), np.int32), np.zeros((1, 5), np.int32), 0, 0
     x0, y0 = x & ~1, y & ~1  # even corner: BBDT's 2×2 blocks, so labels come in the same order
