@@ -29,7 +29,7 @@ import numpy as np
 
 from thermscout.boxes import union
 from thermscout.detect.split import split_columns
-from thermscout.detect.static import SUB_AREA_FRAC, StaticResult, glow_reach, hot_distance
+from thermscout.detect.static import SUB_AREA_FRAC, StaticResult, glow_reach, hot_distance, hot_within
 
 MOTION_FULL_FRAC = 0.1
 # Heat alone scores STATIC_MIN…STATIC_MAX; motion lifts a blob above it.  A blob of 2·B_min
@@ -77,10 +77,12 @@ def _crop_one(labels: np.ndarray, i: int, row: np.ndarray) -> tuple[tuple[int, i
     return (x, y, w, h), labels[y:y + h, x:x + w] == i
 
 
-def _thin(labels: np.ndarray, stats: np.ndarray, ids: np.ndarray, hot: np.ndarray | None = None) -> np.ndarray:
+def _thin(labels: np.ndarray, stats: np.ndarray, ids: np.ndarray, hot: np.ndarray | None = None,
+          near_hot: np.ndarray | None = None) -> np.ndarray:
     """Which of blobs ``ids`` are longer than THIN_RATIO × their thickness (bool per blob); with
     ``hot`` (the incandescent pixels) also a blob whose part beyond the glow's reach of them, at
-    least half of it, is that thin: a pipe with a lamp's halo on it."""
+    least half of it, is that thin: a pipe with a lamp's halo on it (``near_hot``: as in
+    ``StaticResult``, skips the blobs no hot pixel can reach)."""
     out = np.zeros(len(stats), bool)
     big_h, big_w = labels.shape
     s = stats[ids].astype(np.float64)
@@ -88,12 +90,15 @@ def _thin(labels: np.ndarray, stats: np.ndarray, ids: np.ndarray, hot: np.ndarra
     # a box shorter than this holds nothing that thin (for a half: a quarter), even on its diagonal
     keep = longest2 >= (0.25 if hot is not None else 0.5) * THIN_RATIO * s[:, 4]
     reach = glow_reach(labels.shape)
-    for i, whole in zip(ids[keep], longest2[keep] >= 0.5 * THIN_RATIO * s[keep, 4]):
+    cand = ids[keep]
+    reached = hot_within(near_hot, stats[cand], reach) if hot is not None else None
+    for k, (i, whole) in enumerate(zip(cand, longest2[keep] >= 0.5 * THIN_RATIO * s[keep, 4])):
         x, y, w, h = (int(v) for v in stats[i, :4])
         if whole and _elongated(labels[y:y + h, x:x + w] == i, x, y, big_w, big_h):
             out[i] = True
             continue
-        dist = None if hot is None else hot_distance(hot, (x, y, w, h), reach)
+        far = reached is None or not reached[k]
+        dist = None if far else hot_distance(hot, (x, y, w, h), reach)
         if dist is not None:
             part = (labels[y:y + h, x:x + w] == i) & (dist > reach)
             out[i] = 2 * np.count_nonzero(part) >= int(stats[i, 4]) and _elongated(part, x, y, big_w, big_h)
@@ -169,7 +174,8 @@ def fuse(
     fill = area / np.maximum(bw * bh, 1.0) if st.fill is None else st.fill  # grown blobs: their seed's
     rect = (fill >= RECT_FILL) & (np.minimum(bw, bh) >= RECT_MIN_SIDE_PX)
     s_static[rect] = np.minimum(s_static[rect], RECT_CAP)
-    thin = _thin(labels, stats, np.flatnonzero(st.keep & (s_static > RECT_CAP)), st.hot if st.hot.any() else None)
+    thin = _thin(labels, stats, np.flatnonzero(st.keep & (s_static > RECT_CAP)), st.hot if st.hot.any() else None,
+                 st.near_hot)
     s_static[thin] = np.minimum(s_static[thin], RECT_CAP)
     sub = (~st.keep) & (area >= SUB_AREA_FRAC * st.min_area)
     sub[0] = False

@@ -106,6 +106,8 @@ class StaticResult:
     min_area: int
     hot: np.ndarray
     fill: np.ndarray | None = None  # (N+1,) seed area / seed box area (None: from ``stats``)
+    # integral image of the pixels near a hot one (``hot_within``), None when none is hot
+    near_hot: np.ndarray | None = None
 
 
 def min_area_px(shape: tuple[int, int], *, min_area_frac: float = MIN_AREA_FRAC) -> int:
@@ -378,12 +380,12 @@ def static_blobs(
         used = area >= SUB_AREA_FRAC * min_area
         used[0] = False
         ids = np.flatnonzero(used)
-        for i in ids[hot_within(hot, stats[ids], reach)]:
+        for i in ids[hot_within(removed, stats[ids], reach)]:
             halo[i] = _is_glow(labels, contrast, hot, i, stats[i], reach)
         keep &= ~halo
         stats = stats.copy()
         stats[halo, cv2.CC_STAT_AREA] = 0
-    return StaticResult(labels, stats, excess, keep, min_area, hot, fill)
+    return StaticResult(labels, stats, excess, keep, min_area, hot, fill, removed)
 
 
 def glow_reach(shape: tuple[int, int], halo_frac: float = HALO_FRAC) -> int:
@@ -466,14 +468,17 @@ def _chamfer_disc(r: int) -> np.ndarray:
     return disc
 
 
-def hot_within(hot: np.ndarray, stats: np.ndarray, reach: int) -> np.ndarray:
-    """For each box of ``stats`` (rows x, y, w, h, …): does an incandescent pixel lie within
-    ``reach`` of it (in the box widened by ``reach``, as ``hot_distance`` looks)?  One integral
-    image for every box instead of a look per box."""
+def hot_within(ii: np.ndarray | None, stats: np.ndarray, reach: int) -> np.ndarray:
+    """For each box of ``stats`` (rows x, y, w, h, …): can an incandescent pixel lie within
+    ``reach`` of it (in the box widened by ``reach``, where ``hot_distance`` looks)?  ``ii``: the
+    integral image of a mask holding every hot pixel (the glow band's); False only where none
+    can, so the boxes it passes still need ``hot_distance``.  One look for every box instead of
+    one per box."""
+    if ii is None:
+        return np.ones(len(stats), bool)
     if len(stats) == 0:
         return np.zeros(0, bool)
-    hh, ww = hot.shape
-    ii = cv2.integral(hot.view(np.uint8))
+    hh, ww = ii.shape[0] - 1, ii.shape[1] - 1
     x, y, w, h = (stats[:, k].astype(np.int64) for k in range(4))
     x0, y0 = np.maximum(x - reach, 0), np.maximum(y - reach, 0)
     x1, y1 = np.minimum(x + w + reach, ww), np.minimum(y + h + reach, hh)
