@@ -258,3 +258,23 @@ def test_reused_background_gives_the_measured_masks(make_scene):
     out = masks_with_background(warmer, bg)
     assert out[4] is not bg
     assert all(np.array_equal(a, b) for a, b in zip(out[:4], kelvin_masks(warmer)))
+
+
+@pytest.mark.parametrize("pan", [(3.0, 1.0), (0.0, 0.0)])
+def test_a_detection_needs_three_frames_to_confirm(make_scene, pan):
+    # A warm spot that flickers for two frames (the camera panning or still) is not a person; one
+    # that stays is, from its third frame.
+    frames, _ = make_scene(12, pan_px=pan, person_v_px=None, pipe=False)
+    yy, xx = np.mgrid[0:256, 0:320]
+    spot = ((xx - 200) / 10.0) ** 2 + ((yy - 120) / 30.0) ** 2 < 1.0
+    for f in frames[5:7]:
+        f.data[spot] = 307.0
+    for f in frames[8:]:
+        f.data[((xx - 100) / 10.0) ** 2 + ((yy - 120) / 30.0) ** 2 < 1.0] = 307.0
+    seen = {}
+    for k in (1, 3):
+        det = Detector(mode="moving" if pan[0] else "still", confirm_frames=k)
+        seen[k] = [len(dets) for dets, *_ in _run(det, frames)]
+    assert seen[1][5:7] == [1, 1] and seen[3][5:7] == [0, 0]
+    assert seen[1][8:] == [1, 1, 1, 1] and seen[3][8:] == [0, 0, 1, 1]
+    assert seen[1][:5] == seen[3][:5] == [0] * 5 and seen[1][7] == seen[3][7] == 0

@@ -133,8 +133,13 @@ def test_detect_and_evaluate_cli(tmp_path, capsys):
     capsys.readouterr()
     assert main(["evaluate", "detection", "--truth", str(gt), "--pred", str(pred), "--roc", str(roc)]) == 0
     out = capsys.readouterr().out
-    assert "True positives" in out and "10" in out.split("True positives")[1].split("\n")[0]
+    # the first two frames are unconfirmed (score under 0.5): 8 of the 10 frames
+    assert out.split("True positives")[1].split("\n")[0].split() == ["8"]
     assert roc.stat().st_size > 1000
+    assert main(["detect", str(src), "--mot", str(pred), "--mode", "still", "--confirm-frames", "1"]) == 0
+    capsys.readouterr()
+    assert main(["evaluate", "detection", "--truth", str(gt), "--pred", str(pred)]) == 0
+    assert capsys.readouterr().out.split("True positives")[1].split("\n")[0].split() == ["10"]
     # a single image cannot show motion
     one = tmp_path / "one"
     write_frames(one, [kelvin_to_centikelvin(frames[0])], fps=30.0, units="centikelvin")
@@ -156,7 +161,7 @@ def test_detect_skips_bad_frames_and_keeps_source_numbers(tmp_path, capsys):
     np.save(tmp_path / "seq.npy", arr)
     for source, bad in ((src, 4), (tmp_path / "seq.npy", 7)):
         pred = tmp_path / "pred.txt"
-        assert main(["detect", str(source), "--units", "kelvin" if source.suffix else "auto",
+        assert main(["detect", str(source), "--confirm-frames", "1", "--units", "kelvin" if source.suffix else "auto",
                      "--mot", str(pred), "--mode", "still"]) == 0
         assert "1 skipped" in capsys.readouterr().out
         rows = [r.split(",") for r in pred.read_text().splitlines()]
@@ -196,7 +201,8 @@ def test_raw_counts_read_with_the_cameras_planck_constants(tmp_path, capsys):
     assert facts["units"] == "counts"
     assert facts["max_c"] == pytest.approx(305.0 - 273.15, abs=0.1)
     pred = tmp_path / "p.txt"
-    assert main(["detect", str(tmp_path / "raw.npy"), "--planck", planck, "--mot", str(pred), "--mode", "still"]) == 0
+    assert main(["detect", str(tmp_path / "raw.npy"), "--planck", planck, "--mot", str(pred), "--mode", "still",
+                 "--confirm-frames", "1"]) == 0
     rows = [r.split(",") for r in pred.read_text().splitlines() if float(r.split(",")[6]) >= 0.5]
     assert {int(r[0]) for r in rows} == set(range(1, len(frames) + 1))
     for r in rows:

@@ -33,6 +33,9 @@ def register(sub: argparse._SubParsersAction, parent: argparse.ArgumentParser) -
                         "or the paper's ratio to the frame mean (eq. 1-5)")
     p.add_argument("--min-area-frac", type=float, default=None,
                    help="smallest blob as a fraction of the image area (default 1/4000, paper's B_min)")
+    p.add_argument("--confirm-frames", type=int, default=None, metavar="N",
+                   help="a detection scores 0.5 or more once seen in N consecutive frames "
+                        "(default 3, the paper's alarm rule per detection; 1 = every frame on its own)")
     add_pose_args(p)
     p.add_argument("--poses", metavar="CSV",
                    help="per-image pose: CSV with header file,height_m,pitch_deg (file = image file name); "
@@ -56,7 +59,9 @@ def run(args: argparse.Namespace) -> int:
         src.require_temperatures()
         if src.count == 1 and args.mode in ("still", "moving"):
             raise DetectError(f"{args.source}: a single frame shows no motion; use --mode single or auto")
-        extra = {} if args.min_area_frac is None else {"min_area_frac": args.min_area_frac}
+        extra: dict[str, Any] = {} if args.min_area_frac is None else {"min_area_frac": args.min_area_frac}
+        if args.confirm_frames is not None:
+            extra["confirm_frames"] = args.confirm_frames
         ground = ground_from_args(args)
         poses = read_poses(Path(args.poses), args.focal_px) if args.poses else {}
         det = Detector(mode=args.mode, fps=src.fps, min_score=args.min_score,

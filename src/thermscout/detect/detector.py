@@ -10,6 +10,7 @@ import cv2
 import numpy as np
 
 from thermscout.boxes import union
+from thermscout.detect.confirm import CONFIRM_FRAMES, UNCONFIRMED_CAP, Confirmer
 from thermscout.detect.difference import DIFF_THRESHOLD, moving_mask
 from thermscout.detect.errors import DetectError
 from thermscout.detect.flow import (
@@ -72,7 +73,8 @@ class Detector:
     local background, in grey levels: ``static.agc_masks``) or ``"paper"`` (eq. 1-5 as published:
     a ratio to the frame mean).  ``ground``: the camera's pose over flat ground (``scale.py``), a
     scale prior: blobs of a size no person could have where they stand score under 0.5;
-    ``update(..., ground=)`` sets it per frame.
+    ``update(..., ground=)`` sets it per frame.  ``confirm_frames``: in a stream a detection scores
+    0.5 or more only once seen in that many consecutive frames (``confirm.py``; 1: off).
     """
 
     def __init__(
@@ -94,6 +96,7 @@ class Detector:
         keep_merges: bool = True,
         agc_threshold: str = "contrast",
         ground: GroundView | None = None,
+        confirm_frames: int = CONFIRM_FRAMES,
     ) -> None:
         if mode not in MODES:
             raise ConfigError(f"mode must be one of {', '.join(MODES)}, got {mode!r}")
@@ -112,6 +115,8 @@ class Detector:
         if agc_threshold not in AGC_THRESHOLDS:
             raise ConfigError(f"agc_threshold must be one of {', '.join(AGC_THRESHOLDS)}, got {agc_threshold!r}")
         _check_ground(ground)
+        if not (isinstance(confirm_frames, int) and confirm_frames >= 1):
+            raise ConfigError(f"confirm_frames must be an integer >= 1, got {confirm_frames!r}")
         if verifier is not None and not callable(verifier):
             raise ConfigError("verifier must be callable (frame, detections) -> Detections")
         self.mode = mode
@@ -129,6 +134,8 @@ class Detector:
         self.keep_merges = keep_merges
         self.agc_threshold = agc_threshold
         self.ground = ground
+        self.confirm_frames = confirm_frames
+        self._confirm = Confirmer()
         self._merges = MergeKeeper(self.fps)
         # Subtract the frame one paper frame interval (1/5 s) back, so θ = 20 sees the motion
         # the paper's 5 fps camera saw, at any frame rate.
@@ -152,6 +159,7 @@ class Detector:
         self._switch.reset()
         self._shift.reset()
         self._merges.reset()
+        self._confirm.reset()
         self.camera_shift: tuple[float, float] | None = None
         self.motion_frac = np.zeros(0)
         self.mode_now = "still" if self.mode in ("auto", "single") else self.mode
@@ -319,6 +327,8 @@ class Detector:
             ok = view.plausible(np.array([b.box_xywh for b in blobs], dtype=np.float64), frame.shape)
             blobs = [b if k else replace(b, score=min(b.score, SIZE_CAP)) for b, k in zip(blobs, ok)]
             blobs = [b for b in blobs if b.score >= self.min_score]
+        if self.mode != "single" and self.confirm_frames > 1:
+            blobs = self._confirmed(blobs)
         # Motion evidence per detection, before the verifier (0 in single mode).
         self.motion_frac = np.array([b.motion_frac for b in blobs])
         if blobs:
@@ -332,6 +342,16 @@ class Detector:
             if not isinstance(dets, Detections):
                 raise ConfigError(f"verifier returned {type(dets).__name__}, not Detections")
         return dets
+
+
+    def _confirmed(self, blobs: list[Blob]) -> list[Blob]:
+        """Blobs not yet seen in ``confirm_frames`` consecutive frames capped under 0.5
+        (``confirm.py``)."""
+        boxes = np.array([b.box_xywh for b in blobs], dtype=np.float64).reshape(-1, 4)
+        runs = self._confirm.update(boxes, np.array([b.score for b in blobs]), self.camera_shift)
+        blobs = [b if r >= self.confirm_frames or b.score <= UNCONFIRMED_CAP else replace(b, score=UNCONFIRMED_CAP)
+                 for b, r in zip(blobs, runs)]
+        return [b for b in blobs if b.score >= self.min_score]
 
 
 def _candidate_box(st: StaticResult, scale: tuple[float, float], margin: int,

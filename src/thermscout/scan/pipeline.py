@@ -181,7 +181,9 @@ class ScanPipeline:
         self._VitalsMonitor = VitalsMonitor
         # wavelet banks built now (once per process) rather than at a victim's first estimates
         VitalsMonitor(self.fps, window_s=cfg.vitals_window_s, **cfg.vitals).warm_up()
-        self.detector = Detector(mode=mode, fps=self.fps, **cfg.detector)
+        # The tracks' k-of-n alarm rule is the scan's confirmation: the detector's own (a
+        # detection seen in 3 frames in a row) would only start every track two frames later.
+        self.detector = Detector(mode=mode, fps=self.fps, **{"confirm_frames": 1, **cfg.detector})
         self.tracker = Tracker(lambda: KOfN(k=cfg.alarm_k, n=cfg.alarm_n), max_age_s=cfg.max_age_s)
         self.clips = (
             ClipRecorder(

@@ -1,0 +1,53 @@
+"""Confirmation of detections in a stream: seen in ``CONFIRM_FRAMES`` consecutive frames.
+
+One frame's evidence makes short-lived warm fragments: a piece of a person cut off for a frame as
+they pass another, what camera-motion compensation leaves while the robot moves (parallax, a warm
+edge misaligned by a fraction of a pixel).  A person stays.  So a detection counts (score ≥ 0.5)
+only once it continues detections of ``CONFIRM_FRAMES`` consecutive frames, linked by IoU ≥
+``LINK_IOU`` after shifting the earlier boxes by the measured camera motion; until then its score
+is capped at ``UNCONFIRMED_CAP`` (a ROC sweep still sees it).  This is a tracker's tentative →
+confirmed rule in its simplest form, and the paper's reasoning for its alarm (detection in 3
+close-in-time frames) applied per detection.  It costs each person's first two frames in view.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from thermscout.boxes import iou_matrix
+
+CONFIRM_FRAMES = 3
+LINK_IOU = 0.3
+UNCONFIRMED_CAP = 0.49
+OPERATING_SCORE = 0.5
+
+
+class Confirmer:
+    """How many consecutive frames each detection continues (``update`` once per frame)."""
+
+    def __init__(self) -> None:
+        self.reset()
+
+    def reset(self) -> None:
+        self._boxes = np.zeros((0, 4))
+        self._runs = np.zeros(0, np.int64)
+
+    def update(self, boxes: np.ndarray, scores: np.ndarray, shift: tuple[float, float] | None) -> np.ndarray:
+        """Run length (frames, this one included) of each detection of ``boxes`` (N, 4 xywh) with
+        a score of at least 0.5, 0 for the others; ``shift``: the camera's (dx, dy) since the last
+        frame, by which the last frame's boxes move."""
+        runs = np.zeros(len(boxes), np.int64)
+        live = np.flatnonzero(scores >= OPERATING_SCORE)
+        runs[live] = 1
+        if len(live) and len(self._boxes):
+            prev = self._boxes.copy()
+            if shift is not None:
+                prev[:, 0] += shift[0]
+                prev[:, 1] += shift[1]
+            v = iou_matrix(boxes[live], prev)
+            best = v.argmax(axis=1)
+            linked = v[np.arange(len(live)), best] >= LINK_IOU
+            runs[live[linked]] += self._runs[best[linked]]
+        self._boxes = np.asarray(boxes, dtype=np.float64)[live].reshape(-1, 4)
+        self._runs = runs[live]
+        return runs
