@@ -85,10 +85,11 @@ class MergeKeeper:
         self._shape = shape
         preds = [p.predicted() for p in self._people]
         owner = self._owners(blobs, preds)
+        members = _members(owner)
         out: list[Blob] = []
         cut_from: list[int | None] = []  # person index behind each output blob, when cut
         for j, b in enumerate(blobs):
-            inside = [i for i, o in enumerate(owner) if o == j]
+            inside = members.get(j, [])
             if len(inside) < 2:
                 out.append(b)
                 cut_from.append(None)
@@ -110,19 +111,20 @@ class MergeKeeper:
 
     def _owners(self, blobs: list[Blob], preds: list[np.ndarray]) -> list[int | None]:
         """For each remembered person: the blob that swallowed them (None: not in a merge)."""
-        boxes = [np.asarray(b.box_xywh, dtype=np.float64) for b in blobs]
         owner: list[int | None] = [None] * len(preds)
         ready = [i for i, p in enumerate(self._people)
                  if not (p.age < MIN_AGE or p.merged >= self.max_merged or self._at_edge(p.box))]
-        if ready and boxes:
-            a = np.array([preds[i] for i in ready], dtype=np.float64)
-            inside = inside_fraction(a, np.array(boxes))
-            last = inside.shape[1] - 1 - np.argmax(inside[:, ::-1], axis=1)  # the last of equals, as a loop keeps
-            for row, i in enumerate(ready):
-                if inside[row, last[row]] >= INSIDE_FRAC:
-                    owner[i] = int(last[row])
-        for j, bb in enumerate(boxes):
-            ids = [i for i, o in enumerate(owner) if o == j]
+        if len(ready) < 2 or not blobs:  # a merge needs two people
+            return owner
+        boxes = np.array([b.box_xywh for b in blobs], dtype=np.float64)
+        a = np.array([preds[i] for i in ready], dtype=np.float64)
+        inside = inside_fraction(a, boxes)
+        last = inside.shape[1] - 1 - np.argmax(inside[:, ::-1], axis=1)  # the last of equals, as a loop keeps
+        for row, i in enumerate(ready):
+            if inside[row, last[row]] >= INSIDE_FRAC:
+                owner[i] = int(last[row])
+        for j, ids in _members(owner).items():
+            bb = boxes[j]
             if len(ids) < 2:
                 continue
             # a box mostly inside a larger one is a part of that person (a hand, a glow-cut
@@ -195,6 +197,15 @@ class MergeKeeper:
         self._people = people
 
 
+def _members(owner: list[int | None]) -> dict[int, list[int]]:
+    """Blob index -> the people (in order) whose owner it is."""
+    out: dict[int, list[int]] = {}
+    for i, o in enumerate(owner):
+        if o is not None:
+            out.setdefault(o, []).append(i)
+    return out
+
+
 def _pairs(preds: list[np.ndarray], boxes: list[np.ndarray], matched: dict[int, int],
            taken: set[int]) -> list[tuple[float, int, int]]:
     """(IoU, person, box) of every free person and free box with IoU ≥ ``MATCH_IOU`` (tens of
@@ -213,9 +224,13 @@ def _pairs(preds: list[np.ndarray], boxes: list[np.ndarray], matched: dict[int, 
 def _step(old: np.ndarray, new: np.ndarray) -> np.ndarray:
     """How far a box moved: per axis, the smaller shift of its two edges when both move the same
     way, else 0 (a box that grows on one side, by touching a neighbour, has not moved)."""
-    lo = new[:2] - old[:2]
-    hi = (new[:2] + new[2:]) - (old[:2] + old[2:])
-    return np.where(lo * hi > 0, np.where(np.abs(lo) < np.abs(hi), lo, hi), 0.0)
+    out = np.zeros(2)
+    for k in (0, 1):  # (plain floats: two numbers, where NumPy's per-call cost is most of it)
+        lo = new[k] - old[k]
+        hi = (new[k] + new[k + 2]) - (old[k] + old[k + 2])
+        if lo * hi > 0:
+            out[k] = lo if abs(lo) < abs(hi) else hi
+    return out
 
 
 def _stacked(a: np.ndarray, b: np.ndarray) -> bool:
