@@ -343,7 +343,6 @@ class Detector:
                 raise ConfigError(f"verifier returned {type(dets).__name__}, not Detections")
         return dets
 
-
     def _confirmed(self, blobs: list[Blob]) -> list[Blob]:
         """Blobs not yet seen in ``confirm_frames`` consecutive frames capped under 0.5
         (``confirm.py``)."""

@@ -195,8 +195,9 @@ def kelvin_threshold(temp_k: np.ndarray, **kwargs: float | None) -> tuple[np.nda
 
 @dataclass(frozen=True)
 class Background:
-    """What ``kelvin_masks`` measured of a frame's background, for the next frames of a still
-    camera: the robust level, the local background (None: the level) and the threshold."""
+    """What ``masks_with_background`` measured of a frame's background, for the next frames of a
+    still camera: the robust level and band, the local background (None: the level) and the
+    threshold (kelvin or grey levels)."""
 
     level: float
     band: float
@@ -257,12 +258,11 @@ def masks_with_background(
         sample = temp_k[::step, ::step].ravel()
     sample_mean = float(sample.mean())
     bg = known if known is not None and known.fits(sample_mean, temp_k.shape) else None
-    level = bg.level if bg is not None else None
-    if level is None:
+    if bg is None:
         level, spread = _robust_level(sample)
         band = 3.0 * spread + 0.5
     else:
-        band = bg.band
+        level, band = bg.level, bg.band
     t = temp_k
     if bool(hot.any()):
         t = temp_k.copy()
