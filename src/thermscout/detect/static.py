@@ -212,29 +212,19 @@ class Background:
                 and abs(sample_mean - self.sample_mean) <= BACKGROUND_SHIFT * self.contrast_k)
 
 
-def kelvin_masks(
-    temp_k: np.ndarray,
-    *,
-    max_person_k: float = MAX_PERSON_K,
-    min_person_k: float = MIN_PERSON_K,
-    min_contrast_k: float = MIN_CONTRAST_K,
-    contrast_sigmas: float = CONTRAST_SIGMAS,
-    background_frac: float | None = BACKGROUND_FRAC,
-    soft_frac: float = SOFT_FRAC,
-) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
-    """Kelvin variant of eq. (1)–(5): (mask uint8 0/255, contrast image, hot mask).
+def kelvin_masks(temp_k: np.ndarray, **params: float | None) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """Kelvin variant of eq. (1)–(5): (mask uint8 0/255, soft mask, contrast image, hot mask);
+    ``params`` those of ``masks_with_background``.
 
     The background is a local mean over background-like pixels (within a few spreads of the
     frame's robust level), on a window of ``background_frac`` × the shorter side (None: the
     frame level).  A pixel is a candidate when it differs from it by more than
     max(``min_contrast_k``, ``contrast_sigmas`` × the residual's robust spread): warmer, or, in a
     room hotter than clothed people (``min_person_k`` ≤ T), cooler.  The contrast image is
-    |T − background| in units of that threshold, so 1 at the threshold.  Returns (mask, soft
-    mask at ``soft_frac`` × the threshold with the same sign rule, contrast, hot).
+    |T − background| in units of that threshold, so 1 at the threshold.  The soft mask is the
+    same rule at ``soft_frac`` × the threshold.
     """
-    return masks_with_background(temp_k, None, max_person_k=max_person_k, min_person_k=min_person_k,
-                                 min_contrast_k=min_contrast_k, contrast_sigmas=contrast_sigmas,
-                                 background_frac=background_frac, soft_frac=soft_frac)[:4]
+    return masks_with_background(temp_k, None, **params)[:4]  # type: ignore[arg-type]
 
 
 def masks_with_background(
