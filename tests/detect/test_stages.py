@@ -10,6 +10,8 @@ from thermscout.detect.difference import close_in_box, moving_mask
 from thermscout.detect.flow import lucas_kanade, moments_image, refined_moments
 from thermscout.detect.motion import ModeSwitch, ShiftEstimator, compensate
 from thermscout.detect.static import (
+    hot_distance,
+    hot_within,
     kelvin_threshold,
     min_area_px,
     paper_threshold,
@@ -63,6 +65,25 @@ def test_hot_spot_halo_is_not_a_blob(make_scene):
     assert (mask[40:80, 180:220] > 0).any()  # the glow passes the threshold ...
     st = static_blobs(mask, contrast, hot, min_area=min_area_px(t.shape), ties=tie_kernel(t.shape))
     assert not st.keep.any()  # ... but is recognised as the lamp's halo
+
+
+def test_hot_prefilter_never_drops_a_box_the_distances_reach():
+    # hot_within (one integral image of a mask holding the hot pixels) may pass boxes no hot pixel
+    # reaches, never the reverse: hot_distance finds nothing in a box it turns away.
+    rng = np.random.default_rng(5)
+    for _ in range(200):
+        hot = np.zeros((60, 80), bool)
+        for _ in range(int(rng.integers(0, 3))):
+            y, x = int(rng.integers(0, 60)), int(rng.integers(0, 80))
+            hot[y:y + 3, x:x + 4] = True
+        near = cv2.dilate(hot.view(np.uint8), np.ones((7, 7), np.uint8))
+        boxes = np.array([[rng.integers(0, 70), rng.integers(0, 50), rng.integers(1, 12), rng.integers(1, 12), 1]
+                          for _ in range(10)])
+        reach = int(rng.integers(1, 8))
+        passed = hot_within(cv2.integral(near), boxes, reach)
+        exact = np.array([hot_distance(hot, tuple(int(v) for v in b[:4]), reach) is not None for b in boxes])
+        assert not (exact & ~passed).any()
+        assert np.array_equal(hot_within(cv2.integral(hot.view(np.uint8)), boxes, reach), exact)
 
 
 def test_ties_join_a_split_head():
