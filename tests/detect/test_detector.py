@@ -278,3 +278,19 @@ def test_a_detection_needs_three_frames_to_confirm(make_scene, pan):
     assert seen[1][5:7] == [1, 1] and seen[3][5:7] == [0, 0]
     assert seen[1][8:] == [1, 1, 1, 1] and seen[3][8:] == [0, 0, 1, 1]
     assert seen[1][:5] == seen[3][:5] == [0] * 5 and seen[1][7] == seen[3][7] == 0
+
+
+def test_background_measured_again_when_the_view_moves():
+    # A pan over a textured scene keeps the frame's mean but moves its local background: the
+    # background measured before the pan must not be reused (it made the moved texture people).
+    h, w = 192, 256
+    rng = np.random.default_rng(0)
+    base = np.repeat((297.0 + 4.0 * np.sin(2 * np.pi * np.arange(w) / 128.0))[None, :], h, axis=0)
+
+    def frame(shift: int, i: int) -> Frame:
+        data = np.roll(base, shift, axis=1) + rng.normal(0, 0.05, (h, w))
+        return Frame(data.astype(np.float32), i / 9.0, Units.KELVIN, i)
+
+    det = Detector(mode="auto", fps=9.0, confirm_frames=1)
+    assert all(len(det.update(frame(0, i))) == 0 for i in range(4))
+    assert len(det.update(frame(32, 4))) == 0

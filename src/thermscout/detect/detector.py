@@ -175,7 +175,7 @@ class Detector:
         img = static_image(frame)
         if frame.units is Units.AGC and self.agc_threshold == "contrast":
             bf = BACKGROUND_FRAC if self.background_frac == "auto" else self.background_frac
-            mask, soft, contrast, hot, bg = agc_masks(img, background_frac=bf, known=self._known_background())
+            mask, soft, contrast, hot, bg = agc_masks(img, background_frac=bf, known=self._known_background(moving))
             self._keep_background(bg)
             soft = soft if self.grow else None
         elif frame.units is Units.AGC:
@@ -184,7 +184,8 @@ class Detector:
             soft = soft_mask(contrast) if self.grow else None
         else:
             bf = BACKGROUND_FRAC if self.background_frac == "auto" else self.background_frac
-            mask, soft, contrast, hot, bg = masks_with_background(img, self._known_background(), background_frac=bf)
+            mask, soft, contrast, hot, bg = masks_with_background(img, self._known_background(moving),
+                                                                  background_frac=bf)
             self._keep_background(bg)
             soft = soft if self.grow else None
         ties = tie_kernel(shape)
@@ -222,11 +223,15 @@ class Detector:
 
     # -- stages -----------------------------------------------------------------------------
 
-    def _known_background(self) -> Background | None:
-        """The background measured on an earlier frame, while the camera stands still (and did not
-        move since the last frame) and it is under ``BACKGROUND_EVERY`` frames old (in single
-        mode every frame is a new scene)."""
+    def _known_background(self, moving: bool | None) -> Background | None:
+        """The background measured on an earlier frame, while the camera stands still (did not
+        move since the last frame, and the caller does not say it moves now) and it is under
+        ``BACKGROUND_EVERY`` frames old (in single mode every frame is a new scene).  Whether it
+        still fits this frame ``Background.fits`` decides (this frame's shift is measured later,
+        on the static stage's own mask)."""
         if self.mode == "single" or self.mode_now != "still" or self._background_age >= BACKGROUND_EVERY:
+            return None
+        if moving and self.mode == "auto":
             return None
         if self.camera_shift is not None and float(np.hypot(*self.camera_shift)) >= MOVING_LEAVE_PX:
             return None

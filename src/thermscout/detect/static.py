@@ -52,9 +52,11 @@ AGC_HOT_FLOOR = 200.0
 CONTRAST_SIGMAS = 4.0
 # A still camera's background (level, local background, threshold) is measured again every
 # BACKGROUND_EVERY frames, or sooner when the sampled mean moves by BACKGROUND_SHIFT × the
-# threshold (an FFC, an AGC step, someone large walking in).
+# threshold (an FFC, an AGC step, someone large walking in) or the sampled pixels change by a
+# median of BACKGROUND_MOVED × the threshold (the view moved over a textured scene).
 BACKGROUND_EVERY = 8
 BACKGROUND_SHIFT = 0.1
+BACKGROUND_MOVED = 0.25
 # Local background window, as a fraction of the shorter image side.
 BACKGROUND_FRAC = 0.25
 # The blurred glow round an incandescent spot: a blob lying mostly within this fraction of the
@@ -204,12 +206,17 @@ class Background:
     local: np.ndarray | None
     contrast_k: float
     sample_mean: float  # of the level's sample: a scene that shifted needs a new measurement
+    grid: np.ndarray  # the sampled pixels (every ``step``-th row and column)
 
-    def fits(self, sample_mean: float, shape: tuple[int, int]) -> bool:
-        """Still this frame's background: the same size, the sampled mean within
-        ``BACKGROUND_SHIFT`` × the threshold of the measured one."""
-        return ((self.local is None or self.local.shape == shape)
-                and abs(sample_mean - self.sample_mean) <= BACKGROUND_SHIFT * self.contrast_k)
+    def fits(self, sample_mean: float, grid: np.ndarray) -> bool:
+        """Still this frame's background: the sampled mean within ``BACKGROUND_SHIFT`` × the
+        threshold of the measured one, and the sampled pixels (``grid``) changed by a median of
+        at most ``BACKGROUND_MOVED`` × the threshold: people walking change a few of them, a
+        view that moved over a textured scene most.  (A view moving over a plain scene keeps
+        them, and the background it measured still holds.)"""
+        if grid.shape != self.grid.shape or abs(sample_mean - self.sample_mean) > BACKGROUND_SHIFT * self.contrast_k:
+            return False
+        return median(np.abs(grid - self.grid)) <= BACKGROUND_MOVED * self.contrast_k
 
 
 def kelvin_masks(temp_k: np.ndarray, **params: float | None) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
@@ -242,12 +249,12 @@ def masks_with_background(
     a still camera) when it still fits this frame (``Background.fits``), else measured anew."""
     hot = temp_k > np.float32(max_person_k)
     step = max(1, min(temp_k.shape) // 32)
-    sample = temp_k[::step, ::step]
-    sample = sample[sample <= max_person_k]
+    grid = temp_k[::step, ::step]
+    sample = grid[grid <= max_person_k]
     if sample.size < 16:
-        sample = temp_k[::step, ::step].ravel()
+        sample = grid.ravel()
     sample_mean = float(sample.mean())
-    bg = known if known is not None and known.fits(sample_mean, temp_k.shape) else None
+    bg = known if known is not None and known.fits(sample_mean, grid) else None
     if bg is None:
         level, spread = _robust_level(sample)
         band = 3.0 * spread + 0.5
@@ -266,7 +273,8 @@ def masks_with_background(
         rs = resid[::step, ::step]
         r = rs[np.abs(t[::step, ::step] - np.float32(level)) < np.float32(band)]
         r_spread = 1.4826 * median(np.abs(r - median(r))) if r.size >= 16 else (band - 0.5) / 3.0
-        bg = Background(level, band, local, max(min_contrast_k, contrast_sigmas * r_spread), sample_mean)
+        bg = Background(level, band, local, max(min_contrast_k, contrast_sigmas * r_spread), sample_mean,
+                        grid.copy())
     rel = resid
     rel *= np.float32(1.0 / bg.contrast_k)
     mask = cv2.compare(rel, 1.0, cv2.CMP_GT)
