@@ -15,7 +15,7 @@ from collections.abc import Iterable, Iterator
 from pathlib import Path
 from typing import Any
 
-from thermscout.cli.common import StopSignals, add_source_options, calib_from_args
+from thermscout.cli.common import StopSignals, add_source_options, open_from_args
 from thermscout.errors import ConfigError
 from thermscout.radiometry.palette import PALETTES
 from thermscout.types import Frame
@@ -69,7 +69,6 @@ class DemoFrames:
 
 
 def run(args: argparse.Namespace) -> int:
-    from thermscout.io import open_source
     from thermscout.scan import ScanPipeline
 
     try:
@@ -97,8 +96,7 @@ def run(args: argparse.Namespace) -> int:
         name = f"demo:{DEMO_SCENE}"
     else:
         def open_frames() -> Any:
-            return open_source(args.source, fps=args.fps, units=args.units, topic=args.topic, on_error="skip",
-                               calib=calib_from_args(args))
+            return open_from_args(args)
 
         name = str(args.source)
     out = Path(args.out)

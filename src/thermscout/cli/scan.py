@@ -21,12 +21,11 @@ from thermscout.cli.common import (
     StopSignals,
     add_pose_args,
     add_source_options,
-    calib_from_args,
     ground_from_args,
+    open_from_args,
     progress,
 )
 from thermscout.errors import ConfigError, FrameError, SourceError, ThermscoutError
-from thermscout.io import open_source
 from thermscout.radiometry.palette import PALETTES
 from thermscout.types import Frame
 
@@ -93,8 +92,7 @@ def _open(args: argparse.Namespace) -> tuple[Any, float, int | None, str, bool, 
         raise ConfigError("give a SOURCE to scan, or --demo")
     if args.frames is not None:
         raise ConfigError("--frames only applies to --demo")
-    src = open_source(args.source, fps=args.fps, units=args.units, topic=args.topic, on_error="skip",
-                      calib=calib_from_args(args))
+    src = open_from_args(args)
     try:
         src.require_temperatures()
     except SourceError:
