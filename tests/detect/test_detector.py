@@ -10,6 +10,7 @@ from thermscout.detect import DetectError, Detector, KOfN
 from thermscout.detect.static import kelvin_masks, masks_with_background
 from thermscout.errors import ConfigError, FrameError
 from thermscout.radiometry import kelvin_to_counts
+from thermscout.synth import generate
 from thermscout.types import Detections, Frame, PlanckCalib, Units
 
 
@@ -294,3 +295,56 @@ def test_background_measured_again_when_the_view_moves():
     det = Detector(mode="auto", fps=9.0, confirm_frames=1)
     assert all(len(det.update(frame(0, i))) == 0 for i in range(4))
     assert len(det.update(frame(32, 4))) == 0
+
+
+def test_a_person_touching_a_radiator_is_found_apart_from_it(iou):
+    # a panel radiator at 38-42 °C (under MAX_PERSON_K, so not removed as incandescent), a
+    # person walking along its side and on in front of it: one blob unless the radiator seeds
+    # apart, and the radiator lifted by the motion at its edge unless too warm for a person
+    rng = np.random.default_rng(5)
+    h, w = 256, 320
+    yy, xx = np.mgrid[0:h, 0:w]
+    det = Detector(mode="still", min_score=0.0)
+    found = radiator = 0
+    for t in range(20):
+        img = np.full((h, w), 293.0, np.float32)
+        img[100:122, 200:250] = np.linspace(315.0, 311.5, 22, dtype=np.float32)[:, None]
+        cx = 192.0 + 0.5 * t  # from its side to in front of its corner
+        body = ((xx - cx) / 7.0) ** 2 + ((yy - 125) / 25.0) ** 2 < 1.0
+        img[body] = 303.0
+        img = cv2.GaussianBlur(img, (0, 0), 0.8) + rng.normal(0, 0.05, img.shape).astype(np.float32)
+        dets = det.update(Frame(img, t / 30.0, Units.KELVIN, t))
+        ys, xs = np.nonzero(body)
+        truth = (xs.min(), ys.min(), xs.max() - xs.min() + 1, ys.max() - ys.min() + 1)
+        live = dets.scores >= 0.5
+        found += any(iou(b, truth) >= 0.5 for b in dets.boxes_xywh[live])
+        radiator += any(b[0] >= 196 and b[2] > 30 for b in dets.boxes_xywh[live])
+    assert found >= 17 and radiator == 0, (found, radiator)
+
+
+def test_operating_point_does_not_depend_on_min_score():
+    # what is reported at score >= 0.5 is the same whether the weaker candidates are kept
+    # (for a ROC sweep) or dropped: nothing below 0.5 may steer the detector's memory
+    scene = generate("surveillance-still", seed=3, frames=240, size=(320, 256), units="kelvin")
+    full, operating = Detector(min_score=0.0), Detector(min_score=0.5)
+    differ = 0
+    for arr in scene.arrays():
+        a, b = full.update(arr), operating.update(arr)
+        keep = a.scores >= 0.5
+        differ += not (np.array_equal(a.boxes_xywh[keep], b.boxes_xywh) and np.allclose(a.scores[keep], b.scores))
+    assert differ == 0
+
+
+def test_a_moving_object_too_warm_for_skin_is_not_a_person():
+    # 40 °C: no living skin shows that warm; its motion must not lift it as it lifts a person
+    rng = np.random.default_rng(6)
+    yy, xx = np.mgrid[0:256, 0:320]
+    scores = {}
+    for temp in (305.0, 313.0):
+        det = Detector(mode="still", min_score=0.0)
+        for t in range(12):
+            img = np.full((256, 320), 293.0, np.float32) + rng.normal(0, 0.05, (256, 320)).astype(np.float32)
+            img[((xx - 80 - 2 * t) / 10.0) ** 2 + ((yy - 120) / 32.0) ** 2 < 1.0] = temp
+            dets = det.update(Frame(img, t / 30.0, Units.KELVIN, t))
+        scores[temp] = dets.scores.max()
+    assert scores[305.0] >= 0.9 and scores[313.0] < 0.5, scores

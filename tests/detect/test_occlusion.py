@@ -91,6 +91,16 @@ def test_two_people_side_by_side_are_cut_back_and_released() -> None:
     assert [b.box_xywh for b in out] == [(20, 30, 52, 40)]
 
 
+def test_low_score_specks_are_not_remembered_as_people() -> None:
+    """Two warm specks (candidates under 0.5) where a person then walks: the person stays whole."""
+    keep = MergeKeeper(30.0)
+    for _ in range(10):
+        keep.apply([Blob((17, 60, 5, 5), np.ones((5, 5), bool), 0.3),
+                    Blob((25, 60, 5, 5), np.ones((5, 5), bool), 0.3)], (120, 160))
+    out = keep.apply([_blob(16, 40, 14, 48)], (120, 160))
+    assert [b.box_xywh for b in out] == [(16, 40, 14, 48)]
+
+
 def test_remembered_size_resists_a_jump_and_follows_a_lasting_change() -> None:
     keep = MergeKeeper(30.0)
     for _ in range(10):

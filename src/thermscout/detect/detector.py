@@ -31,6 +31,7 @@ from thermscout.detect.scale import SIZE_CAP, GroundView
 from thermscout.detect.static import (
     BACKGROUND_EVERY,
     BACKGROUND_FRAC,
+    MAX_SKIN_K,
     MIN_AREA_FRAC,
     SUB_AREA_FRAC,
     Background,
@@ -190,8 +191,9 @@ class Detector:
             soft = soft if self.grow else None
         ties = tie_kernel(shape)
         exclude = mask
+        overheat = cv2.compare(img, MAX_SKIN_K, cv2.CMP_GT) if frame.units is not Units.AGC else None
         st = static_blobs(mask, contrast, hot, min_area=min_area_px(shape, min_area_frac=self.min_area_frac),
-                          ties=ties, soft=soft)
+                          ties=ties, soft=soft, overheat=overheat)
         if self.mode == "single":
             self.camera_shift = None
             return self._finish(frame, fuse(st, None, kind="static", min_score=self.min_score), view, img)

@@ -180,8 +180,12 @@ def fuse(
     sub = (~st.keep) & (area >= SUB_AREA_FRAC * st.min_area)
     sub[0] = False
     s_static[sub] = np.minimum(s_static[sub], STATIC_MIN) * area[sub] / st.min_area
-    # Motion lifts a blob towards 1, a blob under B_min only towards SUB_CAP (never past 0.5).
+    # Motion lifts a blob towards 1, a blob under B_min only towards SUB_CAP (never past 0.5),
+    # one too warm for skin not at all (a person passing a radiator moves its visible pixels).
     cap = np.where(sub, SUB_CAP, 1.0)
+    if st.overheated is not None:
+        s_static[st.overheated] = np.minimum(s_static[st.overheated], RECT_CAP)
+        cap[st.overheated] = s_static[st.overheated]
     if kind == "flow":
         # After compensation flow still holds parallax and compensation error: it lifts a
         # blob only as far as the blob's own heat evidence goes.

@@ -22,6 +22,7 @@ import cv2
 import numpy as np
 
 from thermscout.boxes import inside_fraction, intersection, iou, iou_matrix
+from thermscout.detect.confirm import OPERATING_SCORE
 from thermscout.detect.fusion import Blob
 
 # Frames a person must be seen on their own before a merge is cut back into them.
@@ -151,10 +152,13 @@ class MergeKeeper:
 
     def _remember(self, out: list[Blob], cut_from: list[int | None], preds: list[np.ndarray]) -> None:
         boxes = [np.asarray(b.box_xywh, dtype=np.float64) for b in out]
-        taken: set[int] = set()
+        # Only detections (score ≥ 0.5) are people: a low-score speck remembered for MIN_AGE
+        # frames would cut the next person over it into specks (and the memory would depend on
+        # the detector's min_score).
+        taken = {k for k, b in enumerate(out) if b.score < OPERATING_SCORE}
         matched: dict[int, int] = {}
         for k, i in enumerate(cut_from):
-            if i is not None:
+            if i is not None and k not in taken:
                 matched[i] = k
                 taken.add(k)
         pairs = sorted(_pairs(preds, boxes, matched, taken), reverse=True)

@@ -41,6 +41,11 @@ MIN_AREA_FRAC = 1.0 / 4000.0
 SUB_AREA_FRAC = 0.25
 # Kelvin variant: living skin is 30–37 °C, clothing a few kelvin above ambient.
 MAX_PERSON_K = 318.15
+# No living skin shows warmer than this (skin 30-37 C, under the core's 37 C): a warm object at
+# MAX_SKIN_K…MAX_PERSON_K (a radiator, a pipe) seeds apart from a person touching it, its seed
+# kept SKIN_BAND_PX from the cooler pixels next to it (growth gives the band to either).
+MAX_SKIN_K = 311.15
+SKIN_BAND_PX = 2
 # Clothed people are no cooler than this; below it a cool spot is not taken for a person.
 MIN_PERSON_K = 301.15
 MIN_CONTRAST_K = 1.0
@@ -110,6 +115,8 @@ class StaticResult:
     fill: np.ndarray | None = None  # (N+1,) seed area / seed box area (None: from ``stats``)
     # integral image of the pixels near a hot one (``hot_within``), None when none is hot
     near_hot: np.ndarray | None = None
+    # (N+1,) bool: most of the blob past MAX_SKIN_K, too warm for a person (None: none is)
+    overheated: np.ndarray | None = None
 
 
 def min_area_px(shape: tuple[int, int], *, min_area_frac: float = MIN_AREA_FRAC) -> int:
@@ -308,6 +315,7 @@ def static_blobs(
     ties: np.ndarray | None,
     halo_frac: float = HALO_FRAC,
     soft: np.ndarray | None = None,
+    overheat: np.ndarray | None = None,
 ) -> StaticResult:
     """Blobs of a threshold mask (paper's B_r): ties, halos of hot spots removed, B_min.
 
@@ -315,7 +323,9 @@ def static_blobs(
     under ``ERODE_MIN_AREA`` × B_min) and grow into the soft pixels (``grow``); a blob's contrast
     (``excess``) stays that of its pixels past the threshold, and ``fill`` that of its seed.
     Pixels within ``GLOW_BAND_PX`` of an incandescent one are dropped; a blob mostly within the
-    glow's reach whose contrast falls off away from the spot is its halo.
+    glow's reach whose contrast falls off away from the spot is its halo.  ``overheat`` (uint8,
+    nonzero past ``MAX_SKIN_K``): with ``soft``, warm objects seed apart from the people touching
+    them (``_apart``).
     """
     if ties is not None:
         mask = cv2.morphologyEx(mask, cv2.MORPH_CLOSE, ties)
@@ -349,7 +359,7 @@ def static_blobs(
             x, y, w, h = st0[i, :4]
             sub = eroded[by + y:by + y + h, bx + x:bx + x + w]
             sub[lab0[y:y + h, x:x + w] == i] = 255
-        mask = eroded
+        mask = eroded if overheat is None else _apart(eroded, overheat)
     n, labels, stats = components(mask)
     area = stats[:, cv2.CC_STAT_AREA].astype(np.float64)
     fill = _fill(stats, removed)  # of the seeds, before they grow
@@ -383,7 +393,23 @@ def static_blobs(
         keep &= ~halo
         stats = stats.copy()
         stats[halo, cv2.CC_STAT_AREA] = 0
-    return StaticResult(labels, stats, excess, keep, min_area, hot, fill, removed)
+    warm = None
+    if overheat is not None and cv2.countNonZero(overheat):
+        x, y, w, h = cv2.boundingRect(overheat)
+        lab = labels[y:y + h, x:x + w][overheat[y:y + h, x:x + w] > 0]
+        warm = 2 * np.bincount(lab, minlength=n)[:n] > stats[:, cv2.CC_STAT_AREA]
+        warm[0] = False
+    return StaticResult(labels, stats, excess, keep, min_area, hot, fill, removed, warm)
+
+
+def _apart(seeds: np.ndarray, overheat: np.ndarray) -> np.ndarray:
+    """``seeds`` without the pixels under ``MAX_SKIN_K`` within ``SKIN_BAND_PX`` of one past it:
+    an object too warm for skin and the body touching it become two seeds (the watershed growth
+    shares the band out along the step between them)."""
+    if not cv2.countNonZero(overheat):
+        return seeds
+    band = cv2.subtract(cv2.dilate(overheat, _chamfer_disc(SKIN_BAND_PX)), overheat)
+    return cv2.subtract(seeds, band)
 
 
 def glow_reach(shape: tuple[int, int], halo_frac: float = HALO_FRAC) -> int:
