@@ -348,3 +348,18 @@ def test_a_moving_object_too_warm_for_skin_is_not_a_person():
             dets = det.update(Frame(img, t / 30.0, Units.KELVIN, t))
         scores[temp] = dets.scores.max()
     assert scores[305.0] >= 0.9 and scores[313.0] < 0.5, scores
+
+
+def test_a_lamps_glow_in_a_warm_room_is_not_people():
+    # 34 °C air: the glow passes 38 °C over a ring round the bulb; seeded apart from that ring,
+    # the glow's outer part still fades away from it and is glow, not a person
+    rng = np.random.default_rng(7)
+    yy, xx = np.mgrid[0:256, 0:320]
+    img = np.full((256, 320), 307.0, np.float32)
+    d = np.hypot(xx - 200, yy - 60)
+    img += 0.08 * (450.0 - 307.0) * np.exp(-0.5 * (d / 10.0) ** 2).astype(np.float32)
+    img[d < 4.5] = 450.0
+    img[((xx - 80) / 10.0) ** 2 + ((yy - 150) / 32.0) ** 2 < 1.0] = 309.0  # a person, skin-warm
+    img += rng.normal(0, 0.05, img.shape).astype(np.float32)
+    dets = Detector(mode="single").update(Frame(img, 0.0, Units.KELVIN, 0))
+    assert [tuple(b) for b in dets.boxes_xywh if b[0] < 150] and not [b for b in dets.boxes_xywh if b[0] >= 150], dets.boxes_xywh

@@ -379,22 +379,29 @@ def static_blobs(
         excess = np.where(cnt > 0, sums / np.maximum(cnt, 1) - 1.0, 0.0)
     keep = area >= min_area
     keep[0] = False
-    if n > 1 and any_hot:
+    warm_any = overheat is not None and soft is not None and cv2.countNonZero(overheat) > 0
+    if n > 1 and (any_hot or warm_any):
         # The optics blur an incandescent spot into a glow that passes through the person range:
         # a blob lying mostly within the glow's reach whose warmth fades away from the spot is
-        # that halo.  (Smaller blobs than SUB_AREA_FRAC × B_min are never used.)
+        # that halo.  (Smaller blobs than SUB_AREA_FRAC × B_min are never used.)  Pixels too
+        # warm for skin are spots too: a glow's outer ring, seeded apart from its core, fades
+        # away from that core.
+        spot, spot_ii = hot, removed
+        if warm_any:
+            spot = hot | (overheat > 0)
+            spot_ii = cv2.integral(spot.view(np.uint8))
         reach = glow_reach(hot.shape, halo_frac)
         halo = np.zeros(n, bool)
         used = area >= SUB_AREA_FRAC * min_area
         used[0] = False
         ids = np.flatnonzero(used)
-        for i in ids[hot_within(removed, stats[ids], reach)]:
-            halo[i] = _is_glow(labels, contrast, hot, i, stats[i], reach)
+        for i in ids[hot_within(spot_ii, stats[ids], reach)]:
+            halo[i] = _is_glow(labels, contrast, spot, i, stats[i], reach)
         keep &= ~halo
         stats = stats.copy()
         stats[halo, cv2.CC_STAT_AREA] = 0
     warm = None
-    if overheat is not None and cv2.countNonZero(overheat):
+    if warm_any:
         x, y, w, h = cv2.boundingRect(overheat)
         lab = labels[y:y + h, x:x + w][overheat[y:y + h, x:x + w] > 0]
         warm = 2 * np.bincount(lab, minlength=n)[:n] > stats[:, cv2.CC_STAT_AREA]
