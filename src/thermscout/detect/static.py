@@ -380,6 +380,12 @@ def static_blobs(
     keep = area >= min_area
     keep[0] = False
     warm_any = overheat is not None and soft is not None and cv2.countNonZero(overheat) > 0
+    warm = None
+    if warm_any:
+        x, y, w, h = cv2.boundingRect(overheat)
+        lab = labels[y:y + h, x:x + w][overheat[y:y + h, x:x + w] > 0]
+        warm = 2 * np.bincount(lab, minlength=n)[:n] > stats[:, cv2.CC_STAT_AREA]
+        warm[0] = False
     if n > 1 and (any_hot or warm_any):
         # The optics blur an incandescent spot into a glow that passes through the person range:
         # a blob lying mostly within the glow's reach whose warmth fades away from the spot is
@@ -394,18 +400,14 @@ def static_blobs(
         halo = np.zeros(n, bool)
         used = area >= SUB_AREA_FRAC * min_area
         used[0] = False
+        if warm is not None:
+            used &= ~warm  # (too warm for a person whatever it is: fusion caps it)
         ids = np.flatnonzero(used)
         for i in ids[hot_within(spot_ii, stats[ids], reach)]:
             halo[i] = _is_glow(labels, contrast, spot, i, stats[i], reach)
         keep &= ~halo
         stats = stats.copy()
         stats[halo, cv2.CC_STAT_AREA] = 0
-    warm = None
-    if warm_any:
-        x, y, w, h = cv2.boundingRect(overheat)
-        lab = labels[y:y + h, x:x + w][overheat[y:y + h, x:x + w] > 0]
-        warm = 2 * np.bincount(lab, minlength=n)[:n] > stats[:, cv2.CC_STAT_AREA]
-        warm[0] = False
     return StaticResult(labels, stats, excess, keep, min_area, hot, fill, removed, warm)
 
 
