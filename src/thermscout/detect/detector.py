@@ -192,6 +192,8 @@ class Detector:
         ties = tie_kernel(shape)
         exclude = mask
         overheat = cv2.compare(img, MAX_SKIN_K, cv2.CMP_GT) if frame.units is not Units.AGC else None
+        if overheat is not None and not cv2.countNonZero(overheat):
+            overheat = None
         st = static_blobs(mask, contrast, hot, min_area=min_area_px(shape, min_area_frac=self.min_area_frac),
                           ties=ties, soft=soft, overheat=overheat)
         if self.mode == "single":

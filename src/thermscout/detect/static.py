@@ -324,8 +324,8 @@ def static_blobs(
     (``excess``) stays that of its pixels past the threshold, and ``fill`` that of its seed.
     Pixels within ``GLOW_BAND_PX`` of an incandescent one are dropped; a blob mostly within the
     glow's reach whose contrast falls off away from the spot is its halo.  ``overheat`` (uint8,
-    nonzero past ``MAX_SKIN_K``): with ``soft``, warm objects seed apart from the people touching
-    them (``_apart``).
+    nonzero past ``MAX_SKIN_K``; None when no pixel is): with ``soft``, warm objects seed apart
+    from the people touching them (``_apart``) and are ``overheated``.
     """
     if ties is not None:
         mask = cv2.morphologyEx(mask, cv2.MORPH_CLOSE, ties)
@@ -379,7 +379,7 @@ def static_blobs(
         excess = np.where(cnt > 0, sums / np.maximum(cnt, 1) - 1.0, 0.0)
     keep = area >= min_area
     keep[0] = False
-    warm_any = overheat is not None and soft is not None and cv2.countNonZero(overheat) > 0
+    warm_any = overheat is not None and soft is not None
     warm = None
     if warm_any:
         x, y, w, h = cv2.boundingRect(overheat)
@@ -415,8 +415,6 @@ def _apart(seeds: np.ndarray, overheat: np.ndarray) -> np.ndarray:
     """``seeds`` without the pixels under ``MAX_SKIN_K`` within ``SKIN_BAND_PX`` of one past it:
     an object too warm for skin and the body touching it become two seeds (the watershed growth
     shares the band out along the step between them)."""
-    if not cv2.countNonZero(overheat):
-        return seeds
     band = cv2.subtract(cv2.dilate(overheat, _chamfer_disc(SKIN_BAND_PX)), overheat)
     return cv2.subtract(seeds, band)
 
