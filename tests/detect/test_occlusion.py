@@ -138,3 +138,60 @@ def test_a_newcomer_in_a_merge_is_kept() -> None:
     assert len(boxes) == 3
     assert max(iou(bx, newcomer) for bx in boxes) >= 0.9
     assert max(iou(bx, a) for bx in boxes) >= 0.8 and max(iou(bx, b) for bx in boxes) >= 0.8
+
+
+def _stride_box(t: int) -> tuple[int, int, int, int]:
+    """A walker's box at frame ``t``, 1.5 px/frame to the right: 20 px wide with the feet
+    together, 32 px at full stride; the front foot swings out while the back one is planted,
+    then the back one catches up, so one edge of the box moves at a time."""
+    base, phase = 20 + 12 * (t // 8), t % 8
+    if phase < 4:
+        return base, 40, 20 + 3 * phase, 60
+    return base + 3 * (phase - 4), 40, 32 - 3 * (phase - 4), 60
+
+
+def test_a_striding_walker_is_followed_through_a_merge() -> None:
+    """A walker whose box widens and narrows with each stride passes in front of a person
+    standing still: the keeper knows the walker's speed and cuts the merge back into both."""
+    keep = MergeKeeper(30.0)
+    standing = (110, 24, 16, 48)  # farther away: head and shoulders above the walker's head
+    cut = merged = 0
+    for t in range(70):
+        walker = _stride_box(t)
+        if walker[0] + walker[2] < standing[0]:  # apart
+            out = keep.apply([_blob(*standing), _blob(*walker)], (160, 240))
+            continue
+        if walker[0] > standing[0] + 4:
+            break
+        merged += 1
+        out = keep.apply([_merged([standing, walker])], (160, 240))
+        boxes = [b.box_xywh for b in out]
+        cut += _matches([standing, walker], boxes) == 2
+    assert merged >= 10
+    assert cut >= 0.8 * merged
+
+
+def test_a_box_that_grows_into_a_neighbour_keeps_its_size() -> None:
+    """A standing person's blob takes in the leg of someone walking up beside them: the
+    remembered box keeps the standing person's size."""
+    keep = MergeKeeper(30.0)
+    standing, walker = (100, 30, 16, 48), (70, 40, 22, 60)
+    for _ in range(10):
+        keep.apply([_blob(*standing), _blob(*walker)], (160, 240))
+    for _ in range(6):  # the walker's front leg joins the standing person's blob
+        keep.apply([_blob(86, 30, 30, 70), _blob(70, 40, 18, 60)], (160, 240))
+    p = min(keep._people, key=lambda q: abs(q.box[0] - 100))
+    assert p.box[3] < 52 and p.box[2] < 19
+
+
+def test_a_head_showing_above_a_passer_by_is_not_swallowed() -> None:
+    """A blob that fits the person walking in front (IoU > 0.7) but holds, above them, the head
+    and shoulders of someone standing behind: cut into both."""
+    keep = MergeKeeper(30.0)
+    standing, walker = (100, 34, 16, 48), (150, 50, 24, 60)
+    for _ in range(10):
+        keep.apply([_blob(*standing), _blob(*walker)], (160, 240))
+    walker = (96, 50, 24, 60)
+    keep._people[1].box = np.array(walker, float)  # (as if it had walked there)
+    out = keep.apply([_merged([standing, walker])], (160, 240))
+    assert _matches([standing, walker], [b.box_xywh for b in out]) == 2

@@ -16,7 +16,7 @@ blob from replacing the people in it.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import cv2
 import numpy as np
@@ -33,10 +33,13 @@ INSIDE_FRAC = 0.6
 NESTED_FRAC = 0.85
 # A blob that already fits one remembered box this well is that person, not a merge.
 SAME_IOU = 0.7
+# ... unless this fraction of another's box lies in the blob outside that person's box.
+SHOWS_FRAC = 0.25
 # A remembered person is matched to this frame's detection of IoU at least this.
 MATCH_IOU = 0.3
-# Velocity smoothing (weight of the newest displacement).
-VELOCITY_GAIN = 0.3
+# Velocity: the box centre's mean displacement over at most this many frames of clean matches
+# (a walker's box widens and narrows with each stride: frame-to-frame shifts swing by its width).
+VELOCITY_FRAMES = 12
 MAX_MISSES = 3
 # A matched box whose area changes by more than this factor keeps the remembered size.
 SIZE_JUMP = 0.8
@@ -62,6 +65,7 @@ class _Person:
     age: int = 1
     misses: int = 0
     merged: int = 0  # consecutive frames spent inside a merge
+    trail: list = field(default_factory=list)  # (frame, centre) of the last clean matches
 
     def predicted(self) -> np.ndarray:
         b = self.box.copy()
@@ -76,6 +80,7 @@ class MergeKeeper:
         self.max_merged = max(1, int(round(MAX_MERGED_S * fps)))
         self._people: list[_Person] = []
         self._shape = (0, 0)
+        self._t = 0
 
     def reset(self) -> None:
         self._people = []
@@ -84,6 +89,7 @@ class MergeKeeper:
         """``blobs`` of a frame of ``shape`` (H, W) with merges cut back into the people they
         swallowed; updates the memory."""
         self._shape = shape
+        self._t += 1
         preds = [p.predicted() for p in self._people]
         owner = self._owners(blobs, preds)
         members = _members(owner)
@@ -139,11 +145,36 @@ class MergeKeeper:
                     kept.append(i)
                 else:
                     owner[i] = None
-            # a blob that is one of them is that person, not a merge
-            if len(kept) < 2 or max(iou(preds[i], bb) for i in kept) >= SAME_IOU:
+            # a blob that is one of them is that person, not a merge (unless another of them
+            # shows beside that person: a head above the shoulders of someone walking past)
+            if len(kept) < 2 or self._is_one(bb, [preds[i] for i in kept]):
                 for i in kept:
                     owner[i] = None
         return owner
+
+    @staticmethod
+    def _is_one(blob: np.ndarray, boxes: list[np.ndarray]) -> bool:
+        """Is ``blob`` (box) the person of one of ``boxes``: fitting it at ``SAME_IOU``, with no
+        other's box showing by ``SHOWS_FRAC`` of its area in the blob outside it?"""
+        fit = [iou(b, blob) for b in boxes]
+        best = boxes[int(np.argmax(fit))]
+        if max(fit) < SAME_IOU:
+            return False
+        return all(intersection(b, blob) - intersection(b, _meet(best, blob)) < SHOWS_FRAC * b[2] * b[3]
+                   for b in boxes if b is not best)
+
+    def _velocity(self, p: _Person, box: np.ndarray, step: np.ndarray) -> np.ndarray:
+        """The centre's mean displacement per frame over the trail (the box edges' shared
+        ``step`` until the trail spans two frames)."""
+        p.trail.append((self._t, box[:2] + 0.5 * box[2:]))
+        del p.trail[:-VELOCITY_FRAMES]
+        (t0, c0), (t1, c1) = p.trail[0], p.trail[-1]
+        return (c1 - c0) / (t1 - t0) if t1 - t0 >= 2 else step
+
+    def _took_in_neighbour(self, i: int, old: np.ndarray, new: np.ndarray, preds: list[np.ndarray]) -> bool:
+        """Did a box that jumped in size grow into another remembered person's box?"""
+        return any(intersection(new, q) > intersection(old, q) + 1.0
+                   for j, q in enumerate(preds) if j != i)
 
     def _at_edge(self, box: np.ndarray) -> bool:
         """Touches the frame's edge (a person half in view is often seen in pieces)."""
@@ -184,10 +215,12 @@ class MergeKeeper:
             else:
                 nb = boxes[k]
                 step = _step(p.box, nb)
-                p.vel = (1 - VELOCITY_GAIN) * p.vel + VELOCITY_GAIN * step
                 ratio = nb[2] * nb[3] / max(p.box[2] * p.box[3], 1e-9)
                 if SIZE_JUMP < ratio < 1.0 / SIZE_JUMP:
                     p.box = nb
+                    p.vel = self._velocity(p, nb, step)
+                elif self._took_in_neighbour(i, p.box, nb, preds):  # the start of a merge
+                    p.box = np.concatenate([p.box[:2] + step, p.box[2:]])
                 else:  # a jump in size took in (or lost) a neighbour: follow it only slowly
                     size = p.box[2:] + SIZE_FOLLOW * (nb[2:] - p.box[2:])
                     p.box = np.concatenate([p.box[:2] + step, size])
@@ -199,6 +232,12 @@ class MergeKeeper:
             if k not in taken:
                 people.append(_Person(b, np.zeros(2)))
         self._people = people
+
+
+def _meet(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """The box where ``a`` and ``b`` overlap (may be empty)."""
+    x0, y0 = max(a[0], b[0]), max(a[1], b[1])
+    return np.array([x0, y0, max(0.0, min(a[0] + a[2], b[0] + b[2]) - x0), max(0.0, min(a[1] + a[3], b[1] + b[3]) - y0)])
 
 
 def _members(owner: list[int | None]) -> dict[int, list[int]]:
