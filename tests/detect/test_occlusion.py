@@ -195,3 +195,15 @@ def test_a_head_showing_above_a_passer_by_is_not_swallowed() -> None:
     keep._people[1].box = np.array(walker, float)  # (as if it had walked there)
     out = keep.apply([_merged([standing, walker])], (160, 240))
     assert _matches([standing, walker], [b.box_xywh for b in out]) == 2
+
+
+def test_a_person_hidden_bit_by_bit_has_not_moved() -> None:
+    """A seated person whose box shrinks from the left, a column a frame, as someone passes in
+    front: the remembered velocity stays ~0 (its centre moves, its right edge does not)."""
+    keep = MergeKeeper(30.0)
+    for _ in range(10):
+        keep.apply([_blob(100, 30, 40, 50)], (160, 240))
+    for k in range(1, 12):
+        keep.apply([_blob(100 + k, 30, 40 - k, 50)], (160, 240))
+    (p,) = keep._people
+    assert abs(p.vel[0]) < 0.2

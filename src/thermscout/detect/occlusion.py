@@ -37,9 +37,11 @@ SAME_IOU = 0.7
 SHOWS_FRAC = 0.25
 # A remembered person is matched to this frame's detection of IoU at least this.
 MATCH_IOU = 0.3
-# Velocity: the box centre's mean displacement over at most this many frames of clean matches
-# (a walker's box widens and narrows with each stride: frame-to-frame shifts swing by its width).
+# Velocity: the box edges' displacement over at most this many frames of clean matches (a
+# walker's box widens and narrows with each stride: frame-to-frame shifts swing by its width),
+# their mean when the two edges' shifts agree within this ratio.
 VELOCITY_FRAMES = 12
+EDGES_AGREE = 0.3
 MAX_MISSES = 3
 # A matched box whose area changes by more than this factor keeps the remembered size.
 SIZE_JUMP = 0.8
@@ -65,7 +67,7 @@ class _Person:
     age: int = 1
     misses: int = 0
     merged: int = 0  # consecutive frames spent inside a merge
-    trail: list = field(default_factory=list)  # (frame, centre) of the last clean matches
+    trail: list = field(default_factory=list)  # (frame, box) of the last clean matches
 
     def predicted(self) -> np.ndarray:
         b = self.box.copy()
@@ -164,12 +166,22 @@ class MergeKeeper:
                    for b in boxes if b is not best)
 
     def _velocity(self, p: _Person, box: np.ndarray, step: np.ndarray) -> np.ndarray:
-        """The centre's mean displacement per frame over the trail (the box edges' shared
-        ``step`` until the trail spans two frames)."""
-        p.trail.append((self._t, box[:2] + 0.5 * box[2:]))
+        """Per frame over the trail, per axis: the mean shift of the box's two edges when they
+        moved alike (within EDGES_AGREE of each other), else the smaller shift when they moved
+        the same way, else 0 — a box that shrinks on one side as someone passes in front has not
+        moved.  The edges' shared ``step`` until the trail spans two frames."""
+        p.trail.append((self._t, box))
         del p.trail[:-VELOCITY_FRAMES]
-        (t0, c0), (t1, c1) = p.trail[0], p.trail[-1]
-        return (c1 - c0) / (t1 - t0) if t1 - t0 >= 2 else step
+        (t0, b0), (t1, b1) = p.trail[0], p.trail[-1]
+        if t1 - t0 < 2:
+            return step
+        out = np.zeros(2)
+        for k in (0, 1):
+            lo, hi = b1[k] - b0[k], (b1[k] + b1[k + 2]) - (b0[k] + b0[k + 2])
+            if lo * hi > 0:
+                small, big = sorted((abs(lo), abs(hi)))
+                out[k] = (0.5 * (lo + hi) if small >= EDGES_AGREE * big else np.sign(lo) * small) / (t1 - t0)
+        return out
 
     def _took_in_neighbour(self, i: int, old: np.ndarray, new: np.ndarray, preds: list[np.ndarray]) -> bool:
         """Did a box that jumped in size grow into another remembered person's box?"""
