@@ -207,3 +207,37 @@ def test_a_person_hidden_bit_by_bit_has_not_moved() -> None:
         keep.apply([_blob(100 + k, 30, 40 - k, 50)], (160, 240))
     (p,) = keep._people
     assert abs(p.vel[0]) < 0.2
+
+
+def test_a_seated_person_half_hidden_by_a_passer_by_keeps_their_box() -> None:
+    """A walker reaches a seated person and their blob takes in the seated person's left half
+    (legs and lap): the right half still in view is reported with the seated person's whole box,
+    and the walker's box stays near the walker's."""
+    keep = MergeKeeper(30.0)
+    seated = (100, 40, 40, 60)
+    for t in range(28):  # the walker approaches, seen apart
+        keep.apply([_blob(*seated), _blob(20 + 2 * t, 30, 24, 72)], (160, 240))
+    for t in range(28, 34):
+        walker = (20 + 2 * t, 30, 24, 72)
+        joined = (walker[0], 30, 120 - walker[0], 72)  # the walker and the seated person's left half
+        out = [b.box_xywh for b in keep.apply([_blob(*joined), _blob(120, 40, 20, 60)], (160, 240))]
+        assert max(iou(b, seated) for b in out) >= 0.9
+        assert max(iou(b, walker) for b in out) >= 0.5
+
+
+def test_a_person_seen_smaller_with_no_one_in_front_is_not_widened() -> None:
+    keep = MergeKeeper(30.0)
+    for _ in range(15):
+        keep.apply([_blob(100, 40, 40, 60)], (160, 240))
+    out = keep.apply([_blob(120, 40, 20, 60)], (160, 240))
+    assert [b.box_xywh for b in out] == [(120, 40, 20, 60)]
+
+
+def test_a_part_beside_someone_unknown_is_not_widened() -> None:
+    """The rest of the remembered box is covered by a blob no one has seen before (two people
+    who walked in as one blob coming apart): the part is reported as it is."""
+    keep = MergeKeeper(30.0)
+    for _ in range(15):
+        keep.apply([_blob(100, 40, 40, 60)], (160, 240))
+    out = keep.apply([_blob(120, 40, 20, 60), _blob(96, 30, 24, 72)], (160, 240))
+    assert sorted(b.box_xywh for b in out) == [(96, 30, 24, 72), (120, 40, 20, 60)]

@@ -48,6 +48,14 @@ SIZE_JUMP = 0.8
 # ... and follows a size that stays changed at this rate per frame (a wrong size does not stick).
 SIZE_FOLLOW = 0.2
 MAX_MERGED_S = 3.0
+# A detection this much inside a remembered person's box, and under SIZE_JUMP of it, is a part
+# of them; it stands for the whole box while another detection covers this fraction of it.
+PART_INSIDE = 0.8
+COVER_FRAC = 0.5
+# ... unless a detection fits that box this well (the person is in view whole).
+WHOLE_IOU = 0.5
+# ... when the person was matched at about their remembered size this many of the last frames.
+SETTLED_FRAMES = 8
 # Two boxes sharing this much of their columns and under this much of their rows are stacked.
 STACKED_X_FRAC = 0.5
 STACKED_Y_FRAC = 0.3
@@ -115,8 +123,40 @@ class MergeKeeper:
             for p in _leftover(b, [q for _, q in parts]):  # someone no one remembered
                 out.append(p)
                 cut_from.append(None)
+        self._complete(out, cut_from, preds)
         self._remember(out, cut_from, preds)
         return out
+
+    def _complete(self, out: list[Blob], cut_from: list[int | None], preds: list[np.ndarray]) -> None:
+        """A remembered person seen only in part while someone else covers the rest of their box
+        (a walker passing in front of a seated person) is reported with their remembered box,
+        and the memory carried on as in a merge (``out`` and ``cut_from`` updated in place)."""
+        h, w = self._shape
+        boxes = [np.asarray(b.box_xywh, dtype=np.float64) for b in out]
+        done = {i for i in cut_from if i is not None}
+        for i, p in enumerate(self._people):
+            if i in done or p.age < MIN_AGE or p.merged >= self.max_merged or self._at_edge(p.box):
+                continue
+            q = preds[i]
+            area = q[2] * q[3]
+            if any(iou(b, q) >= WHOLE_IOU and b[2] * b[3] >= SIZE_JUMP * area for b in boxes):
+                continue  # seen (near) whole
+            part = [k for k, b in enumerate(boxes) if cut_from[k] is None and out[k].score >= OPERATING_SCORE
+                    and b[2] * b[3] < SIZE_JUMP * area and intersection(b, q) >= PART_INSIDE * b[2] * b[3]]
+            if not part:
+                continue
+            k = max(part, key=lambda j: intersection(boxes[j], q))
+            rest = area - intersection(boxes[k], q)  # (of the box, not seen in the part)
+            if not any(j != k and out[j].score >= OPERATING_SCORE and self._known(j, i, boxes[j], cut_from, preds)
+                       and intersection(b, q) - intersection(b, _meet(boxes[k], q)) >= COVER_FRAC * rest
+                       for j, b in enumerate(boxes)):
+                continue  # no one known in front of the rest: the person changed, not hidden
+            if not self._settled(p):
+                continue
+            out[k] = _widen(out[k], q, w, h)
+            cut_from[k] = i
+            boxes[k] = np.asarray(out[k].box_xywh, dtype=np.float64)
+            done.add(i)
 
     def _owners(self, blobs: list[Blob], preds: list[np.ndarray]) -> list[int | None]:
         """For each remembered person: the blob that swallowed them (None: not in a merge)."""
@@ -182,6 +222,20 @@ class MergeKeeper:
                 small, big = sorted((abs(lo), abs(hi)))
                 out[k] = (0.5 * (lo + hi) if small >= EDGES_AGREE * big else np.sign(lo) * small) / (t1 - t0)
         return out
+
+    def _known(self, j: int, i: int, box: np.ndarray, cut_from: list[int | None], preds: list[np.ndarray]) -> bool:
+        """Is detection ``j`` a remembered person other than ``i``, seen for MIN_AGE frames?"""
+        if cut_from[j] is not None:
+            return cut_from[j] != i
+        return any(r != i and p.age >= MIN_AGE and iou(preds[r], box) >= MATCH_IOU
+                   for r, p in enumerate(self._people))
+
+    @staticmethod
+    def _settled(p: _Person) -> bool:
+        """Has the person been seen at their remembered size for a while (not a merge's box)?"""
+        area = p.box[2] * p.box[3]
+        return len(p.trail) >= SETTLED_FRAMES and all(
+            SIZE_JUMP * area < b[2] * b[3] < area / SIZE_JUMP for _, b in p.trail)
 
     def _took_in_neighbour(self, i: int, old: np.ndarray, new: np.ndarray, preds: list[np.ndarray]) -> bool:
         """Did a box that jumped in size grow into another remembered person's box?"""
@@ -314,6 +368,18 @@ def _leftover(blob: Blob, parts: list[Blob]) -> list[Blob]:
         if area >= LEFTOVER_FRAC * least and LEFTOVER_MIN_ASPECT * bh <= bw <= bh and area >= LEFTOVER_FILL * bw * bh:
             out.append(Blob((x + bx, y + by, bw, bh), lab[by:by + bh, bx:bx + bw] == k, blob.score, blob.motion_frac))
     return out
+
+
+def _widen(blob: Blob, box: np.ndarray, w: int, h: int) -> Blob:
+    """``blob`` reported with ``box`` (clipped to the frame, joined with its own box); its mask
+    keeps the pixels it has."""
+    x, y, bw, bh = blob.box_xywh
+    x0, y0 = max(0, min(int(round(box[0])), x)), max(0, min(int(round(box[1])), y))
+    x1 = min(w, max(int(round(box[0] + box[2])), x + bw))
+    y1 = min(h, max(int(round(box[1] + box[3])), y + bh))
+    m = np.zeros((y1 - y0, x1 - x0), bool)
+    m[y - y0:y - y0 + bh, x - x0:x - x0 + bw] = blob.mask
+    return Blob((x0, y0, x1 - x0, y1 - y0), m, blob.score, blob.motion_frac)
 
 
 def _clip(blob: Blob, box: np.ndarray) -> Blob | None:
