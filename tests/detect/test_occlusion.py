@@ -241,3 +241,15 @@ def test_a_part_beside_someone_unknown_is_not_widened() -> None:
         keep.apply([_blob(100, 40, 40, 60)], (160, 240))
     out = keep.apply([_blob(120, 40, 20, 60), _blob(96, 30, 24, 72)], (160, 240))
     assert sorted(b.box_xywh for b in out) == [(96, 30, 24, 72), (120, 40, 20, 60)]
+
+
+def test_a_far_person_standing_above_a_near_ones_head_is_kept() -> None:
+    """Someone far away whose feet touch the head of someone near (one blob): both were seen
+    apart and both are whole people (not a head and legs cut apart), so the blob is cut into both."""
+    keep = MergeKeeper(30.0)
+    far, near = (50, 20, 10, 24), (46, 44, 18, 56)
+    for _ in range(10):
+        keep.apply([_blob(*far), _blob(*near)], (160, 240))
+    out = keep.apply([_merged([far, near])], (160, 240))
+    boxes = [b.box_xywh for b in out]
+    assert max(iou(b, far) for b in boxes) >= 0.8 and max(iou(b, near) for b in boxes) >= 0.8

@@ -59,6 +59,8 @@ SETTLED_FRAMES = 8
 # Two boxes sharing this much of their columns and under this much of their rows are stacked.
 STACKED_X_FRAC = 0.5
 STACKED_Y_FRAC = 0.3
+# ... unless both are at least this many times taller than wide (whole people, not a head).
+UPRIGHT = 1.8
 # What a cut leaves outside the remembered people's boxes is a blob of its own when shaped like
 # a person: at least this fraction of the smallest part's pixels (an arm or a stride is less),
 # upright but no sliver (width between LEFTOVER_MIN_ASPECT × its height and its height), and
@@ -343,9 +345,12 @@ def _step(old: np.ndarray, new: np.ndarray) -> np.ndarray:
 
 
 def _stacked(a: np.ndarray, b: np.ndarray) -> bool:
-    """Is one box above the other, in the same columns (head and legs of one person cut apart)?"""
+    """Is one box above the other, in the same columns (head and legs of one person cut apart)?
+    Not when both are as upright as a whole person (a far one standing above a near one's head)."""
     ox = min(a[0] + a[2], b[0] + b[2]) - max(a[0], b[0])
     oy = min(a[1] + a[3], b[1] + b[3]) - max(a[1], b[1])
+    if min(a[3] / max(a[2], 1e-9), b[3] / max(b[2], 1e-9)) >= UPRIGHT:
+        return False
     return ox >= STACKED_X_FRAC * min(a[2], b[2]) and oy < STACKED_Y_FRAC * min(a[3], b[3])
 
 
