@@ -6,6 +6,7 @@ import cv2
 import numpy as np
 import pytest
 
+from thermscout.boxes import iou as _iou
 from thermscout.detect import DetectError, Detector, KOfN
 from thermscout.detect.static import kelvin_masks, masks_with_background
 from thermscout.errors import ConfigError, FrameError
@@ -363,3 +364,21 @@ def test_a_lamps_glow_in_a_warm_room_is_not_people():
     img += rng.normal(0, 0.05, img.shape).astype(np.float32)
     dets = Detector(mode="single").update(Frame(img, 0.0, Units.KELVIN, 0))
     assert [tuple(b) for b in dets.boxes_xywh if b[0] < 150] and not [b for b in dets.boxes_xywh if b[0] >= 150], dets.boxes_xywh
+
+
+def test_legs_crossing_a_hot_engine_stay_with_the_body():
+    """A person standing in front of a car's hot engine, the legs crossing it: the legs lie in a
+    gap of the hot object, within the glow band on both sides, and must not be dropped with the
+    band, or the person is cut into a torso above the engine and feet below it."""
+    rng = np.random.default_rng(5)
+    yy, xx = np.mgrid[0:256, 0:320]
+    img = np.full((256, 320), 278.0, np.float32)  # a cold night
+    img[120:150, 80:260] = 335.0  # the engine, 62 °C
+    img[((xx - 160) / 4.5) ** 2 + ((yy - 90) / 5.5) ** 2 < 1] = 305.0  # head
+    img[((xx - 160) / 5.5) ** 2 + ((yy - 108) / 15.0) ** 2 < 1] = 292.0  # clothed torso
+    img[120:162, 156:164] = 292.0  # legs, in front of the engine down to row 150
+    img = cv2.GaussianBlur(img, (0, 0), 0.8) + rng.normal(0, 0.05, img.shape).astype(np.float32)
+    truth = (155, 85, 11, 77)
+    dets = Detector(mode="single").update(Frame(img, 0.0, Units.KELVIN, 0))
+    best = max((_iou(tuple(b), truth) for b in dets.boxes_xywh), default=0.0)
+    assert best >= 0.8, dets.boxes_xywh

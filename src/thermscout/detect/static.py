@@ -84,6 +84,10 @@ ERODE_MIN_AREA = 1.5
 # contrast within GLOW_FAR_PX of the spot is this many times that farther out, or with under
 # GLOW_MIN_FAR of its pixels farther out, is glow.
 GLOW_BAND_PX = 3
+# Pixels no warmer than skin in a gap of a hot object (up to twice this fraction of the shorter
+# image side wide along a row or column, 12 px at 256) are in front of it (a person's legs
+# crossing a car's engine): the band does not drop them.
+FRONT_GAP_FRAC = 6.0 / 256.0
 GLOW_FAR_PX = 10
 GLOW_DECAY = 1.5
 GLOW_MIN_FAR = 0.1
@@ -336,7 +340,11 @@ def static_blobs(
         # hot object is not joined to it by that band.
         near = cv2.dilate(hot.view(np.uint8), _chamfer_disc(GLOW_BAND_PX))  # 1 near a hot pixel
         removed = cv2.integral(near)
-        outside = cv2.compare(near, 0, cv2.CMP_EQ)
+        band = near
+        if overheat is not None:  # but not skin-warm pixels in a gap of the hot object: in front of it
+            front = _gaps(hot.view(np.uint8), max(1, int(round(FRONT_GAP_FRAC * min(hot.shape)))))
+            band = cv2.bitwise_and(near, cv2.bitwise_or(cv2.bitwise_not(front), overheat))
+        outside = cv2.compare(band, 0, cv2.CMP_EQ)
         mask = cv2.bitwise_and(mask, outside)
         if soft is not None:
             soft = cv2.bitwise_and(soft, outside)
@@ -409,6 +417,19 @@ def static_blobs(
         stats = stats.copy()
         stats[halo, cv2.CC_STAT_AREA] = 0
     return StaticResult(labels, stats, excess, keep, min_area, hot, fill, removed, warm)
+
+
+@functools.lru_cache(maxsize=8)
+def _lines(r: int) -> tuple[np.ndarray, np.ndarray]:
+    return np.ones((1, 2 * r + 1), np.uint8), np.ones((2 * r + 1, 1), np.uint8)
+
+
+def _gaps(hot: np.ndarray, r: int) -> np.ndarray:
+    """``hot`` (uint8 0/1) with its gaps up to 2r pixels wide along a row or a column filled:
+    closings by a line each way (a disc would not fill a notch near the object's edge, where a
+    body's legs enter it)."""
+    across, down = _lines(r)
+    return cv2.bitwise_or(cv2.morphologyEx(hot, cv2.MORPH_CLOSE, across), cv2.morphologyEx(hot, cv2.MORPH_CLOSE, down))
 
 
 def _apart(seeds: np.ndarray, overheat: np.ndarray) -> np.ndarray:
