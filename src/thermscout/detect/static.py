@@ -334,16 +334,17 @@ def static_blobs(
     if ties is not None:
         mask = cv2.morphologyEx(mask, cv2.MORPH_CLOSE, ties)
     any_hot = bool(hot.any())
-    removed = None
+    removed = dropped = None
     if GLOW_BAND_PX > 0 and any_hot:
         # The glow band right next to an incandescent pixel is dropped, so a person in front of a
         # hot object is not joined to it by that band.
         near = cv2.dilate(hot.view(np.uint8), _chamfer_disc(GLOW_BAND_PX))  # 1 near a hot pixel
-        removed = cv2.integral(near)
+        removed = dropped = cv2.integral(near)
         band = near
         if overheat is not None:  # but not skin-warm pixels in a gap of the hot object: in front of it
             front = _gaps(hot.view(np.uint8), max(1, int(round(FRONT_GAP_FRAC * min(hot.shape)))))
             band = cv2.bitwise_and(near, cv2.bitwise_or(cv2.bitwise_not(front), overheat))
+            dropped = cv2.integral(band)
         outside = cv2.compare(band, 0, cv2.CMP_EQ)
         mask = cv2.bitwise_and(mask, outside)
         if soft is not None:
@@ -370,7 +371,7 @@ def static_blobs(
         mask = eroded if overheat is None else _apart(eroded, overheat)
     n, labels, stats = components(mask)
     area = stats[:, cv2.CC_STAT_AREA].astype(np.float64)
-    fill = _fill(stats, removed)  # of the seeds, before they grow
+    fill = _fill(stats, dropped)  # of the seeds, before they grow
     if soft is None or n <= 1:
         sums = np.bincount(labels.ravel(), weights=contrast.ravel(), minlength=n)
         excess = sums / np.maximum(area, 1.0) - 1.0
