@@ -39,6 +39,12 @@ def intersection(a, b) -> float:
     return float(max(w, 0.0) * max(h, 0.0))
 
 
+def overlap_box(a, b) -> np.ndarray:
+    """The box (x, y, w, h) where boxes ``a`` and ``b`` overlap (zero width or height if none)."""
+    x0, y0 = max(a[0], b[0]), max(a[1], b[1])
+    return np.array([x0, y0, max(0.0, min(a[0] + a[2], b[0] + b[2]) - x0), max(0.0, min(a[1] + a[3], b[1] + b[3]) - y0)])
+
+
 def iou(a, b) -> float:
     """Intersection over union of two boxes (``intersection``'s plain-float form)."""
     inter = intersection(a, b)

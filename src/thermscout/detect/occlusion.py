@@ -6,7 +6,9 @@ stream, the frames before the overlap saw them apart: a person seen on their own
 predicted boxes of two or more remembered people is cut back into those boxes (clipped to the
 blob) instead of being reported as one wide person; what the cut leaves outside those boxes and
 shaped like a person (someone who joined the group unseen, or stands farther away above another's
-head) is kept as a blob of its own. This is the merge handling of classical
+head) is kept as a blob of its own. A remembered person seen only in part while another
+remembered person covers the rest of their box (a walker passing in front of someone seated) is
+reported with their remembered box. This is the merge handling of classical
 blob trackers (e.g. W4, Haritaoglu et al. 2000) in its simplest form: constant velocity for at
 most ``MAX_MERGED_S``, after which a merge that has not ended is taken as it is.
 
@@ -21,7 +23,7 @@ from dataclasses import dataclass, field
 import cv2
 import numpy as np
 
-from thermscout.boxes import inside_fraction, intersection, iou, iou_matrix
+from thermscout.boxes import inside_fraction, intersection, iou, iou_matrix, overlap_box
 from thermscout.detect.confirm import OPERATING_SCORE
 from thermscout.detect.fusion import Blob
 
@@ -150,7 +152,7 @@ class MergeKeeper:
             k = max(part, key=lambda j: intersection(boxes[j], q))
             rest = area - intersection(boxes[k], q)  # (of the box, not seen in the part)
             if not any(j != k and out[j].score >= OPERATING_SCORE and self._known(j, i, boxes[j], cut_from, preds)
-                       and intersection(b, q) - intersection(b, _meet(boxes[k], q)) >= COVER_FRAC * rest
+                       and intersection(b, q) - intersection(b, overlap_box(boxes[k], q)) >= COVER_FRAC * rest
                        for j, b in enumerate(boxes)):
                 continue  # no one known in front of the rest: the person changed, not hidden
             if not self._settled(p):
@@ -204,7 +206,7 @@ class MergeKeeper:
         best = boxes[int(np.argmax(fit))]
         if max(fit) < SAME_IOU:
             return False
-        return all(intersection(b, blob) - intersection(b, _meet(best, blob)) < SHOWS_FRAC * b[2] * b[3]
+        return all(intersection(b, blob) - intersection(b, overlap_box(best, blob)) < SHOWS_FRAC * b[2] * b[3]
                    for b in boxes if b is not best)
 
     def _velocity(self, p: _Person, box: np.ndarray, step: np.ndarray) -> np.ndarray:
@@ -300,12 +302,6 @@ class MergeKeeper:
             if k not in taken:
                 people.append(_Person(b, np.zeros(2)))
         self._people = people
-
-
-def _meet(a: np.ndarray, b: np.ndarray) -> np.ndarray:
-    """The box where ``a`` and ``b`` overlap (may be empty)."""
-    x0, y0 = max(a[0], b[0]), max(a[1], b[1])
-    return np.array([x0, y0, max(0.0, min(a[0] + a[2], b[0] + b[2]) - x0), max(0.0, min(a[1] + a[3], b[1] + b[3]) - y0)])
 
 
 def _members(owner: list[int | None]) -> dict[int, list[int]]:
