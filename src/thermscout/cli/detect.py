@@ -11,7 +11,6 @@ from typing import Any
 from thermscout.cli.common import add_pose_args, ground_from_args, open_from_args, progress
 from thermscout.errors import ConfigError, FrameError, SourceError
 
-OPERATING_SCORE = 0.5
 log = logging.getLogger("thermscout.detect")
 
 
@@ -48,6 +47,7 @@ def run(args: argparse.Namespace) -> int:
     import cv2
 
     from thermscout.detect import DetectError, Detector
+    from thermscout.detect.confirm import OPERATING_SCORE
     from thermscout.radiometry.palette import render_frame
 
     if not (args.mot or args.json or args.render):
