@@ -26,3 +26,12 @@ def test_union_holds_every_box():
 
     assert union(np.array([[2, 3, 4, 5], [10, 1, 2, 2], [0, 6, 1, 1]])) == (0.0, 1.0, 12.0, 7.0)
     assert union([[5, 5, 0, 0]]) == (5.0, 5.0, 0.0, 0.0)
+
+
+def test_overlap_box_is_where_two_boxes_meet():
+    from thermscout.boxes import overlap_box
+
+    a, b = (0, 0, 10, 10), (5, 2, 10, 4)
+    assert overlap_box(a, b).tolist() == [5.0, 2.0, 5.0, 4.0]
+    assert intersection(overlap_box(a, b), a) == intersection(a, b)
+    assert overlap_box(a, (20, 20, 3, 3))[2:].tolist() == [0.0, 0.0]  # apart: empty
