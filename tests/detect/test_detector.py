@@ -382,3 +382,14 @@ def test_legs_crossing_a_hot_engine_stay_with_the_body():
     dets = Detector(mode="single").update(Frame(img, 0.0, Units.KELVIN, 0))
     best = max((_iou(tuple(b), truth) for b in dets.boxes_xywh), default=0.0)
     assert best >= 0.8, dets.boxes_xywh
+
+
+def test_the_contrast_floor_rises_on_coarse_sensors():
+    """A smooth scene's threshold is the 1 K floor at 320×256 and above, and rises with the
+    square root of the pixel size below 256 px (coarse pixels mix a texture's patches, so its
+    measured spread understates them)."""
+    rng = np.random.default_rng(2)
+    for (h, w), want in (((256, 320), 1.0), ((512, 640), 1.0), ((120, 160), (256 / 120) ** 0.5)):
+        img = (293.0 + rng.normal(0, 0.05, (h, w))).astype(np.float32)
+        bg = masks_with_background(img, None)[4]
+        assert bg.contrast_k == pytest.approx(want, rel=1e-6), (h, w)

@@ -49,6 +49,10 @@ SKIN_BAND_PX = 2
 # Clothed people are no cooler than this; below it a cool spot is not taken for a person.
 MIN_PERSON_K = 301.15
 MIN_CONTRAST_K = 1.0
+# Under this many pixels on the short side the floor rises with the square root of the pixel
+# size: coarse pixels mix neighbouring patches of a textured scene (rubble), so the texture's
+# measured spread falls while its patches keep their contrast (160×120: 1.46 × the floor).
+FLOOR_REF_PX = 256
 # AGC frames: the contrast floor in grey levels.
 AGC_MIN_CONTRAST = 3.0
 # Incandescent pixels of an AGC frame are at least this bright (78 % of the scale; F flat from
@@ -284,7 +288,8 @@ def masks_with_background(
         rs = resid[::step, ::step]
         r = rs[np.abs(t[::step, ::step] - np.float32(level)) < np.float32(band)]
         r_spread = 1.4826 * median(np.abs(r - median(r))) if r.size >= 16 else (band - 0.5) / 3.0
-        bg = Background(level, band, local, max(min_contrast_k, contrast_sigmas * r_spread), sample_mean,
+        floor = min_contrast_k * max(1.0, (FLOOR_REF_PX / min(temp_k.shape)) ** 0.5)
+        bg = Background(level, band, local, max(floor, contrast_sigmas * r_spread), sample_mean,
                         grid.copy())
     rel = resid
     rel *= np.float32(1.0 / bg.contrast_k)
