@@ -241,7 +241,8 @@ def kelvin_masks(temp_k: np.ndarray, **params: float | None) -> tuple[np.ndarray
     The background is a local mean over background-like pixels (within a few spreads of the
     frame's robust level), on a window of ``background_frac`` × the shorter side (None: the
     frame level).  A pixel is a candidate when it differs from it by more than
-    max(``min_contrast_k``, ``contrast_sigmas`` × the residual's robust spread): warmer, or, in a
+    max(floor, ``contrast_sigmas`` × the residual's robust spread), the floor ``min_contrast_k``
+    (raised on frames under ``FLOOR_REF_PX`` on the short side): warmer, or, in a
     room hotter than clothed people (``min_person_k`` ≤ T), cooler.  The contrast image is
     |T − background| in units of that threshold, so 1 at the threshold.  The soft mask is the
     same rule at ``soft_frac`` × the threshold.
