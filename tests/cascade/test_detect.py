@@ -1,8 +1,9 @@
+import cv2
 import numpy as np
 import pytest
 
-from thermscout.cascade.detect import PartLocator, PersonVerifier, detect, load_model
-from thermscout.cascade.errors import CascadeError
+from thermscout.cascade.detect import PartLocator, PersonScorer, PersonVerifier, detect, load_model
+from thermscout.cascade.errors import CascadeError, ConfigError
 from thermscout.types import Detections, Frame, Units
 
 from .conftest import squares
@@ -70,3 +71,64 @@ def test_shipped_models_load_in_opencv(name):
     assert not cc.empty()
     c = load_model(name)
     assert cc.getOriginalWindowSize() == (c.width, c.height) and len(c.stages) >= 2
+
+
+def _hits_one_by_one(ver, img, box):
+    """The accepted windows centred in ``box``: each region and scale scanned on its own."""
+    from thermscout.cascade.detect import _search_region, scan
+
+    c = ver.cascade
+    region, origin, px = _search_region(c, img, box, margin=ver.margin, search=ver.search)
+    up = max(1.0, 1.0 / ver.scales[0])
+    region = cv2.resize(region, (int(round(region.shape[1] * up)), int(round(region.shape[0] * up))),
+                        interpolation=cv2.INTER_LINEAR)
+    boxes, _ = scan(c, region, scale_factor=ver.scale_factor, step=1, min_height=c.height,
+                    max_height=c.height * ver.scales[1] * up)
+    cx = origin[0] + (boxes[:, 0] + boxes[:, 2] / 2) * px / up
+    cy = origin[1] + (boxes[:, 1] + boxes[:, 3] / 2) * px / up
+    x, y, w, h = box
+    return int(((cx >= x) & (cx <= x + w) & (cy >= y) & (cy <= y + h)).sum())
+
+
+def test_hit_counts_in_one_pass_equal_one_scan_per_candidate(tiny_task):
+    cascade = tiny_task[0].cascade
+    img = _scene(np.random.default_rng(3))
+    ver = PersonVerifier(cascade)
+    boxes = [[31, 21, 10, 10], [70, 39, 30, 5], [90, 60, 10, 10], [0, 0, 6, 9], [112, 70, 8, 10],
+             [28, 18, 16, 14]]
+    accepted, region = ver.hit_counts(img, boxes)
+    assert accepted.tolist() == [_hits_one_by_one(ver, img, b) for b in boxes]
+    assert accepted[0] > 0 and accepted[1] == 0
+    assert len(set(region.tolist())) == 1 and region[0] >= accepted.max()
+    assert ver.hits(img, boxes[0]) == accepted[0]
+
+
+def test_scorer_ranks_the_target_over_the_pipe_whatever_their_heat_score(tiny_task):
+    cascade = tiny_task[0].cascade
+    img = _scene(np.random.default_rng(3))
+    cand = Detections.from_lists([[31, 21, 10, 10], [70, 39, 30, 5]], [0.2, 0.9],
+                                 masks=(np.ones((10, 10), bool), np.ones((5, 30), bool)))
+    # (the tiny cascade accepts fewer of a target's windows than the shipped one does of a person's)
+    out = PersonScorer(cascade, half_share=0.05)(Frame(img, 0.0, Units.AGC), cand)
+    assert out.scores[0] > 0.5 > out.scores[1]
+    assert out.boxes_xywh.tolist() == cand.boxes_xywh.tolist() and out.masks[1].shape == (5, 30)
+    accepted, region = PersonScorer(cascade).hit_counts(img, cand.boxes_xywh)
+    full = np.minimum(accepted / region / (2 * 0.1), 1.0)
+    only = PersonScorer(cascade, half_share=0.1, weight=1.0)(img, cand)
+    assert np.allclose(only.scores, full)
+    assert np.allclose(PersonScorer(cascade, weight=0.0)(img, cand).scores, cand.scores)
+    with pytest.raises(ConfigError, match="half_share"):
+        PersonScorer(cascade, half_share=0.0)
+
+
+def test_detector_drops_what_a_verifier_scores_under_min_score():
+    from thermscout.detect import Detector
+
+    img = np.clip(np.random.default_rng(1).normal(40, 3, (96, 128)), 0, 255).astype(np.uint8)
+    cv2.ellipse(img, (56, 45), (6, 15), 0, 0, 360, 160, -1)  # one warm upright body
+    halve = lambda frame, dets: Detections(dets.boxes_xywh, dets.scores / 2, dets.ids, dets.masks)  # noqa: E731
+    plain = Detector(mode="single").update(img)
+    assert len(plain) == 1 and plain.scores[0] >= 0.5
+    assert len(Detector(mode="single", verifier=halve).update(img)) == 0
+    low = Detector(mode="single", min_score=0.2, verifier=halve).update(img)
+    assert np.allclose(low.scores, plain.scores / 2)

@@ -219,3 +219,27 @@ def test_hit_uav_truth_loads():
     truth = load_truth(path)
     assert len(truth.frames) == 579
     assert sum(len(f.boxes_xywh) for f in truth.frames.values()) == 2611  # persons only
+
+
+def test_cascade_score_raises_f_on_hit_uav_images(tmp_path, capsys):
+    """The person cascade's share of accepted windows separates HIT-UAV's people from the warm
+    patches of their size (cars, roofs) better than heat and size: F rises on test images."""
+    split = HIT_UAV / "test"
+    if not split.is_dir():
+        pytest.skip(f"HIT-UAV not present at {HIT_UAV}")
+    truth = json.loads((HIT_UAV / "annotations" / "test.json").read_text())
+    images = sorted(truth["images"], key=lambda im: im["filename"])[::12][:40]
+    keep = {im["id"] for im in images}
+    sub = dict(truth, images=images, annotation=[a for a in truth["annotation"] if a["image_id"] in keep])
+    (tmp_path / "imgs").mkdir()
+    for im in images:
+        (tmp_path / "imgs" / im["filename"]).symlink_to(split / im["filename"])
+    gt = _write(tmp_path / "gt.json", json.dumps(sub))
+    f = {}
+    for tag, flags in (("plain", []), ("cascade", ["--cascade-score"])):
+        js = tmp_path / f"{tag}.json"
+        assert main(["detect", str(tmp_path / "imgs"), "--mode", "single", "--json", str(js), *flags]) == 0
+        capsys.readouterr()
+        assert main(["evaluate", "detection", "--truth", str(gt), "--pred", str(js), "--iou", "0.3"]) == 0
+        f[tag] = float(capsys.readouterr().out.split("F-score")[1].split()[-1])
+    assert f["cascade"] > f["plain"] + 0.1, f

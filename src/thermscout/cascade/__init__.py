@@ -1,7 +1,7 @@
 """Viola-Jones Haar cascades for thermal images: trainer, OpenCV XML, shipped detectors.
 
 ``train_cascade`` trains; ``write_cascade``/``read_cascade`` speak OpenCV's XML (loadable by
-``cv2.CascadeClassifier``); ``PersonVerifier`` verifies detector candidates and
+``cv2.CascadeClassifier``); ``PersonVerifier`` verifies detector candidates (``PersonScorer`` scores them) and
 ``locate_head``/``locate_hands``/``PartLocator`` find body parts for heartbeat ROIs.
 """
 
@@ -9,6 +9,7 @@ from thermscout.cascade.data import augment, to_gray8
 from thermscout.cascade.detect import (
     MODELS_DIR,
     PartLocator,
+    PersonScorer,
     PersonVerifier,
     detect,
     load_model,
@@ -32,6 +33,7 @@ __all__ = [
     "NegativeImage",
     "NegativeSampler",
     "PartLocator",
+    "PersonScorer",
     "PersonVerifier",
     "Stage",
     "TrainResult",

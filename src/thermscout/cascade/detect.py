@@ -18,6 +18,11 @@ from thermscout.cascade.model import Cascade
 from thermscout.types import Detections, Frame
 
 MODELS_DIR = Path(__file__).resolve().parent.parent / "models"
+# PersonScorer: the share of a candidate's windows the person cascade accepts that scores 0.5,
+# and the weight of the cascade against the detector's score (both chosen on the HIT-UAV train
+# split, docs/cascade.md).
+HALF_SHARE = 0.22
+SCORE_WEIGHT = 0.8
 
 
 def model_path(name: str) -> Path:
@@ -163,10 +168,51 @@ class PersonVerifier:
         self.span_k = span_k
 
     def hits(self, img8: np.ndarray, box_xywh: Sequence[float]) -> int:
+        """Accepted windows whose centre lies inside the candidate ``box_xywh``."""
+        return int(self.hit_counts(img8, [box_xywh])[0][0])
+
+    def hit_counts(self, img8: np.ndarray, boxes_xywh: Sequence[Sequence[float]]) -> tuple[np.ndarray, np.ndarray]:
+        """(accepted, region) windows per candidate box, int arrays (N,): the windows centred
+        inside the box that the cascade accepts, and all the windows of its search region (at
+        every scale: a constant of the settings, the region being resampled to a fixed size).
+
+        Every candidate's scaled search regions are stacked into one image, so the cascade runs
+        once per frame over all their windows (a scan per region and scale spent most of its time
+        in per-call overhead); the counts are those of scanning each region on its own."""
+        c = self.cascade
+        parts, owners, bases = [], [], []
+        rows = 0
+        n = len(boxes_xywh)
+        region = np.zeros(n, np.int64)
+        for k, box in enumerate(boxes_xywh):
+            for img, sel, total in self._windows(img8, box):
+                ys, xs = sel
+                region[k] += total
+                parts.append((rows, img))
+                bases.append((ys + rows, xs))
+                owners.append(np.full(len(xs), k))
+                rows += img.shape[0]
+        if not parts:
+            return np.zeros(n, np.int64), region
+        width = max(img.shape[1] for _, img in parts)
+        canvas = np.zeros((rows, width), np.uint8)
+        for r, img in parts:
+            canvas[r:r + img.shape[0], :img.shape[1]] = img
+        ii, sq = integral(canvas)
+        ys = np.concatenate([b[0] for b in bases])
+        xs = np.concatenate([b[1] for b in bases])
+        owner = np.concatenate(owners)
+        depth, _ = c.evaluate(ii.reshape(-1), sq.reshape(-1), ys * (width + 1) + xs, width + 1)
+        ok = depth == len(c.stages)
+        return np.bincount(owner[ok], minlength=n), region
+
+    def _windows(self, img8: np.ndarray, box_xywh: Sequence[float]):
+        """(scaled region, (ys, xs) of the window origins centred inside the box, the number of
+        window origins in the region) per scale."""
         c = self.cascade
         region, origin, px = _search_region(c, img8, box_xywh, margin=self.margin, search=self.search)
         if region.shape[0] < c.height or region.shape[1] < c.width:
-            return 0
+            return
         lo, hi = self.scales
         up = max(1.0, 1.0 / lo)
         if up > 1.0:  # scales below 1: enlarge the region instead
@@ -174,22 +220,60 @@ class PersonVerifier:
                                          int(round(region.shape[0] * up))),
                                 interpolation=cv2.INTER_LINEAR)
             px /= up
-        boxes, _ = scan(c, region, scale_factor=self.scale_factor, step=1,
-                        min_height=c.height, max_height=c.height * hi * up)
-        if len(boxes) == 0:
-            return 0
-        cx = origin[0] + (boxes[:, 0] + boxes[:, 2] / 2) * px
-        cy = origin[1] + (boxes[:, 1] + boxes[:, 3] / 2) * px
-        x, y, w, h = box_xywh
-        inside = (cx >= x) & (cx <= x + w) & (cy >= y) & (cy <= y + h)
-        return int(inside.sum())
+        x, y, w, h = (float(v) for v in box_xywh)
+        h0, w0 = region.shape
+        ww, wh = c.size
+        s = 1.0
+        max_height = c.height * hi * up
+        while w0 / s >= ww and h0 / s >= wh and wh * s <= max_height * 1.0001:  # as ``scan``
+            img = region if s == 1.0 else cv2.resize(region, (int(round(w0 / s)), int(round(h0 / s))),
+                                                     interpolation=cv2.INTER_LINEAR)
+            sh, sw = img.shape
+            sx, sy = w0 / sw, h0 / sh
+            ys, xs = np.mgrid[0:sh - wh + 1, 0:sw - ww + 1]
+            ys, xs = ys.ravel(), xs.ravel()
+            cx = origin[0] + (xs + ww / 2) * sx * px
+            cy = origin[1] + (ys + wh / 2) * sy * px
+            inside = (cx >= x) & (cx <= x + w) & (cy >= y) & (cy <= y + h)
+            yield img, (ys[inside], xs[inside]), len(xs)
+            s *= self.scale_factor
 
     def __call__(self, frame: Frame | np.ndarray, detections: Detections) -> Detections:
         if len(detections) == 0:
             return detections
         img8 = to_gray8(frame, span_k=self.span_k)
-        keep = np.array([self.hits(img8, b) >= self.min_hits for b in detections.boxes_xywh])
+        keep = self.hit_counts(img8, detections.boxes_xywh)[0] >= self.min_hits
         return detections[keep]
+
+
+class PersonScorer(PersonVerifier):
+    """Scores the candidate person boxes by the person cascade instead of keeping or dropping
+    them: the new score blends the share ``f`` of the windows centred on a candidate that the
+    cascade accepts with the detector's own score ``s``,
+    ``weight · min(1, f / (2 · half_share)) + (1 − weight) · s``, so a candidate the cascade
+    accepts at ``half_share`` of its windows scores about 0.5 whatever its heat said.  Among warm
+    blobs of a person's size (aerial views: cars, roofs, road edges) that share tells people
+    apart better than contrast and size do (docs/cascade.md).  Boxes, ids and masks pass
+    through; ``Detector(verifier=PersonScorer())`` then drops what falls under its
+    ``min_score``."""
+
+    def __init__(self, model: str | Path | Cascade = "person", *, half_share: float = HALF_SHARE,
+                 weight: float = SCORE_WEIGHT, **options):
+        super().__init__(model, **options)
+        if not 0.0 < half_share <= 0.5:
+            raise ConfigError(f"half_share must be in (0, 0.5], got {half_share}")
+        if not 0.0 <= weight <= 1.0:
+            raise ConfigError(f"weight must be in [0, 1], got {weight}")
+        self.half_share, self.weight = half_share, weight
+
+    def __call__(self, frame: Frame | np.ndarray, detections: Detections) -> Detections:
+        if len(detections) == 0:
+            return detections
+        accepted, scanned = self.hit_counts(to_gray8(frame, span_k=self.span_k), detections.boxes_xywh)
+        share = accepted / np.maximum(scanned, 1)
+        cascade = np.minimum(share / (2.0 * self.half_share), 1.0)
+        scores = self.weight * cascade + (1.0 - self.weight) * detections.scores
+        return Detections(detections.boxes_xywh, scores, detections.ids, detections.masks)
 
 
 def verify_people(frame: Frame | np.ndarray, detections: Detections, **options) -> Detections:

@@ -35,6 +35,10 @@ def register(sub: argparse._SubParsersAction, parent: argparse.ArgumentParser) -
     p.add_argument("--confirm-frames", type=int, default=None, metavar="N",
                    help="a detection scores 0.5 or more once seen in N consecutive frames "
                         "(default 3, the paper's alarm rule per detection; 1 = every frame on its own)")
+    p.add_argument("--cascade-score", action="store_true",
+                   help="score each candidate by the shipped person cascade (Haar, trained on thermal "
+                        "images) blended with its heat score; for image collections such as HIT-UAV "
+                        "(costs some 7 ms per candidate)")
     add_pose_args(p)
     p.add_argument("--poses", metavar="CSV",
                    help="per-image pose: CSV with header file,height_m,pitch_deg (file = image file name); "
@@ -64,6 +68,10 @@ def run(args: argparse.Namespace) -> int:
             extra["confirm_frames"] = args.confirm_frames
         ground = ground_from_args(args)
         poses = read_poses(Path(args.poses), args.focal_px) if args.poses else {}
+        if args.cascade_score:
+            from thermscout.cascade import PersonScorer
+
+            extra["verifier"] = PersonScorer()
         det = Detector(mode=args.mode, fps=src.fps, min_score=args.min_score,
                        paper_fusion=args.paper_fusion,
                        background_frac="auto" if args.background_frac is None else args.background_frac,

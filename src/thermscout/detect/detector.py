@@ -350,6 +350,7 @@ class Detector:
             dets = self.verifier(frame, dets)
             if not isinstance(dets, Detections):
                 raise ConfigError(f"verifier returned {type(dets).__name__}, not Detections")
+            dets = dets[dets.scores >= self.min_score]  # a verifier may score them anew
         return dets
 
     def _confirmed(self, blobs: list[Blob]) -> list[Blob]:
