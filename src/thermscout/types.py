@@ -138,3 +138,33 @@ class Detections:
             keep = np.flatnonzero(keep)
         masks = None if self.masks is None else tuple(self.masks[i] for i in keep)
         return Detections(self.boxes_xywh[keep], self.scores[keep], self.ids[keep], masks)
+
+    def widened(self, px: int, shape: tuple[int, int]) -> Detections:
+        """Every box grown by ``px`` pixels on each side, clipped to a frame of ``shape`` (H, W);
+        masks padded with False to their new boxes."""
+        if px < 0:
+            raise FrameError(f"px must be >= 0, got {px}")
+        if px == 0 or len(self) == 0:
+            return self
+        hh, ww = shape
+        b = self.boxes_xywh
+        x0, y0 = np.maximum(b[:, 0] - px, 0.0), np.maximum(b[:, 1] - px, 0.0)
+        x1 = np.minimum(b[:, 0] + b[:, 2] + px, float(ww))
+        y1 = np.minimum(b[:, 1] + b[:, 3] + px, float(hh))
+        boxes = np.stack([x0, y0, np.maximum(x1 - x0, 0.0), np.maximum(y1 - y0, 0.0)], 1)
+        masks = None
+        if self.masks is not None:
+            masks = tuple(_pad_mask(m, int(round(b[i, 0] - x0[i])), int(round(b[i, 1] - y0[i])),
+                                    (int(round(boxes[i, 3])), int(round(boxes[i, 2]))))
+                          for i, m in enumerate(self.masks))
+        return Detections(boxes, self.scores, self.ids, masks)
+
+
+def _pad_mask(mask: np.ndarray, left: int, top: int, size: tuple[int, int]) -> np.ndarray:
+    """``mask`` placed at (``left``, ``top``) in a False array of ``size`` (rows, cols), cut where
+    it overhangs."""
+    out = np.zeros(size, bool)
+    h, w = min(mask.shape[0], size[0] - top), min(mask.shape[1], size[1] - left)
+    if h > 0 and w > 0:
+        out[top:top + h, left:left + w] = mask[:h, :w]
+    return out

@@ -109,6 +109,25 @@ def test_verifier_is_applied_last(make_scene):
     assert seen == [1, 1, 1]
 
 
+def test_box_margin_grows_every_box_in_the_frame(make_scene):
+    """The same blobs, each box grown by the margin on every side and cut at the frame's edge;
+    masks padded to their new boxes."""
+    frames, _ = make_scene(1, person_xy=(2.0, 120.0), person_v_px=(0.0, 0.0))  # at the left edge
+    plain = Detector(mode="single", min_score=0.0).update(frames[0])
+    wide = Detector(mode="single", min_score=0.0, box_margin=3).update(frames[0])
+    assert len(plain) >= 1 and len(wide) == len(plain)
+    b, w = plain.boxes_xywh, wide.boxes_xywh
+    x0, y0 = np.maximum(b[:, 0] - 3, 0), np.maximum(b[:, 1] - 3, 0)
+    x1, y1 = np.minimum(b[:, 0] + b[:, 2] + 3, 320), np.minimum(b[:, 1] + b[:, 3] + 3, 256)
+    assert np.array_equal(w, np.stack([x0, y0, x1 - x0, y1 - y0], 1))
+    assert (b[:, 0] < 3).any()  # one box was cut by the edge
+    for m, mw, bb, ww in zip(plain.masks, wide.masks, b, w):
+        assert mw.shape == (int(ww[3]), int(ww[2])) and mw.sum() == m.sum()
+        dx, dy = int(bb[0] - ww[0]), int(bb[1] - ww[1])
+        assert np.array_equal(mw[dy:dy + m.shape[0], dx:dx + m.shape[1]], m)
+    assert np.array_equal(wide.scores, plain.scores)
+
+
 def test_wrong_dtype_is_a_clear_error():
     with pytest.raises(DetectError, match="must be uint8 .AGC. or float32"):
         Detector().update(np.zeros((64, 64), np.int32))
@@ -156,6 +175,8 @@ def test_changing_units_is_a_clear_error(make_scene, to_agc):
         ({"flow_scale": 0.0}, "flow_scale must be in"),
         ({"background_frac": 3.0}, "background_frac must be in"),
         ({"verifier": 5}, "verifier must be callable"),
+        ({"box_margin": -1}, "box_margin must be an integer"),
+        ({"box_margin": 1.5}, "box_margin must be an integer"),
     ],
 )
 def test_bad_options_are_config_errors(kwargs, match):

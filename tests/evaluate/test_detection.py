@@ -221,9 +221,10 @@ def test_hit_uav_truth_loads():
     assert sum(len(f.boxes_xywh) for f in truth.frames.values()) == 2611  # persons only
 
 
-def test_cascade_score_raises_f_on_hit_uav_images(tmp_path, capsys):
+def test_cascade_score_and_box_margin_raise_f_on_hit_uav_images(tmp_path, capsys):
     """The person cascade's share of accepted windows separates HIT-UAV's people from the warm
-    patches of their size (cars, roofs) better than heat and size: F rises on test images."""
+    patches of their size (cars, roofs) better than heat and size: F rises on test images; and
+    so does F at IoU 0.5 with boxes grown to the annotators' convention (``--box-margin``)."""
     split = HIT_UAV / "test"
     if not split.is_dir():
         pytest.skip(f"HIT-UAV not present at {HIT_UAV}")
@@ -236,10 +237,16 @@ def test_cascade_score_raises_f_on_hit_uav_images(tmp_path, capsys):
         (tmp_path / "imgs" / im["filename"]).symlink_to(split / im["filename"])
     gt = _write(tmp_path / "gt.json", json.dumps(sub))
     f = {}
-    for tag, flags in (("plain", []), ("cascade", ["--cascade-score"])):
+    for tag, flags in (("plain", []), ("cascade", ["--cascade-score"]),
+                       ("margin", ["--cascade-score", "--box-margin", "2"])):
         js = tmp_path / f"{tag}.json"
         assert main(["detect", str(tmp_path / "imgs"), "--mode", "single", "--json", str(js), *flags]) == 0
         capsys.readouterr()
-        assert main(["evaluate", "detection", "--truth", str(gt), "--pred", str(js), "--iou", "0.3"]) == 0
-        f[tag] = float(capsys.readouterr().out.split("F-score")[1].split()[-1])
-    assert f["cascade"] > f["plain"] + 0.1, f
+        for iou in ("0.3", "0.5"):
+            assert main(["evaluate", "detection", "--truth", str(gt), "--pred", str(js), "--iou", iou]) == 0
+            f[tag, iou] = float(capsys.readouterr().out.split("F-score")[1].split()[-1])
+    assert f["cascade", "0.3"] > f["plain", "0.3"] + 0.1, f
+    # HIT-UAV's hand-drawn boxes enclose the person's rim: the blob's box grown by 2 px matches
+    # them far better at IoU 0.5, and no worse at 0.3.
+    assert f["margin", "0.5"] > f["cascade", "0.5"] + 0.05, f
+    assert f["margin", "0.3"] >= f["cascade", "0.3"] - 0.01, f

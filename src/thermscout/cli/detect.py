@@ -39,6 +39,10 @@ def register(sub: argparse._SubParsersAction, parent: argparse.ArgumentParser) -
                    help="score each candidate by the shipped person cascade (Haar, trained on thermal "
                         "images) blended with its heat score; for image collections such as HIT-UAV "
                         "(costs some 7 ms per candidate)")
+    p.add_argument("--box-margin", type=int, default=0, metavar="PX",
+                   help="grow every reported box by PX pixels per side (clipped to the frame), for truth "
+                        "drawn round the whole person: HIT-UAV's boxes hold the mixed pixels at a person's "
+                        "rim that the threshold leaves out (2 chosen on its train split; default 0)")
     add_pose_args(p)
     p.add_argument("--poses", metavar="CSV",
                    help="per-image pose: CSV with header file,height_m,pitch_deg (file = image file name); "
@@ -68,6 +72,8 @@ def run(args: argparse.Namespace) -> int:
             extra["confirm_frames"] = args.confirm_frames
         ground = ground_from_args(args)
         poses = read_poses(Path(args.poses), args.focal_px) if args.poses else {}
+        if args.box_margin:
+            extra["box_margin"] = args.box_margin
         if args.cascade_score:
             from thermscout.cascade import PersonScorer
 

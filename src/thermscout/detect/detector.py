@@ -76,6 +76,10 @@ class Detector:
     scale prior: blobs of a size no person could have where they stand score under 0.5;
     ``update(..., ground=)`` sets it per frame.  ``confirm_frames``: in a stream a detection scores
     0.5 or more only once seen in that many consecutive frames (``confirm.py``; 1: off).
+    ``box_margin``: every reported box grows by that many pixels per side (clipped to the frame),
+    for truth drawn by hand round the whole person (HIT-UAV's boxes hold the mixed pixels at a
+    person's rim that the threshold leaves out; 0: the box of the blob's pixels, the synthetic
+    truth's convention).
     """
 
     def __init__(
@@ -98,6 +102,7 @@ class Detector:
         agc_threshold: str = "contrast",
         ground: GroundView | None = None,
         confirm_frames: int = CONFIRM_FRAMES,
+        box_margin: int = 0,
     ) -> None:
         if mode not in MODES:
             raise ConfigError(f"mode must be one of {', '.join(MODES)}, got {mode!r}")
@@ -118,6 +123,8 @@ class Detector:
         _check_ground(ground)
         if not (isinstance(confirm_frames, int) and confirm_frames >= 1):
             raise ConfigError(f"confirm_frames must be an integer >= 1, got {confirm_frames!r}")
+        if not (isinstance(box_margin, int) and box_margin >= 0):
+            raise ConfigError(f"box_margin must be an integer >= 0, got {box_margin!r}")
         if verifier is not None and not callable(verifier):
             raise ConfigError("verifier must be callable (frame, detections) -> Detections")
         self.mode = mode
@@ -136,6 +143,7 @@ class Detector:
         self.agc_threshold = agc_threshold
         self.ground = ground
         self.confirm_frames = confirm_frames
+        self.box_margin = box_margin
         self._confirm = Confirmer()
         self._merges = MergeKeeper(self.fps)
         # Subtract the frame one paper frame interval (1/5 s) back, so θ = 20 sees the motion
@@ -351,7 +359,7 @@ class Detector:
             if not isinstance(dets, Detections):
                 raise ConfigError(f"verifier returned {type(dets).__name__}, not Detections")
             dets = dets[dets.scores >= self.min_score]  # a verifier may score them anew
-        return dets
+        return dets.widened(self.box_margin, frame.shape)  # (after the verifier: it scores the blob's box)
 
     def _confirmed(self, blobs: list[Blob]) -> list[Blob]:
         """Blobs not yet seen in ``confirm_frames`` consecutive frames capped under 0.5
