@@ -89,6 +89,10 @@ def test_two_people_side_by_side_are_cut_back_and_released() -> None:
     for _ in range(int(3.0 * 30)):
         out = keep.apply([merged], (120, 160))
     assert [b.box_xywh for b in out] == [(20, 30, 52, 40)]
+    # ... and stays taken: the frame it was released in counts as a merge's too, so the memory
+    # does not start a new 3 s of cutting the next frame
+    for _ in range(int(3.0 * 30)):
+        assert [b.box_xywh for b in keep.apply([merged], (120, 160))] == [(20, 30, 52, 40)]
 
 
 def test_low_score_specks_are_not_remembered_as_people() -> None:

@@ -273,10 +273,9 @@ class MergeKeeper:
         people: list[_Person] = []
         for i, p in enumerate(self._people):
             k = matched.get(i)
-            if k is None:
+            if k is None:  # (``merged`` kept: a merge taken as it is does not start again)
                 p.box = preds[i]
                 p.misses += 1
-                p.merged = 0
                 if p.misses <= MAX_MISSES:
                     people.append(p)
                 continue
@@ -286,15 +285,20 @@ class MergeKeeper:
                 nb = boxes[k]
                 step = _step(p.box, nb)
                 ratio = nb[2] * nb[3] / max(p.box[2] * p.box[3], 1e-9)
+                merging = False
                 if SIZE_JUMP < ratio < 1.0 / SIZE_JUMP:
                     p.box = nb
                     p.vel = self._velocity(p, nb, step)
                 elif self._took_in_neighbour(i, p.box, nb, preds):  # the start of a merge
                     p.box = np.concatenate([p.box[:2] + step, p.box[2:]])
+                    merging = True
                 else:  # a jump in size took in (or lost) a neighbour: follow it only slowly
                     size = p.box[2:] + SIZE_FOLLOW * (nb[2:] - p.box[2:])
                     p.box = np.concatenate([p.box[:2] + step, size])
-                p.merged = 0
+                # A merge's frames count towards MAX_MERGED_S whether it was cut or not: two
+                # pieces of one person, cut back out of the whole every other frame, would
+                # otherwise be kept apart for good.
+                p.merged = p.merged + 1 if merging else 0
                 p.age += 1
             p.misses = 0
             people.append(p)
