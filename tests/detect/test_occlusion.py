@@ -257,3 +257,21 @@ def test_a_far_person_standing_above_a_near_ones_head_is_kept() -> None:
     out = keep.apply([_merged([far, near])], (160, 240))
     boxes = [b.box_xywh for b in out]
     assert max(iou(b, far) for b in boxes) >= 0.8 and max(iou(b, near) for b in boxes) >= 0.8
+
+
+
+def test_a_merge_of_people_seen_at_different_times_is_released() -> None:
+    """Four people side by side (two of them already merged for 1 s) in one blob that never
+    ends: taken as it is once everyone's MAX_MERGED_S is spent.  (The two that ran out first
+    were cut off as leftovers of the others' cut and, seen "on their own" there, started another
+    3 s: the cut went on for good.)"""
+    keep = MergeKeeper(30.0)
+    people = [(100 + 14 * k, 100, 12, 40) for k in range(4)]
+    for _ in range(10):
+        keep.apply([_blob(*p) for p in people], (256, 320))
+    for _ in range(30):
+        keep.apply([_merged(people[:2]), _blob(*people[2]), _blob(*people[3])], (256, 320))
+    whole = _merged(people)
+    counts = [len(keep.apply([whole], (256, 320))) for _ in range(400)]
+    assert counts[:30] == [4] * 30  # cut back into the four
+    assert counts[int(3.0 * 30) + 10:] == [1] * (400 - int(3.0 * 30) - 10)

@@ -109,6 +109,7 @@ class MergeKeeper:
         members = _members(owner)
         out: list[Blob] = []
         cut_from: list[int | None] = []  # person index behind each output blob, when cut
+        left: set[int] = set()  # output blobs a cut left over
         for j, b in enumerate(blobs):
             inside = members.get(j, [])
             if len(inside) < 2:
@@ -125,10 +126,11 @@ class MergeKeeper:
                 out.append(p)
                 cut_from.append(i)
             for p in _leftover(b, [q for _, q in parts]):  # someone no one remembered
+                left.add(len(out))
                 out.append(p)
                 cut_from.append(None)
         self._complete(out, cut_from, preds)
-        self._remember(out, cut_from, preds)
+        self._remember(out, cut_from, preds, left)
         return out
 
     def _complete(self, out: list[Blob], cut_from: list[int | None], preds: list[np.ndarray]) -> None:
@@ -251,7 +253,12 @@ class MergeKeeper:
         h, w = self._shape
         return box[0] <= 1 or box[1] <= 1 or box[0] + box[2] >= w - 1 or box[1] + box[3] >= h - 1
 
-    def _remember(self, out: list[Blob], cut_from: list[int | None], preds: list[np.ndarray]) -> None:
+    def _remember(self, out: list[Blob], cut_from: list[int | None], preds: list[np.ndarray],
+                  left: set[int] = frozenset()) -> None:
+        """Match the remembered people to this frame's blobs and update them.  A person matched
+        to what a cut left over (``left``) is still in that merge: a piece of one person
+        remembered apart would otherwise be seen "on their own" every frame and keep the cut
+        going for good."""
         boxes = [np.asarray(b.box_xywh, dtype=np.float64) for b in out]
         # Only detections (score ≥ 0.5) are people: a low-score speck remembered for MIN_AGE
         # frames would cut the next person over it into specks (and the memory would depend on
@@ -298,7 +305,7 @@ class MergeKeeper:
                 # A merge's frames count towards MAX_MERGED_S whether it was cut or not: two
                 # pieces of one person, cut back out of the whole every other frame, would
                 # otherwise be kept apart for good.
-                p.merged = p.merged + 1 if merging else 0
+                p.merged = p.merged + 1 if merging or k in left else 0
                 p.age += 1
             p.misses = 0
             people.append(p)
