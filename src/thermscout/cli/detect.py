@@ -72,8 +72,6 @@ def run(args: argparse.Namespace) -> int:
             extra["confirm_frames"] = args.confirm_frames
         ground = ground_from_args(args)
         poses = read_poses(Path(args.poses), args.focal_px) if args.poses else {}
-        if args.box_margin:
-            extra["box_margin"] = args.box_margin
         if args.cascade_score:
             from thermscout.cascade import PersonScorer
 
@@ -81,7 +79,7 @@ def run(args: argparse.Namespace) -> int:
         det = Detector(mode=args.mode, fps=src.fps, min_score=args.min_score,
                        paper_fusion=args.paper_fusion,
                        background_frac="auto" if args.background_frac is None else args.background_frac,
-                       agc_threshold=args.agc_threshold, ground=ground, **extra)
+                       agc_threshold=args.agc_threshold, ground=ground, box_margin=args.box_margin, **extra)
         n = rejected = 0  # frames read; of them, frames the detector could not use
         failed: SourceError | None = None
         interrupted = False

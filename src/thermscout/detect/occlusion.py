@@ -254,7 +254,7 @@ class MergeKeeper:
         return box[0] <= 1 or box[1] <= 1 or box[0] + box[2] >= w - 1 or box[1] + box[3] >= h - 1
 
     def _remember(self, out: list[Blob], cut_from: list[int | None], preds: list[np.ndarray],
-                  left: set[int] = frozenset()) -> None:
+                  left: set[int]) -> None:
         """Match the remembered people to this frame's blobs and update them.  A person matched
         to what a cut left over (``left``) is still in that merge: a piece of one person
         remembered apart would otherwise be seen "on their own" every frame and keep the cut
