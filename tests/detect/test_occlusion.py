@@ -259,7 +259,6 @@ def test_a_far_person_standing_above_a_near_ones_head_is_kept() -> None:
     assert max(iou(b, far) for b in boxes) >= 0.8 and max(iou(b, near) for b in boxes) >= 0.8
 
 
-
 def test_a_merge_of_people_seen_at_different_times_is_released() -> None:
     """Four people side by side (two of them already merged for 1 s) in one blob that never
     ends: taken as it is once everyone's MAX_MERGED_S is spent.  (The two that ran out first
