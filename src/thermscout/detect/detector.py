@@ -27,6 +27,7 @@ from thermscout.detect.flow import (
 from thermscout.detect.fusion import Blob, fuse, split_people
 from thermscout.detect.motion import MOVING_LEAVE_PX, ModeSwitch, Reduced, ShiftEstimator, compensate, valid_mask
 from thermscout.detect.occlusion import MergeKeeper
+from thermscout.detect.parts import absorb_parts
 from thermscout.detect.scale import SIZE_CAP, GroundView
 from thermscout.detect.static import (
     BACKGROUND_EVERY,
@@ -340,6 +341,8 @@ class Detector:
             blobs = split_people(blobs, heat)
         if self.keep_merges and self.mode != "single":
             blobs = self._merges.apply(blobs, frame.shape)
+        if self.mode != "single":  # (from above, as in aerial collections, a person beside a car lies in its box)
+            blobs = absorb_parts(blobs)
         if view is not None and blobs:
             ok = view.plausible(np.array([b.box_xywh for b in blobs], dtype=np.float64), frame.shape)
             blobs = [b if k else replace(b, score=min(b.score, SIZE_CAP)) for b, k in zip(blobs, ok)]

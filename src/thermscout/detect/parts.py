@@ -1,0 +1,53 @@
+"""Parts of a detected person: a blob whose box lies wholly inside another's.
+
+A person seen in pieces (a foot cut off by the floor's glow, a head behind a raised arm, a leg
+behind a table) gives small blobs lying inside the box of the larger piece.  Another person's
+box lies wholly inside someone's only when all of them is in front of or behind that person's
+silhouette, and then their pixels touch and make one blob.  So a blob inside the box of one at
+least ``CONTAINER_AREA`` times its area, scored at least as high, is a part of that person: its
+pixels join the larger blob, which keeps its box and its score.
+"""
+
+from __future__ import annotations
+
+from dataclasses import replace
+
+import numpy as np
+
+from thermscout.detect.fusion import Blob
+
+CONTAINER_AREA = 2.0
+
+
+def absorb_parts(blobs: list[Blob]) -> list[Blob]:
+    """``blobs`` without the parts of others (module docstring), their pixels in the larger mask."""
+    if len(blobs) < 2:
+        return blobs
+    boxes = np.array([b.box_xywh for b in blobs], dtype=np.int64)
+    x0, y0 = boxes[:, 0], boxes[:, 1]
+    x1, y1 = x0 + boxes[:, 2], y0 + boxes[:, 3]
+    area = boxes[:, 2] * boxes[:, 3]
+    score = np.array([b.score for b in blobs])
+    # holds[i, j]: box j lies within box i, i is the larger by CONTAINER_AREA and scores no less.
+    holds = ((x0[:, None] <= x0[None, :]) & (y0[:, None] <= y0[None, :])
+             & (x1[:, None] >= x1[None, :]) & (y1[:, None] >= y1[None, :])
+             & (area[:, None] >= CONTAINER_AREA * area[None, :]) & (score[:, None] >= score[None, :]))
+    if not holds.any():
+        return blobs
+    out = list(blobs)
+    for j in np.flatnonzero(holds.any(axis=0)):
+        i = int(np.argmax(np.where(holds[:, j], area, -1)))  # the largest box holding it
+        while holds[:, i].any():  # a part of a part: to the outermost blob
+            i = int(np.argmax(np.where(holds[:, i], area, -1)))
+        out[i] = _with_pixels(out[i], blobs[j])
+        out[j] = None  # type: ignore[call-overload]
+    return [b for b in out if b is not None]
+
+
+def _with_pixels(whole: Blob, part: Blob) -> Blob:
+    """``whole`` with ``part``'s pixels (its box lies in ``whole``'s) added to its mask."""
+    x, y, _, _ = whole.box_xywh
+    px, py, pw, ph = part.box_xywh
+    mask = whole.mask.copy()
+    mask[py - y:py - y + ph, px - x:px - x + pw] |= part.mask.astype(bool)
+    return replace(whole, mask=mask)
