@@ -14,10 +14,13 @@ from __future__ import annotations
 
 import numpy as np
 
-from thermscout.boxes import iou_matrix
+from thermscout.boxes import areas, intersection_matrix, iou_matrix
 
 CONFIRM_FRAMES = 3
 LINK_IOU = 0.3
+# From a still camera, also a box this much of whose area lies in the other's (or of the other's
+# in it).  (A moving camera leaves compensation residue inside people's boxes.)
+NESTED_LINK = 0.8
 UNCONFIRMED_CAP = 0.49
 OPERATING_SCORE = 0.5
 
@@ -32,10 +35,12 @@ class Confirmer:
         self._boxes = np.zeros((0, 4))
         self._runs = np.zeros(0, np.int64)
 
-    def update(self, boxes: np.ndarray, scores: np.ndarray, shift: tuple[float, float] | None) -> np.ndarray:
+    def update(self, boxes: np.ndarray, scores: np.ndarray, shift: tuple[float, float] | None,
+               *, still: bool = False) -> np.ndarray:
         """Run length (frames, this one included) of each detection of ``boxes`` (N, 4 xywh) with
         a score of at least 0.5, 0 for the others; ``shift``: the camera's (dx, dy) since the last
-        frame, by which the last frame's boxes move."""
+        frame, by which the last frame's boxes move; ``still``: the camera stands still, and a box
+        NESTED_LINK inside the other also continues it."""
         runs = np.zeros(len(boxes), np.int64)
         live = np.flatnonzero(scores >= OPERATING_SCORE)
         runs[live] = 1
@@ -45,6 +50,12 @@ class Confirmer:
                 prev[:, 0] += shift[0]
                 prev[:, 1] += shift[1]
             v = iou_matrix(boxes[live], prev)
+            if still:
+                # A box that a leg or an arm rejoins (or leaves) jumps in size: the smaller box
+                # lying in the larger is the same person going on.
+                inter = intersection_matrix(boxes[live], prev)
+                small = np.minimum(areas(boxes[live])[:, None], areas(prev)[None, :])
+                v = np.where(inter >= NESTED_LINK * np.maximum(small, 1e-9), np.maximum(v, LINK_IOU), v)
             best = v.argmax(axis=1)
             linked = v[np.arange(len(live)), best] >= LINK_IOU
             runs[live[linked]] += self._runs[best[linked]]

@@ -368,7 +368,8 @@ class Detector:
         """Blobs not yet seen in ``confirm_frames`` consecutive frames capped under 0.5
         (``confirm.py``)."""
         boxes = np.array([b.box_xywh for b in blobs], dtype=np.float64).reshape(-1, 4)
-        runs = self._confirm.update(boxes, np.array([b.score for b in blobs]), self.camera_shift)
+        runs = self._confirm.update(boxes, np.array([b.score for b in blobs]), self.camera_shift,
+                                   still=self.mode_now == "still")
         blobs = [b if r >= self.confirm_frames or b.score <= UNCONFIRMED_CAP else replace(b, score=UNCONFIRMED_CAP)
                  for b, r in zip(blobs, runs)]
         return [b for b in blobs if b.score >= self.min_score]
