@@ -274,3 +274,21 @@ def test_a_merge_of_people_seen_at_different_times_is_released() -> None:
     counts = [len(keep.apply([whole], (256, 320))) for _ in range(400)]
     assert counts[:30] == [4] * 30  # cut back into the four
     assert counts[int(3.0 * 30) + 10:] == [1] * (400 - int(3.0 * 30) - 10)
+
+
+def test_a_seated_persons_box_does_not_take_another_shape_at_once() -> None:
+    """A blob of the seated person's area but another shape (the seated person's right half and
+    the legs of a walker standing above it) is not the seated person's new box; a walker's box
+    that changes shape as much is followed."""
+    keep = MergeKeeper(30.0)
+    for _ in range(15):
+        keep.apply([_blob(100, 60, 34, 61)], (200, 240))
+    keep.apply([_blob(114, 30, 22, 95)], (200, 240))  # IoU 0.41 with the seated box
+    (p,) = keep._people
+    assert p.box[2] > 30 and p.box[3] < 70  # (follows only slowly, as after a jump in size)
+    keep = MergeKeeper(30.0)
+    for t in range(15):
+        keep.apply([_blob(20 + 2 * t, 30, 24, 72)], (200, 240))
+    keep.apply([_blob(54, 30, 16, 108)], (200, 240))
+    (p,) = keep._people
+    assert tuple(p.box) == (54, 30, 16, 108)

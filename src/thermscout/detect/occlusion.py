@@ -50,6 +50,10 @@ SIZE_JUMP = 0.8
 # ... and follows a size that stays changed at this rate per frame (a wrong size does not stick).
 SIZE_FOLLOW = 0.2
 MAX_MERGED_S = 3.0
+# A person whose box centre moved under STILL_FRAC of its width over the trail stands still; their
+# box is not followed to a width or height RESHAPE times (or 1/RESHAPE) the trail's at once.
+STILL_FRAC = 0.15
+RESHAPE = 1.5
 # A detection this much inside a remembered person's box, and under SIZE_JUMP of it, is a part
 # of them; it stands for the whole box while another detection covers this fraction of it.
 PART_INSIDE = 0.8
@@ -237,6 +241,22 @@ class MergeKeeper:
                    for r, p in enumerate(self._people))
 
     @staticmethod
+    def _reshaped(p: _Person, nb: np.ndarray) -> bool:
+        """Would ``nb`` give a person who stood still over the trail another shape (a width or a
+        height RESHAPE × that of the trail, or 1/RESHAPE)?  A seated person's box does not change
+        shape from one frame to the next; a blob that does took in a passer-by's part, or lost
+        its own behind them."""
+        if len(p.trail) < VELOCITY_FRAMES:
+            return False
+        tb = np.array([b for _, b in p.trail])
+        size = np.median(tb[:, 2:], axis=0)
+        centre = tb[:, :2] + tb[:, 2:] / 2
+        if np.ptp(centre, axis=0).max() > STILL_FRAC * size[0]:
+            return False
+        r = nb[2:] / np.maximum(size, 1e-9)
+        return bool(r.min() < 1.0 / RESHAPE or r.max() > RESHAPE)
+
+    @staticmethod
     def _settled(p: _Person) -> bool:
         """Has the person been seen at their remembered size for a while (not a merge's box)?"""
         area = p.box[2] * p.box[3]
@@ -293,7 +313,7 @@ class MergeKeeper:
                 step = _step(p.box, nb)
                 ratio = nb[2] * nb[3] / max(p.box[2] * p.box[3], 1e-9)
                 merging = False
-                if SIZE_JUMP < ratio < 1.0 / SIZE_JUMP:
+                if SIZE_JUMP < ratio < 1.0 / SIZE_JUMP and not self._reshaped(p, nb):
                     p.box = nb
                     p.vel = self._velocity(p, nb, step)
                 elif self._took_in_neighbour(i, p.box, nb, preds):  # the start of a merge
