@@ -36,6 +36,13 @@ def test_a_low_scored_container_does_not_take_a_person_inside_its_box():
     assert len(absorb_parts([radiator, hand])) == 2
 
 
+def test_a_detection_takes_a_part_scored_higher_than_itself():
+    body = _blob(300, 120, 18, 80, score=0.6)
+    foot = _blob(314, 186, 4, 13, score=0.9)  # moving, the body's own score from heat alone
+    out = absorb_parts([body, foot])
+    assert [(b.box_xywh, b.score) for b in out] == [((300, 120, 18, 80), 0.6)]
+
+
 def test_a_part_of_a_part_goes_to_the_outermost_blob():
     out = absorb_parts([_blob(10, 10, 4, 4), _blob(8, 8, 10, 10), _blob(0, 0, 40, 40)])
     assert len(out) == 1 and out[0].box_xywh == (0, 0, 40, 40)

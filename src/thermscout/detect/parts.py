@@ -4,8 +4,10 @@ A person seen in pieces (a foot cut off by the floor's glow, a head behind a rai
 behind a table) gives small blobs lying inside the box of the larger piece.  Another person's
 box lies wholly inside someone's only when all of them is in front of or behind that person's
 silhouette, and then their pixels touch and make one blob.  So a blob inside the box of one at
-least ``CONTAINER_AREA`` times its area, scored at least as high, is a part of that person: its
-pixels join the larger blob, which keeps its box and its score.
+least ``CONTAINER_AREA`` times its area is a part of that person when the larger is a detection
+(score ≥ 0.5) or scores at least as high: its pixels join the larger blob, which keeps its box
+and its score.  (A radiator, scored under 0.5 by heat alone, does not take the moving hand in
+front of it.)
 """
 
 from __future__ import annotations
@@ -14,6 +16,7 @@ from dataclasses import replace
 
 import numpy as np
 
+from thermscout.detect.confirm import OPERATING_SCORE
 from thermscout.detect.fusion import Blob
 
 CONTAINER_AREA = 2.0
@@ -31,7 +34,8 @@ def absorb_parts(blobs: list[Blob]) -> list[Blob]:
     # holds[i, j]: box j lies within box i, i is the larger by CONTAINER_AREA and scores no less.
     holds = ((x0[:, None] <= x0[None, :]) & (y0[:, None] <= y0[None, :])
              & (x1[:, None] >= x1[None, :]) & (y1[:, None] >= y1[None, :])
-             & (area[:, None] >= CONTAINER_AREA * area[None, :]) & (score[:, None] >= score[None, :]))
+             & (area[:, None] >= CONTAINER_AREA * area[None, :])
+             & ((score[:, None] >= score[None, :]) | (score[:, None] >= OPERATING_SCORE)))
     if not holds.any():
         return blobs
     out = list(blobs)
