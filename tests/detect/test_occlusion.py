@@ -292,3 +292,20 @@ def test_a_seated_persons_box_does_not_take_another_shape_at_once() -> None:
     keep.apply([_blob(54, 30, 16, 108)], (200, 240))
     (p,) = keep._people
     assert tuple(p.box) == (54, 30, 16, 108)
+
+
+def test_a_person_who_stood_still_is_remembered_while_hidden() -> None:
+    """Unseen for 1 s (passers-by in front), a seated person is still remembered; a walker unseen
+    for 4 frames is gone."""
+    keep = MergeKeeper(30.0)
+    for t in range(15):
+        keep.apply([_blob(100, 60, 34, 61), _blob(20 + 2 * t, 30, 24, 72)], (200, 240))
+    for _ in range(4):
+        keep.apply([], (200, 240))
+    assert [tuple(p.box[2:]) for p in keep._people] == [(34, 61)]
+    for _ in range(26):  # 30 frames in all
+        keep.apply([], (200, 240))
+    (p,) = keep._people
+    assert tuple(p.box) == (100, 60, 34, 61)
+    keep.apply([], (200, 240))  # past HIDDEN_STILL_S
+    assert keep._people == []

@@ -45,6 +45,8 @@ MATCH_IOU = 0.3
 VELOCITY_FRAMES = 12
 EDGES_AGREE = 0.3
 MAX_MISSES = 3
+# ... but one who stood still is hidden, not gone (a seated person behind passers-by): this long.
+HIDDEN_STILL_S = 1.0
 # A matched box whose area changes by more than this factor keeps the remembered size.
 SIZE_JUMP = 0.8
 # ... and follows a size that stays changed at this rate per frame (a wrong size does not stick).
@@ -96,6 +98,7 @@ class MergeKeeper:
 
     def __init__(self, fps: float) -> None:
         self.max_merged = max(1, int(round(MAX_MERGED_S * fps)))
+        self.max_hidden = max(MAX_MISSES, int(round(HIDDEN_STILL_S * fps)))
         self._people: list[_Person] = []
         self._shape = (0, 0)
         self._t = 0
@@ -246,14 +249,9 @@ class MergeKeeper:
         height RESHAPE × that of the trail, or 1/RESHAPE)?  A seated person's box does not change
         shape from one frame to the next; a blob that does took in a passer-by's part, or lost
         its own behind them."""
-        if len(p.trail) < VELOCITY_FRAMES:
+        if not _stood_still(p):
             return False
-        tb = np.array([b for _, b in p.trail])
-        size = np.median(tb[:, 2:], axis=0)
-        centre = tb[:, :2] + tb[:, 2:] / 2
-        if np.ptp(centre, axis=0).max() > STILL_FRAC * size[0]:
-            return False
-        r = nb[2:] / np.maximum(size, 1e-9)
+        r = nb[2:] / np.maximum(np.median(np.array([b for _, b in p.trail])[:, 2:], axis=0), 1e-9)
         return bool(r.min() < 1.0 / RESHAPE or r.max() > RESHAPE)
 
     @staticmethod
@@ -303,7 +301,7 @@ class MergeKeeper:
             if k is None:  # (``merged`` kept: a merge taken as it is does not start again)
                 p.box = preds[i]
                 p.misses += 1
-                if p.misses <= MAX_MISSES:
+                if p.misses <= (self.max_hidden if _stood_still(p) else MAX_MISSES):
                     people.append(p)
                 continue
             if cut_from[k] == i:  # inside a merge: carried on at its velocity
@@ -333,6 +331,15 @@ class MergeKeeper:
             if k not in taken:
                 people.append(_Person(b, np.zeros(2)))
         self._people = people
+
+
+def _stood_still(p: _Person) -> bool:
+    """Did the person's box centre move under STILL_FRAC of its width over a full trail?"""
+    if len(p.trail) < VELOCITY_FRAMES:
+        return False
+    tb = np.array([b for _, b in p.trail])
+    centre = tb[:, :2] + tb[:, 2:] / 2
+    return bool(np.ptp(centre, axis=0).max() <= STILL_FRAC * float(np.median(tb[:, 2])))
 
 
 def _members(owner: list[int | None]) -> dict[int, list[int]]:
