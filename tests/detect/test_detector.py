@@ -177,6 +177,7 @@ def test_changing_units_is_a_clear_error(make_scene, to_agc):
         ({"verifier": 5}, "verifier must be callable"),
         ({"box_margin": -1}, "box_margin must be an integer"),
         ({"box_margin": 1.5}, "box_margin must be an integer"),
+        ({"side_view": "yes"}, "side_view must be"),
     ],
 )
 def test_bad_options_are_config_errors(kwargs, match):
@@ -414,3 +415,33 @@ def test_the_contrast_floor_rises_on_coarse_sensors():
         img = (293.0 + rng.normal(0, 0.05, (h, w))).astype(np.float32)
         bg = masks_with_background(img, None)[4]
         assert bg.contrast_k == pytest.approx(want, rel=1e-6), (h, w)
+
+
+def _stone_and_far_person():
+    """A warm stone (9 x 8 px, a corner broken off, 4 K over the ground), a far person standing
+    (5 x 16 px) and a person entering at the left edge (4 x 5 px of them in view): frames of a
+    still camera."""
+    rng = np.random.default_rng(4)
+    img = np.full((256, 320), 280.0, np.float32)
+    img[60:68, 200:209] += 4.0
+    img[60:64, 200:204] -= 4.0
+    img[100:116, 100:105] = 290.0
+    img[150:155, 0:4] = 290.0
+    return [Frame(img + rng.normal(0, 0.05, img.shape).astype(np.float32), t / 30.0, Units.KELVIN, t)
+            for t in range(5)]
+
+
+def _scores_at(dets, x0, y0):
+    return [s for (x, y, w, h), s in zip(dets.boxes_xywh, dets.scores) if x <= x0 < x + w and y <= y0 < y + h]
+
+
+@pytest.mark.parametrize(("mode", "side_view", "stone_counts"),
+                         [("still", None, False), ("still", False, True), ("single", None, True)])
+def test_a_compact_speck_is_no_person_seen_from_the_side(mode, side_view, stone_counts):
+    det = Detector(mode=mode, min_score=0.0, side_view=side_view)
+    for f in _stone_and_far_person():
+        dets = det.update(f)
+    (stone,) = _scores_at(dets, 204, 63)
+    assert (stone >= 0.5) == stone_counts
+    assert _scores_at(dets, 102, 108)[0] >= 0.5  # the far person, upright
+    assert _scores_at(dets, 1, 152)[0] >= 0.5    # cut by the frame: maybe a person entering

@@ -44,6 +44,9 @@ def register(sub: argparse._SubParsersAction, parent: argparse.ArgumentParser) -
                         "drawn round the whole person: HIT-UAV's boxes hold the mixed pixels at a person's "
                         "rim that the threshold leaves out (2 chosen on its train split; default 0)")
     add_pose_args(p)
+    p.add_argument("--from-above", action="store_true",
+                   help="people seen from above (drone footage as a stream): a compact speck or a blob inside "
+                        "another's box may be a person (the default in --mode single and for a pitch of 60 deg or more)")
     p.add_argument("--poses", metavar="CSV",
                    help="per-image pose: CSV with header file,height_m,pitch_deg (file = image file name); "
                         "images not listed take --camera-height/--pitch if given")
@@ -79,7 +82,8 @@ def run(args: argparse.Namespace) -> int:
         det = Detector(mode=args.mode, fps=src.fps, min_score=args.min_score,
                        paper_fusion=args.paper_fusion,
                        background_frac="auto" if args.background_frac is None else args.background_frac,
-                       agc_threshold=args.agc_threshold, ground=ground, box_margin=args.box_margin, **extra)
+                       agc_threshold=args.agc_threshold, ground=ground, box_margin=args.box_margin,
+                       side_view=False if args.from_above else None, **extra)
         n = rejected = 0  # frames read; of them, frames the detector could not use
         failed: SourceError | None = None
         interrupted = False

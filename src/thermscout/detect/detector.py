@@ -52,6 +52,8 @@ from thermscout.types import Detections, Frame, Units
 MODES = ("auto", "still", "moving", "single")
 # The LK ridge follows the sensor noise, measured again every this many flow frames.
 RIDGE_EVERY = 15
+# A camera pitched down this far (degrees) sees people from above.
+TOP_VIEW_DEG = 60.0
 AGC_THRESHOLDS = ("contrast", "paper")
 Verifier = Callable[[Frame, Detections], Detections]
 
@@ -80,7 +82,9 @@ class Detector:
     ``box_margin``: every reported box grows by that many pixels per side (clipped to the frame),
     for truth drawn by hand round the whole person (HIT-UAV's boxes hold the mixed pixels at a
     person's rim that the threshold leaves out; 0: the box of the blob's pixels, the synthetic
-    truth's convention).
+    truth's convention).  ``side_view``: people are seen from the side, so a compact speck a few
+    B_min in size is no person (``fusion.SPECK_BOX``); None: in a stream, unless ``ground`` looks
+    down steeply (a drone); False for aerial footage.
     """
 
     def __init__(
@@ -104,6 +108,7 @@ class Detector:
         ground: GroundView | None = None,
         confirm_frames: int = CONFIRM_FRAMES,
         box_margin: int = 0,
+        side_view: bool | None = None,
     ) -> None:
         if mode not in MODES:
             raise ConfigError(f"mode must be one of {', '.join(MODES)}, got {mode!r}")
@@ -126,6 +131,8 @@ class Detector:
             raise ConfigError(f"confirm_frames must be an integer >= 1, got {confirm_frames!r}")
         if not (isinstance(box_margin, int) and box_margin >= 0):
             raise ConfigError(f"box_margin must be an integer >= 0, got {box_margin!r}")
+        if side_view is not None and not isinstance(side_view, bool):
+            raise ConfigError(f"side_view must be True, False or None, got {side_view!r}")
         if verifier is not None and not callable(verifier):
             raise ConfigError("verifier must be callable (frame, detections) -> Detections")
         self.mode = mode
@@ -145,6 +152,7 @@ class Detector:
         self.ground = ground
         self.confirm_frames = confirm_frames
         self.box_margin = box_margin
+        self.side_view = side_view
         self._confirm = Confirmer()
         self._merges = MergeKeeper(self.fps)
         # Subtract the frame one paper frame interval (1/5 s) back, so θ = 20 sees the motion
@@ -181,6 +189,7 @@ class Detector:
         frame = check_frame(_as_frame(frame))
         self._check_stream(frame)
         view = _check_ground(ground) or self.ground
+        side = self._side_view(view)
         shape = frame.shape
         img = static_image(frame)
         if frame.units is Units.AGC and self.agc_threshold == "contrast":
@@ -207,7 +216,7 @@ class Detector:
                           ties=ties, soft=soft, overheat=overheat)
         if self.mode == "single":
             self.camera_shift = None
-            return self._finish(frame, fuse(st, None, kind="static", min_score=self.min_score), view, img)
+            return self._finish(frame, fuse(st, None, kind="static", min_score=self.min_score, side_view=side), view, img)
 
         mimg = motion_image(frame, img)
         self._measure_shift(mimg, exclude, moving)
@@ -218,23 +227,31 @@ class Detector:
         self.mode_now = mode
         if mode == "moving":
             motion = self._flow(mimg, st)
-            blobs = fuse(st, motion, kind="flow", paper=self.paper_fusion, min_score=self.min_score)
+            blobs = fuse(st, motion, kind="flow", paper=self.paper_fusion, min_score=self.min_score, side_view=side)
         else:
             motion = self._subtraction(mimg, ties)
             if motion is None:
-                blobs = fuse(st, None, kind="static", min_score=self.min_score)
+                blobs = fuse(st, None, kind="static", min_score=self.min_score, side_view=side)
             elif not self.paper_fusion and self.min_score >= 0.5:
                 # Spots without heat score below 0.5: at this min_score the subtraction result
                 # is needed as evidence only (same blobs as the full path, which a ROC sweep uses).
-                blobs = fuse(st, motion, kind="evidence", min_score=self.min_score)
+                blobs = fuse(st, motion, kind="evidence", min_score=self.min_score, side_view=side)
             else:
                 dl = cv2.connectedComponentsWithStatsWithAlgorithm(motion, 8, cv2.CV_32S, cv2.CCL_BBDT)
                 blobs = fuse(st, motion, kind="subtraction", paper=self.paper_fusion,
-                             min_score=self.min_score, motion_labels=(dl[0], dl[1], dl[2]))
+                             min_score=self.min_score, motion_labels=(dl[0], dl[1], dl[2]),
+                             side_view=side)
         self._remember(mimg)
         return self._finish(frame, blobs, view, img)
 
     # -- stages -----------------------------------------------------------------------------
+
+    def _side_view(self, view: GroundView | None) -> bool:
+        """Are people seen from the side (``side_view``; by default in a stream, unless the pose
+        looks down by TOP_VIEW_DEG or more)?  Image collections are often aerial."""
+        if self.side_view is not None:
+            return self.side_view
+        return self.mode != "single" and (view is None or view.pitch_deg < TOP_VIEW_DEG)
 
     def _known_background(self, moving: bool | None) -> Background | None:
         """The background measured on an earlier frame, while the camera stands still (did not
@@ -341,7 +358,7 @@ class Detector:
             blobs = split_people(blobs, heat)
         if self.keep_merges and self.mode != "single":
             blobs = self._merges.apply(blobs, frame.shape)
-        if self.mode != "single":  # (from above, as in aerial collections, a person beside a car lies in its box)
+        if self._side_view(view):  # (from above a person beside a car lies in its box)
             blobs = absorb_parts(blobs)
         if view is not None and blobs:
             ok = view.plausible(np.array([b.box_xywh for b in blobs], dtype=np.float64), frame.shape)

@@ -51,6 +51,10 @@ RECT_CAP = 0.45
 # forearm with its hand ~5): a pipe or a cable, scored at most RECT_CAP by heat alone.  A blob
 # lying along an image edge it touches over half its length is exempt (a person cut by the frame).
 THIN_RATIO = 10.0
+# Seen from the side (``fuse(side_view=True)``), a blob whose box is at most SPECK_BOX × B_min and
+# at most SPECK_UPRIGHT times taller than wide is a speck, scored at most RECT_CAP by heat alone.
+SPECK_BOX = 3.0
+SPECK_UPRIGHT = 1.3
 
 
 @dataclass(frozen=True)
@@ -148,6 +152,7 @@ def fuse(
     paper: bool = False,
     min_score: float = 0.0,
     motion_labels: tuple[int, np.ndarray, np.ndarray] | None = None,
+    side_view: bool = False,
 ) -> list[Blob]:
     """Blobs of one frame with scores.
 
@@ -174,6 +179,13 @@ def fuse(
     fill = area / np.maximum(bw * bh, 1.0) if st.fill is None else st.fill  # grown blobs: their seed's
     rect = (fill >= RECT_FILL) & (np.minimum(bw, bh) >= RECT_MIN_SIDE_PX)
     s_static[rect] = np.minimum(s_static[rect], RECT_CAP)
+    if side_view:
+        # A person seen from the side this small is an upright sliver (a far walker); a compact
+        # speck (a lit window, a lamp's glow, a warm stone) is not, unless cut by the frame.
+        hh, ww = labels.shape
+        speck = ((bw * bh <= SPECK_BOX * st.min_area) & (bh <= SPECK_UPRIGHT * bw)
+                 & (stats[:, 0] > 0) & (stats[:, 1] > 0) & (stats[:, 0] + bw < ww) & (stats[:, 1] + bh < hh))
+        s_static[speck] = np.minimum(s_static[speck], RECT_CAP)
     thin = _thin(labels, stats, np.flatnonzero(st.keep & (s_static > RECT_CAP)), st.hot if st.hot.any() else None,
                  st.near_hot)
     s_static[thin] = np.minimum(s_static[thin], RECT_CAP)
