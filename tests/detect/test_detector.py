@@ -445,3 +445,19 @@ def test_a_compact_speck_is_no_person_seen_from_the_side(mode, side_view, stone_
     assert (stone >= 0.5) == stone_counts
     assert _scores_at(dets, 102, 108)[0] >= 0.5  # the far person, upright
     assert _scores_at(dets, 1, 152)[0] >= 0.5    # cut by the frame: maybe a person entering
+
+
+@pytest.mark.parametrize(("floor_k", "patch_counts"), [(285.0, False), (303.0, True)])
+def test_a_faint_warm_patch_is_no_person_unless_the_room_is_near_skin(floor_k, patch_counts):
+    # A sun-warmed patch 2 K over a 12 C floor holds neither skin nor clothing; a clothed person
+    # (+10 K) does.  In a 30 C room people themselves show only a few kelvin: the rule is off.
+    rng = np.random.default_rng(6)
+    img = np.full((256, 320), floor_k, np.float32)
+    yy, xx = np.mgrid[0:256, 0:320]
+    img[((xx - 220) / 9.0) ** 2 + ((yy - 180) / 6.5) ** 2 < 1.0] += 2.0
+    img[((xx - 100) / 10.0) ** 2 + ((yy - 120) / 32.0) ** 2 < 1.0] = floor_k + 10.0 if floor_k < 300 else floor_k + 2.5
+    img += rng.normal(0, 0.05, img.shape).astype(np.float32)
+    dets = Detector(mode="single", min_score=0.0).update(Frame(img, 0.0, Units.KELVIN, 0))
+    (patch,) = _scores_at(dets, 220, 180)
+    assert (patch >= 0.5) == patch_counts
+    assert _scores_at(dets, 100, 120)[0] >= 0.5

@@ -38,6 +38,7 @@ from thermscout.detect.static import (
     Background,
     StaticResult,
     agc_masks,
+    faint_blobs,
     masks_with_background,
     min_area_px,
     paper_threshold,
@@ -214,9 +215,10 @@ class Detector:
             overheat = None
         st = static_blobs(mask, contrast, hot, min_area=min_area_px(shape, min_area_frac=self.min_area_frac),
                           ties=ties, soft=soft, overheat=overheat)
+        faint = faint_blobs(st, contrast, bg) if frame.units is not Units.AGC else None
         if self.mode == "single":
             self.camera_shift = None
-            return self._finish(frame, fuse(st, None, kind="static", min_score=self.min_score, side_view=side), view, img)
+            return self._finish(frame, fuse(st, None, kind="static", min_score=self.min_score, side_view=side, faint=faint), view, img)
 
         mimg = motion_image(frame, img)
         self._measure_shift(mimg, exclude, moving)
@@ -227,20 +229,20 @@ class Detector:
         self.mode_now = mode
         if mode == "moving":
             motion = self._flow(mimg, st)
-            blobs = fuse(st, motion, kind="flow", paper=self.paper_fusion, min_score=self.min_score, side_view=side)
+            blobs = fuse(st, motion, kind="flow", paper=self.paper_fusion, min_score=self.min_score, side_view=side, faint=faint)
         else:
             motion = self._subtraction(mimg, ties)
             if motion is None:
-                blobs = fuse(st, None, kind="static", min_score=self.min_score, side_view=side)
+                blobs = fuse(st, None, kind="static", min_score=self.min_score, side_view=side, faint=faint)
             elif not self.paper_fusion and self.min_score >= 0.5:
                 # Spots without heat score below 0.5: at this min_score the subtraction result
                 # is needed as evidence only (same blobs as the full path, which a ROC sweep uses).
-                blobs = fuse(st, motion, kind="evidence", min_score=self.min_score, side_view=side)
+                blobs = fuse(st, motion, kind="evidence", min_score=self.min_score, side_view=side, faint=faint)
             else:
                 dl = cv2.connectedComponentsWithStatsWithAlgorithm(motion, 8, cv2.CV_32S, cv2.CCL_BBDT)
                 blobs = fuse(st, motion, kind="subtraction", paper=self.paper_fusion,
                              min_score=self.min_score, motion_labels=(dl[0], dl[1], dl[2]),
-                             side_view=side)
+                             side_view=side, faint=faint)
         self._remember(mimg)
         return self._finish(frame, blobs, view, img)
 

@@ -153,6 +153,7 @@ def fuse(
     min_score: float = 0.0,
     motion_labels: tuple[int, np.ndarray, np.ndarray] | None = None,
     side_view: bool = False,
+    faint: np.ndarray | None = None,
 ) -> list[Blob]:
     """Blobs of one frame with scores.
 
@@ -179,6 +180,8 @@ def fuse(
     fill = area / np.maximum(bw * bh, 1.0) if st.fill is None else st.fill  # grown blobs: their seed's
     rect = (fill >= RECT_FILL) & (np.minimum(bw, bh) >= RECT_MIN_SIDE_PX)
     s_static[rect] = np.minimum(s_static[rect], RECT_CAP)
+    if faint is not None:
+        s_static[faint] = np.minimum(s_static[faint], RECT_CAP)
     if side_view:
         # A person seen from the side this small is an upright sliver (a far walker); a compact
         # speck (a lit window, a lamp's glow, a warm stone) is not, unless cut by the frame.

@@ -29,6 +29,7 @@ from dataclasses import dataclass
 
 import cv2
 import numpy as np
+from scipy import ndimage
 
 from thermscout.detect.working import GAMMA, median
 
@@ -49,6 +50,13 @@ SKIN_BAND_PX = 2
 # Clothed people are no cooler than this; below it a cool spot is not taken for a person.
 MIN_PERSON_K = 301.15
 MIN_CONTRAST_K = 1.0
+# Skin as a person shows it (33 C); clothing lies about half-way between the air and the skin.
+# A blob whose warmest pixel stands under FAINT_FRAC of the way from its surroundings to skin
+# (an eighth: a quarter of clothing's usual lead) holds neither (a sun-warmed stone, a warm
+# patch of floor).  Not where the room is within FAINT_ROOM_K of skin: there people look faint.
+SKIN_K = 306.15
+FAINT_FRAC = 0.125
+FAINT_ROOM_K = 4.0
 # Under this many pixels on the short side the floor rises with the square root of the pixel
 # size: coarse pixels mix neighbouring patches of a textured scene (rubble), so the texture's
 # measured spread falls while its patches keep their contrast (160×120: 1.46 × the floor).
@@ -424,6 +432,23 @@ def static_blobs(
         stats = stats.copy()
         stats[halo, cv2.CC_STAT_AREA] = 0
     return StaticResult(labels, stats, excess, keep, min_area, hot, fill, removed, warm)
+
+
+def faint_blobs(st: StaticResult, contrast: np.ndarray, bg: Background) -> np.ndarray | None:
+    """Per blob of ``st`` (bool, row 0 False): is its warmest pixel under ``FAINT_FRAC`` of the
+    way from its local background to ``SKIN_K`` (kelvin frames; ``contrast`` and ``bg`` those of
+    ``masks_with_background``)?  None in a room within ``FAINT_ROOM_K`` of skin."""
+    lead = SKIN_K - bg.level
+    n = len(st.stats)
+    if lead < FAINT_ROOM_K or n <= 1:
+        return None
+    x, y, w, h = cv2.boundingRect(cv2.compare(st.labels, 0, cv2.CMP_GT).astype(np.uint8))
+    box = np.s_[y:y + h, x:x + w]
+    # (scipy.ndimage: the per-label maximum in one pass, which NumPy and OpenCV have not)
+    peak = np.asarray(ndimage.maximum(contrast[box], st.labels[box], np.arange(n)), dtype=np.float64)
+    out = peak * bg.contrast_k < FAINT_FRAC * lead
+    out[0] = False
+    return out
 
 
 @functools.lru_cache(maxsize=8)
