@@ -251,8 +251,11 @@ class MergeKeeper:
         its own behind them."""
         if not _stood_still(p):
             return False
-        r = nb[2:] / np.maximum(np.median(np.array([b for _, b in p.trail])[:, 2:], axis=0), 1e-9)
-        return bool(r.min() < 1.0 / RESHAPE or r.max() > RESHAPE)
+        for k in (2, 3):
+            r = nb[k] / max(_median([b[k] for _, b in p.trail]), 1e-9)
+            if r < 1.0 / RESHAPE or r > RESHAPE:
+                return True
+        return False
 
     @staticmethod
     def _settled(p: _Person) -> bool:
@@ -337,9 +340,16 @@ def _stood_still(p: _Person) -> bool:
     """Did the person's box centre move under STILL_FRAC of its width over a full trail?"""
     if len(p.trail) < VELOCITY_FRAMES:
         return False
-    tb = np.array([b for _, b in p.trail])
-    centre = tb[:, :2] + tb[:, 2:] / 2
-    return bool(np.ptp(centre, axis=0).max() <= STILL_FRAC * float(np.median(tb[:, 2])))
+    # (plain floats: a dozen boxes, where NumPy's per-call cost is most of the work)
+    cx = [b[0] + 0.5 * b[2] for _, b in p.trail]
+    cy = [b[1] + 0.5 * b[3] for _, b in p.trail]
+    return max(max(cx) - min(cx), max(cy) - min(cy)) <= STILL_FRAC * _median([b[2] for _, b in p.trail])
+
+
+def _median(v: list[float]) -> float:
+    s = sorted(v)
+    k = len(s) // 2
+    return float(s[k]) if len(s) % 2 else 0.5 * float(s[k - 1] + s[k])
 
 
 def _members(owner: list[int | None]) -> dict[int, list[int]]:

@@ -29,7 +29,6 @@ from dataclasses import dataclass
 
 import cv2
 import numpy as np
-from scipy import ndimage
 
 from thermscout.detect.working import GAMMA, median
 
@@ -435,19 +434,19 @@ def static_blobs(
 
 
 def faint_blobs(st: StaticResult, contrast: np.ndarray, bg: Background) -> np.ndarray | None:
-    """Per blob of ``st`` (bool, row 0 False): is its warmest pixel under ``FAINT_FRAC`` of the
-    way from its local background to ``SKIN_K`` (kelvin frames; ``contrast`` and ``bg`` those of
-    ``masks_with_background``)?  None in a room within ``FAINT_ROOM_K`` of skin."""
+    """Per blob of ``st`` kept at B_min (bool; False for the others): is its warmest pixel under
+    ``FAINT_FRAC`` of the way from its local background to ``SKIN_K`` (kelvin frames;
+    ``contrast`` and ``bg`` those of ``masks_with_background``)?  None in a room within
+    ``FAINT_ROOM_K`` of skin."""
     lead = SKIN_K - bg.level
-    n = len(st.stats)
-    if lead < FAINT_ROOM_K or n <= 1:
+    if lead < FAINT_ROOM_K:
         return None
-    x, y, w, h = cv2.boundingRect(cv2.compare(st.labels, 0, cv2.CMP_GT).astype(np.uint8))
-    box = np.s_[y:y + h, x:x + w]
-    # (scipy.ndimage: the per-label maximum in one pass, which NumPy and OpenCV have not)
-    peak = np.asarray(ndimage.maximum(contrast[box], st.labels[box], np.arange(n)), dtype=np.float64)
-    out = peak * bg.contrast_k < FAINT_FRAC * lead
-    out[0] = False
+    out = np.zeros(len(st.stats), bool)
+    limit = FAINT_FRAC * lead / bg.contrast_k  # in the contrast image's units
+    for i in np.flatnonzero(st.keep):  # (only blobs of B_min can score 0.5: a handful per frame)
+        x, y, w, h = (int(v) for v in st.stats[i, :4])
+        c = contrast[y:y + h, x:x + w]
+        out[i] = float(c[st.labels[y:y + h, x:x + w] == i].max()) < limit
     return out
 
 
