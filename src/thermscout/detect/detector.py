@@ -215,10 +215,11 @@ class Detector:
             overheat = None
         st = static_blobs(mask, contrast, hot, min_area=min_area_px(shape, min_area_frac=self.min_area_frac),
                           ties=ties, soft=soft, overheat=overheat)
-        faint = faint_blobs(st, contrast, bg) if frame.units is not Units.AGC else None
+        scoring = {"min_score": self.min_score, "side_view": side,
+                   "faint": faint_blobs(st, contrast, bg) if frame.units is not Units.AGC else None}
         if self.mode == "single":
             self.camera_shift = None
-            return self._finish(frame, fuse(st, None, kind="static", min_score=self.min_score, side_view=side, faint=faint), view, img)
+            return self._finish(frame, fuse(st, None, kind="static", **scoring), view, img)
 
         mimg = motion_image(frame, img)
         self._measure_shift(mimg, exclude, moving)
@@ -229,20 +230,19 @@ class Detector:
         self.mode_now = mode
         if mode == "moving":
             motion = self._flow(mimg, st)
-            blobs = fuse(st, motion, kind="flow", paper=self.paper_fusion, min_score=self.min_score, side_view=side, faint=faint)
+            blobs = fuse(st, motion, kind="flow", paper=self.paper_fusion, **scoring)
         else:
             motion = self._subtraction(mimg, ties)
             if motion is None:
-                blobs = fuse(st, None, kind="static", min_score=self.min_score, side_view=side, faint=faint)
+                blobs = fuse(st, None, kind="static", **scoring)
             elif not self.paper_fusion and self.min_score >= 0.5:
                 # Spots without heat score below 0.5: at this min_score the subtraction result
                 # is needed as evidence only (same blobs as the full path, which a ROC sweep uses).
-                blobs = fuse(st, motion, kind="evidence", min_score=self.min_score, side_view=side, faint=faint)
+                blobs = fuse(st, motion, kind="evidence", **scoring)
             else:
                 dl = cv2.connectedComponentsWithStatsWithAlgorithm(motion, 8, cv2.CV_32S, cv2.CCL_BBDT)
                 blobs = fuse(st, motion, kind="subtraction", paper=self.paper_fusion,
-                             min_score=self.min_score, motion_labels=(dl[0], dl[1], dl[2]),
-                             side_view=side, faint=faint)
+                             motion_labels=(dl[0], dl[1], dl[2]), **scoring)
         self._remember(mimg)
         return self._finish(frame, blobs, view, img)
 

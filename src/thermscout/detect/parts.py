@@ -31,7 +31,7 @@ def absorb_parts(blobs: list[Blob]) -> list[Blob]:
     x1, y1 = x0 + boxes[:, 2], y0 + boxes[:, 3]
     area = boxes[:, 2] * boxes[:, 3]
     score = np.array([b.score for b in blobs])
-    # holds[i, j]: box j lies within box i, i is the larger by CONTAINER_AREA and scores no less.
+    # holds[i, j]: box j lies within box i, the larger by CONTAINER_AREA, a detection or no lower scored.
     holds = ((x0[:, None] <= x0[None, :]) & (y0[:, None] <= y0[None, :])
              & (x1[:, None] >= x1[None, :]) & (y1[:, None] >= y1[None, :])
              & (area[:, None] >= CONTAINER_AREA * area[None, :])
