@@ -250,3 +250,20 @@ def test_cascade_score_and_box_margin_raise_f_on_hit_uav_images(tmp_path, capsys
     # them far better at IoU 0.5, and no worse at 0.3.
     assert f["margin", "0.5"] > f["cascade", "0.5"] + 0.05, f
     assert f["margin", "0.3"] >= f["cascade", "0.3"] - 0.01, f
+
+
+def test_from_above_keeps_compact_specks_as_people(tmp_path):
+    # Seen from above (a drone), a person is a compact blob: with --from-above the stream keeps
+    # one that the side-view rule caps under 0.5.
+    rng = np.random.default_rng(8)
+    img = np.full((256, 320), 285.0, np.float32)
+    img[120:128, 150:159] = 297.0
+    img[120:124, 150:154] = 285.0  # a corner cut off: no filled rectangle
+    frames = np.stack([img + rng.normal(0, 0.05, img.shape).astype(np.float32) for _ in range(6)])
+    np.save(tmp_path / "k.npy", frames)
+    found = {}
+    for flag in ([], ["--from-above"]):
+        pred = tmp_path / f"p{len(flag)}.txt"
+        assert main(["detect", str(tmp_path / "k.npy"), "--units", "kelvin", "--mode", "still", "--mot", str(pred), *flag]) == 0
+        found[bool(flag)] = sum(float(r.split(",")[6]) >= 0.5 for r in pred.read_text().splitlines())
+    assert found == {False: 0, True: 4}  # (the first two frames unconfirmed)
