@@ -19,6 +19,7 @@ blob from replacing the people in it.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from statistics import median
 
 import cv2
 import numpy as np
@@ -252,7 +253,7 @@ class MergeKeeper:
         if not _stood_still(p):
             return False
         for k in (2, 3):
-            r = nb[k] / max(_median([b[k] for _, b in p.trail]), 1e-9)
+            r = nb[k] / max(median([b[k] for _, b in p.trail]), 1e-9)
             if r < 1.0 / RESHAPE or r > RESHAPE:
                 return True
         return False
@@ -343,13 +344,7 @@ def _stood_still(p: _Person) -> bool:
     # (plain floats: a dozen boxes, where NumPy's per-call cost is most of the work)
     cx = [b[0] + 0.5 * b[2] for _, b in p.trail]
     cy = [b[1] + 0.5 * b[3] for _, b in p.trail]
-    return max(max(cx) - min(cx), max(cy) - min(cy)) <= STILL_FRAC * _median([b[2] for _, b in p.trail])
-
-
-def _median(v: list[float]) -> float:
-    s = sorted(v)
-    k = len(s) // 2
-    return float(s[k]) if len(s) % 2 else 0.5 * float(s[k - 1] + s[k])
+    return max(max(cx) - min(cx), max(cy) - min(cy)) <= STILL_FRAC * median([b[2] for _, b in p.trail])
 
 
 def _members(owner: list[int | None]) -> dict[int, list[int]]:

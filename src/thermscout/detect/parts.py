@@ -16,6 +16,7 @@ from dataclasses import replace
 
 import numpy as np
 
+from thermscout.boxes import areas, inside_fraction
 from thermscout.detect.confirm import OPERATING_SCORE
 from thermscout.detect.fusion import Blob
 
@@ -26,14 +27,11 @@ def absorb_parts(blobs: list[Blob]) -> list[Blob]:
     """``blobs`` without the parts of others (module docstring), their pixels in the larger mask."""
     if len(blobs) < 2:
         return blobs
-    boxes = np.array([b.box_xywh for b in blobs], dtype=np.int64)
-    x0, y0 = boxes[:, 0], boxes[:, 1]
-    x1, y1 = x0 + boxes[:, 2], y0 + boxes[:, 3]
-    area = boxes[:, 2] * boxes[:, 3]
+    boxes = np.array([b.box_xywh for b in blobs], dtype=np.float64)
+    area = areas(boxes)
     score = np.array([b.score for b in blobs])
     # holds[i, j]: box j lies within box i, the larger by CONTAINER_AREA, a detection or no lower scored.
-    holds = ((x0[:, None] <= x0[None, :]) & (y0[:, None] <= y0[None, :])
-             & (x1[:, None] >= x1[None, :]) & (y1[:, None] >= y1[None, :])
+    holds = ((inside_fraction(boxes, boxes).T >= 1.0)
              & (area[:, None] >= CONTAINER_AREA * area[None, :])
              & ((score[:, None] >= score[None, :]) | (score[:, None] >= OPERATING_SCORE)))
     if not holds.any():
