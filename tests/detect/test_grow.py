@@ -126,6 +126,20 @@ def test_person_mostly_in_front_of_a_hot_engine_is_not_its_glow():
     assert abs(x + w / 2 - 200) <= 3 and w <= 30 and y + h >= 135 and h >= 40
 
 
+def test_a_far_walker_under_a_hot_pipe_is_not_its_glow():
+    """Most of a far walker lies within a hot pipe's glow reach and their face, next to it, is
+    far warmer than their clothing, so the blob's warmth falls off away from the pipe as glow
+    does; but the clothing keeps 5 K over the room, and glow fades to the threshold."""
+    t = _room()
+    t[48:52, 40:280] = 330.0                     # a hot pipe
+    t[_ellipse(160, 57, 3.5, 3)] = 306.0         # the face, just under it
+    t[_ellipse(160, 66.5, 5.5, 7.5)] = 298.0     # clothing
+    boxes = _single(t)
+    assert len(boxes) == 1, boxes
+    x, y, w, h = boxes[0]
+    assert abs(x + w / 2 - 160) <= 2 and y <= 57 and y + h >= 73
+
+
 def test_glow_test_on_blob_boxes_matches_the_full_frame_distances():
     """The glow test reads distances in each blob's neighbourhood only: the same verdicts as
     from the distance transform of the whole frame."""
@@ -145,6 +159,7 @@ def test_glow_test_on_blob_boxes_matches_the_full_frame_distances():
         mask[hot] = 0
         n, labels, stats = cv2.connectedComponentsWithStats(mask, connectivity=8)[:3]
         contrast = rng.uniform(0.5, 3.0, (hh, ww)).astype(np.float32)
+        contrast[:, ww // 2:] *= 2.0  # (far parts past GLOW_BODY in some blobs)
         dist = cv2.distanceTransform(cv2.compare(hot.view(np.uint8), 0, cv2.CMP_EQ), cv2.DIST_L2, 3)
         reach = 15
         for i in range(1, n):
@@ -153,5 +168,6 @@ def test_glow_test_on_blob_boxes_matches_the_full_frame_distances():
             near = d <= st.GLOW_FAR_PX
             want = bool((d <= reach).sum() >= 0.5 * d.size and (
                 (~near).sum() < st.GLOW_MIN_FAR * d.size
-                or c[near].sum() / max(near.sum(), 1) >= st.GLOW_DECAY * c[~near].sum() / max((~near).sum(), 1)))
+                or (c[near].sum() / max(near.sum(), 1) >= st.GLOW_DECAY * c[~near].sum() / max((~near).sum(), 1)
+                    and c[~near].sum() / max((~near).sum(), 1) < st.GLOW_BODY)))
             assert st._is_glow(labels, contrast, hot, i, stats[i], reach) == want, (trial, i)

@@ -102,6 +102,10 @@ FRONT_GAP_FRAC = 6.0 / 256.0
 GLOW_FAR_PX = 10
 GLOW_DECAY = 1.5
 GLOW_MIN_FAR = 0.1
+# ... but not one whose pixels beyond GLOW_FAR_PX keep a mean contrast of this many thresholds:
+# glow fades to the threshold there (under 3.2 in every synthetic scene), a body keeps its
+# warmth (a far walker's head under a lamp warmer than their clothing: 4.4 to 9.6).
+GLOW_BODY = 4.0
 # Removed pixels count towards a blob's fill up to this share of its box (more: a person in
 # front of a hot object, not a hot object's rim).
 REMOVED_FILL_MAX = 0.25
@@ -595,8 +599,9 @@ def _is_glow(labels: np.ndarray, contrast: np.ndarray, hot: np.ndarray, i: int, 
 
     Glow lies mostly within ``reach`` pixels of the spot and fades within a few: a blob with half
     its pixels in reach and under ``GLOW_MIN_FAR`` of them beyond ``GLOW_FAR_PX``, or whose
-    contrast there is under 1/``GLOW_DECAY`` of that nearer, is glow.  (A person in front of a
-    hot engine has most of their pixels near it but keeps their warmth away from it.)  The
+    contrast there is under 1/``GLOW_DECAY`` of that nearer and under ``GLOW_BODY``, is glow.
+    (A person in front of a hot engine has most of their pixels near it but keeps their warmth
+    away from it.)  The
     distances come from the blob's box widened by ``reach`` only: every hot pixel within reach
     of the blob is in it, so they are those of the whole frame up to ``reach`` (``hot_distance``).
     """
@@ -616,7 +621,7 @@ def _is_glow(labels: np.ndarray, contrast: np.ndarray, hot: np.ndarray, i: int, 
         return True
     c_near = float(c[near].sum()) / max(n_near, 1)
     c_far = float(c[~near].sum()) / max(n_far, 1)
-    return c_near >= GLOW_DECAY * c_far
+    return c_near >= GLOW_DECAY * c_far and c_far < GLOW_BODY
 
 
 def grow(
