@@ -418,14 +418,17 @@ def test_the_contrast_floor_rises_on_coarse_sensors():
 
 
 def _stone_and_far_person():
-    """A warm stone (9 x 8 px, a corner broken off, 4 K over the ground), a far person standing
-    (5 x 16 px) and a person entering at the left edge (4 x 5 px of them in view): frames of a
-    still camera."""
+    """A warm stone (8 x 7 px, a corner broken off, 4 K over the ground), a far person standing
+    (5 x 16 px: head, body, two legs) and a person entering at the left edge (4 x 5 px of them in
+    view): frames of a still camera."""
     rng = np.random.default_rng(4)
     img = np.full((256, 320), 280.0, np.float32)
-    img[60:68, 200:209] += 4.0
-    img[60:64, 200:204] -= 4.0
-    img[100:116, 100:105] = 290.0
+    img[60:67, 200:208] += 4.0
+    img[60:63, 200:203] -= 4.0
+    img[100:103, 101:104] = 290.0  # head
+    img[103:110, 100:105] = 290.0  # body
+    img[110:116, 100:102] = 290.0  # legs
+    img[110:116, 103:105] = 290.0
     img[150:155, 0:4] = 290.0
     return [Frame(img + rng.normal(0, 0.05, img.shape).astype(np.float32), t / 30.0, Units.KELVIN, t)
             for t in range(5)]

@@ -41,6 +41,28 @@ def test_blob_grows_over_the_blurred_edge_of_the_body():
     assert x <= 90 and y <= 82 and x + w >= 110 and y + h >= 159  # the sharp body (90…110, 80…160)
 
 
+def test_box_edges_lie_where_the_body_half_covers_a_pixel():
+    """A body drawn with its true coverage of each pixel (8x supersampled, no blur): the box
+    holds the pixels the body covers by more than half, as synthetic truth boxes do, on every
+    side (the watershed's line along the edge, left to neither side, cost a pixel)."""
+    s = 8
+    yy, xx = np.mgrid[0:H * s, 0:W * s]
+    errors = []
+    for seed in range(6):
+        rng = np.random.default_rng(seed)
+        cx, cy = 150 + rng.uniform(0, 1), 120 + rng.uniform(0, 1)
+        inside = (((xx + 0.5) / s - cx) / 9.3) ** 2 + (((yy + 0.5) / s - cy) / 37.7) ** 2 < 1
+        alpha = cv2.resize(inside.astype(np.float32), (W, H), interpolation=cv2.INTER_AREA)
+        rows, cols = np.flatnonzero((alpha > 0.5).any(axis=1)), np.flatnonzero((alpha > 0.5).any(axis=0))
+        t = (AMBIENT_K + 8.0 * alpha + rng.normal(0, 0.05, (H, W))).astype(np.float32)
+        boxes = _single(t)
+        assert len(boxes) == 1
+        x, y, w, h = (int(v) for v in boxes[0])
+        errors += [x - cols[0], y - rows[0], x + w - 1 - cols[-1], y + h - 1 - rows[-1]]
+    errors = np.abs(errors)
+    assert errors.max() <= 1 and errors.sum() <= 3, errors
+
+
 def test_a_thin_bridge_does_not_join_two_bodies():
     t = _room()
     t[_ellipse(80, 120, 10, 35)] = AMBIENT_K + 6.0

@@ -103,9 +103,9 @@ GLOW_FAR_PX = 10
 GLOW_DECAY = 1.5
 GLOW_MIN_FAR = 0.1
 # ... but not one whose pixels beyond GLOW_FAR_PX keep a mean contrast of this many thresholds:
-# glow fades to the threshold there (under 3.2 in every synthetic scene), a body keeps its
-# warmth (a far walker's head under a lamp warmer than their clothing: 4.4 to 9.6).
-GLOW_BODY = 4.0
+# glow fades to the threshold there (at most 3.1 in every synthetic scene), a body keeps its
+# warmth (a far walker whose face is under a lamp, warmer than their clothing: 3.8 to 9.6).
+GLOW_BODY = 3.5
 # Removed pixels count towards a blob's fill up to this share of its box (more: a person in
 # front of a hot object, not a hot object's rim).
 REMOVED_FILL_MAX = 0.25
@@ -624,6 +624,31 @@ def _is_glow(labels: np.ndarray, contrast: np.ndarray, hot: np.ndarray, i: int, 
     return c_near >= GLOW_DECAY * c_far and c_far < GLOW_BODY
 
 
+def _claim_edge(markers: np.ndarray, unknown: np.ndarray, contrast: np.ndarray, n: int) -> None:
+    """Give a seed the pixels of the watershed's dividing line (-1) that lie on its own edge.
+
+    ``cv2.watershed`` leaves its line to neither side, and the line runs along the body's edge
+    (the contrast gradient's ridge), so a grown body lost one pixel on the sides where it fell
+    inside: boxes one pixel short, mostly on the left and at the bottom.  A line pixel (one of
+    ``unknown``) next to one seed and no other joins it when at least half-way from the 3x3
+    neighbourhood's lowest contrast to its highest (at least half covered by the body); a line
+    between two seeds stays the border.  (OpenCV has no option for this; ``markers`` changes in
+    place, background label ``n``.)"""
+    line = unknown & (markers == -1)
+    if not line.any():
+        return
+    k3 = np.ones((3, 3), np.uint8)
+    half = cv2.addWeighted(cv2.dilate(contrast, k3), 0.5, cv2.erode(contrast, k3), 0.5, 0.0)
+    seeds = markers.astype(np.float32)  # (labels are exact in float32 up to 2**24)
+    off = (markers < 0) | (markers >= n)
+    seeds[off] = 0.0
+    hi = cv2.dilate(seeds, k3)
+    seeds[off] = np.float32(n)
+    lo = cv2.erode(seeds, k3)  # hi == lo: exactly one seed among the neighbours
+    line &= (contrast >= half) & (hi == lo)
+    markers[line] = hi[line].astype(np.int32)
+
+
 def grow(
     labels: np.ndarray,
     stats: np.ndarray,
@@ -637,7 +662,8 @@ def grow(
 
     Seeds of at least ``min_seed`` pixels compete for the soft pixels by a watershed flood over
     the contrast gradient (``cv2.watershed``), so two bodies joined only by soft pixels stay two.
-    Seeds too small to grow keep their pixels.
+    Seeds too small to grow keep their pixels, and the watershed's line along a body's edge is
+    that body's (``_claim_edge``).
     """
     n = len(stats)
     seed_ok = stats[:, cv2.CC_STAT_AREA] >= min_seed
@@ -668,6 +694,7 @@ def grow(
     grad = cv2.magnitude(cv2.Sobel(c, cv2.CV_32F, 1, 0, ksize=3), cv2.Sobel(c, cv2.CV_32F, 0, 1, ksize=3))
     level = cv2.convertScaleAbs(grad, alpha=32.0)
     cv2.watershed(cv2.cvtColor(level, cv2.COLOR_GRAY2BGR), markers)
+    _claim_edge(markers, unknown, c, n)
     # Only the pixels left unknown (0) can change hands; boundaries (-1) and the background (n)
     # keep their label or 0, and so do seeds too small to grow.  Areas and boxes are updated
     # from those pixels alone (a full-box relabelling pass cost more than the flood).
