@@ -418,13 +418,13 @@ def test_the_contrast_floor_rises_on_coarse_sensors():
 
 
 def _stone_and_far_person():
-    """A warm stone (8 x 7 px, a corner broken off, 4 K over the ground), a far person standing
+    """A warm stone (9 x 8 px, a corner broken off, 4 K over the ground), a far person standing
     (5 x 16 px: head, body, two legs) and a person entering at the left edge (4 x 5 px of them in
     view): frames of a still camera."""
     rng = np.random.default_rng(4)
     img = np.full((256, 320), 280.0, np.float32)
-    img[60:67, 200:208] += 4.0
-    img[60:63, 200:203] -= 4.0
+    img[60:68, 200:209] += 4.0
+    img[60:64, 200:204] -= 4.0
     img[100:103, 101:104] = 290.0  # head
     img[103:110, 100:105] = 290.0  # body
     img[110:116, 100:102] = 290.0  # legs

@@ -257,8 +257,8 @@ def test_from_above_keeps_compact_specks_as_people(tmp_path):
     # one that the side-view rule caps under 0.5.
     rng = np.random.default_rng(8)
     img = np.full((256, 320), 285.0, np.float32)
-    img[120:127, 150:158] = 297.0
-    img[120:123, 150:153] = 285.0  # a corner cut off: no filled rectangle
+    img[120:128, 150:159] = 297.0
+    img[120:124, 150:154] = 285.0  # a corner cut off: no filled rectangle
     frames = np.stack([img + rng.normal(0, 0.05, img.shape).astype(np.float32) for _ in range(6)])
     np.save(tmp_path / "k.npy", frames)
     found = {}

@@ -53,7 +53,8 @@ RECT_CAP = 0.45
 THIN_RATIO = 10.0
 # Seen from the side (``fuse(side_view=True)``), a blob whose box is at most SPECK_BOX × B_min and
 # at most SPECK_UPRIGHT times taller than wide is a speck, scored at most RECT_CAP by heat alone.
-SPECK_BOX = 3.0
+# (3 × B_min when boxes were a pixel short on one side per axis; the same blobs' boxes now.)
+SPECK_BOX = 4.5
 SPECK_UPRIGHT = 1.3
 
 
