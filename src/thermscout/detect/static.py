@@ -630,23 +630,25 @@ def _claim_edge(markers: np.ndarray, unknown: np.ndarray, contrast: np.ndarray, 
     ``cv2.watershed`` leaves its line to neither side, and the line runs along the body's edge
     (the contrast gradient's ridge), so a grown body lost one pixel on the sides where it fell
     inside: boxes one pixel short, mostly on the left and at the bottom.  A line pixel (one of
-    ``unknown``) next to one seed and no other joins it when at least half-way from the 3x3
-    neighbourhood's lowest contrast to its highest (at least half covered by the body); a line
-    between two seeds stays the border.  (OpenCV has no option for this; ``markers`` changes in
-    place, background label ``n``.)"""
-    line = unknown & (markers == -1)
-    if not line.any():
+    ``unknown``) next to one seed, no other and no pixel the flood left unlabelled, joins it when
+    at least half-way from the 3x3 neighbourhood's lowest contrast to its highest (at least half
+    covered by the body); a line between two seeds stays the border.  (OpenCV has no option for
+    this.  The line is a few thousand pixels: their neighbourhoods are gathered directly, cheaper
+    than filtering the box.  ``markers`` changes in place, background label ``n``.)"""
+    ys, xs = np.nonzero(unknown & (markers == -1))
+    if ys.size == 0:
         return
-    k3 = np.ones((3, 3), np.uint8)
-    half = cv2.addWeighted(cv2.dilate(contrast, k3), 0.5, cv2.erode(contrast, k3), 0.5, 0.0)
-    seeds = markers.astype(np.float32)  # (labels are exact in float32 up to 2**24)
-    off = (markers < 0) | (markers >= n)
-    seeds[off] = 0.0
-    hi = cv2.dilate(seeds, k3)
-    seeds[off] = np.float32(n)
-    lo = cv2.erode(seeds, k3)  # hi == lo: exactly one seed among the neighbours
-    line &= (contrast >= half) & (hi == lo)
-    markers[line] = hi[line].astype(np.int32)
+    h, w = markers.shape
+    rows = np.clip(ys[None, :] + np.array([-1, -1, -1, 0, 0, 0, 1, 1, 1])[:, None], 0, h - 1)
+    cols = np.clip(xs[None, :] + np.array([-1, 0, 1, -1, 0, 1, -1, 0, 1])[:, None], 0, w - 1)
+    c = contrast[rows, cols]
+    lab = markers[rows, cols]
+    seed = (lab > 0) & (lab < n)
+    hi = np.where(seed, lab, 0).max(axis=0)
+    # hi == lo: exactly one seed among the neighbours, and none left unflooded (0)
+    lo = np.where(seed | (lab == 0), lab, n).min(axis=0)
+    take = (hi == lo) & (2.0 * c[4] >= c.max(axis=0) + c.min(axis=0))
+    markers[ys[take], xs[take]] = hi[take]
 
 
 def grow(
