@@ -103,8 +103,9 @@ GLOW_FAR_PX = 10
 GLOW_DECAY = 1.5
 GLOW_MIN_FAR = 0.1
 # ... but not one whose pixels beyond GLOW_FAR_PX keep a mean contrast of this many thresholds:
-# glow fades to the threshold there (at most 3.1 in every synthetic scene), a body keeps its
-# warmth (a far walker whose face is under a lamp, warmer than their clothing: 3.8 to 9.6).
+# glow fades to the threshold there (at most 3.1 for blobs of B_min in every synthetic scene), a
+# body keeps its warmth (a far walker whose face is under a lamp, warmer than their clothing:
+# 3.8 to 9.6).
 GLOW_BODY = 3.5
 # Removed pixels count towards a blob's fill up to this share of its box (more: a person in
 # front of a hot object, not a hot object's rim).
@@ -601,9 +602,9 @@ def _is_glow(labels: np.ndarray, contrast: np.ndarray, hot: np.ndarray, i: int, 
     its pixels in reach and under ``GLOW_MIN_FAR`` of them beyond ``GLOW_FAR_PX``, or whose
     contrast there is under 1/``GLOW_DECAY`` of that nearer and under ``GLOW_BODY``, is glow.
     (A person in front of a hot engine has most of their pixels near it but keeps their warmth
-    away from it.)  The
-    distances come from the blob's box widened by ``reach`` only: every hot pixel within reach
-    of the blob is in it, so they are those of the whole frame up to ``reach`` (``hot_distance``).
+    away from it.)  The distances come from the blob's box widened by ``reach`` only: every hot
+    pixel within reach of the blob is in it, so they are those of the whole frame up to
+    ``reach`` (``hot_distance``).
     """
     x, y, w, h = (int(v) for v in box[:4])
     dist = hot_distance(hot, (x, y, w, h), reach)
