@@ -625,6 +625,9 @@ def _is_glow(labels: np.ndarray, contrast: np.ndarray, hot: np.ndarray, i: int, 
     return c_near >= GLOW_DECAY * c_far and c_far < GLOW_BODY
 
 
+_NEIGHBOUR_DY, _NEIGHBOUR_DX = (v.reshape(9, 1) - 1 for v in np.divmod(np.arange(9), 3))
+
+
 def _claim_edge(markers: np.ndarray, unknown: np.ndarray, contrast: np.ndarray, n: int) -> None:
     """Give a seed the pixels of the watershed's dividing line (-1) that lie on its own edge.
 
@@ -640,8 +643,8 @@ def _claim_edge(markers: np.ndarray, unknown: np.ndarray, contrast: np.ndarray, 
     if ys.size == 0:
         return
     h, w = markers.shape
-    rows = np.clip(ys[None, :] + np.array([-1, -1, -1, 0, 0, 0, 1, 1, 1])[:, None], 0, h - 1)
-    cols = np.clip(xs[None, :] + np.array([-1, 0, 1, -1, 0, 1, -1, 0, 1])[:, None], 0, w - 1)
+    rows = np.clip(ys[None, :] + _NEIGHBOUR_DY, 0, h - 1)  # (9, N): the 3x3 round each, centre 4th
+    cols = np.clip(xs[None, :] + _NEIGHBOUR_DX, 0, w - 1)
     c = contrast[rows, cols]
     lab = markers[rows, cols]
     seed = (lab > 0) & (lab < n)
