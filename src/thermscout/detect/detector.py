@@ -219,7 +219,7 @@ class Detector:
                    "faint": faint_blobs(st, contrast, bg) if frame.units is not Units.AGC else None}
         if self.mode == "single":
             self.camera_shift = None
-            return self._finish(frame, fuse(st, None, kind="static", **scoring), view, img)
+            return self._finish(frame, fuse(st, None, kind="static", **scoring), view, img, side)
 
         mimg = motion_image(frame, img)
         self._measure_shift(mimg, exclude, moving)
@@ -244,7 +244,7 @@ class Detector:
                 blobs = fuse(st, motion, kind="subtraction", paper=self.paper_fusion,
                              motion_labels=(dl[0], dl[1], dl[2]), **scoring)
         self._remember(mimg)
-        return self._finish(frame, blobs, view, img)
+        return self._finish(frame, blobs, view, img, side)
 
     # -- stages -----------------------------------------------------------------------------
 
@@ -355,12 +355,12 @@ class Detector:
         self._size, self._units = size, frame.units
 
     def _finish(self, frame: Frame, blobs: list[Blob], view: GroundView | None,
-                heat: np.ndarray | None = None) -> Detections:
+                heat: np.ndarray | None, side: bool) -> Detections:
         if self.split:
             blobs = split_people(blobs, heat)
         if self.keep_merges and self.mode != "single":
             blobs = self._merges.apply(blobs, frame.shape)
-        if self._side_view(view):  # (from above a person beside a car lies in its box)
+        if side:  # (from above a person beside a car lies in its box)
             blobs = absorb_parts(blobs)
         if view is not None and blobs:
             ok = view.plausible(np.array([b.box_xywh for b in blobs], dtype=np.float64), frame.shape)
