@@ -309,3 +309,22 @@ def test_a_person_who_stood_still_is_remembered_while_hidden() -> None:
     assert tuple(p.box) == (100, 60, 34, 61)
     keep.apply([], (200, 240))  # past HIDDEN_STILL_S
     assert keep._people == []
+
+
+
+@pytest.mark.parametrize("far_speed", [-1.2, 2.0])
+def test_a_far_walker_crossing_behind_a_near_one_is_not_taken_for_their_part(far_speed: float) -> None:
+    """A far walker whose box lies almost all inside a near walker's (only the head shows above)
+    is a second person when they walk the other way, and the merge is cut into both; a box as
+    nested that moves with the near walker is a part of them (a hand, a fragment)."""
+    keep = MergeKeeper(30.0)
+    for t in range(15):  # seen apart, each at their own speed
+        keep.apply([_blob(int(round(250 + far_speed * t)), 20, 22, 44), _blob(30 + 2 * t, 26, 42, 90)], (160, 320))
+    far, near = keep._people
+    far.box[:2] = (150, 20)  # (as if they had walked there)
+    near.box[:2] = (131, 26)
+    out = [b.box_xywh for b in keep.apply([_merged([(150, 20, 22, 44), (140, 26, 50, 90)])], (160, 320))]
+    if far_speed < 0:
+        assert max(iou(b, (150, 20, 22, 44)) for b in out) >= 0.8 and len(out) == 2
+    else:
+        assert out == [(140, 20, 50, 96)]

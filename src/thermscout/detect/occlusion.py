@@ -34,6 +34,9 @@ MIN_AGE = 5
 INSIDE_FRAC = 0.6
 # A remembered box this much inside a larger one is part of that person (a hand, a fragment).
 NESTED_FRAC = 0.85
+# ... unless it walks on its own: faster than this many of its widths per second, and as fast
+# relative to that person (a far walker crossing behind a near one, mostly hidden by them).
+PART_SPEED = 0.5
 # A blob that already fits one remembered box this well is that person, not a merge.
 SAME_IOU = 0.7
 # ... unless this fraction of another's box lies in the blob outside that person's box.
@@ -98,6 +101,7 @@ class MergeKeeper:
     """Cuts blobs that swallow two or more recently separate people (module docstring)."""
 
     def __init__(self, fps: float) -> None:
+        self.fps = fps
         self.max_merged = max(1, int(round(MAX_MERGED_S * fps)))
         self.max_hidden = max(MAX_MISSES, int(round(HIDDEN_STILL_S * fps)))
         self._people: list[_Person] = []
@@ -195,9 +199,7 @@ class MergeKeeper:
             ids.sort(key=lambda i: -preds[i][2] * preds[i][3])
             kept: list[int] = []
             for i in ids:
-                area = max(preds[i][2] * preds[i][3], 1e-9)
-                if all(intersection(preds[i], preds[k]) < NESTED_FRAC * area and not _stacked(preds[i], preds[k])
-                       for k in kept):
+                if not any(self._part_of(i, k, preds) for k in kept):
                     kept.append(i)
                 else:
                     owner[i] = None
@@ -207,6 +209,23 @@ class MergeKeeper:
                 for i in kept:
                     owner[i] = None
         return owner
+
+    def _part_of(self, i: int, k: int, preds: list[np.ndarray]) -> bool:
+        """Is remembered box ``i`` a part of the larger ``k`` (a hand, a fragment, a head cut from
+        its legs): NESTED_FRAC inside it or stacked on it, and moving with it (or the same box)?"""
+        a, b = preds[i], preds[k]
+        if intersection(a, b) < NESTED_FRAC * max(a[2] * a[3], 1e-9) and not _stacked(a, b):
+            return False
+        return self._moves_with(i, k) or iou(a, b) >= SAME_IOU
+
+    def _moves_with(self, i: int, k: int) -> bool:
+        """Does remembered person ``i`` move with ``k``?  Not when ``i`` walked over a full trail
+        (by PART_SPEED of its widths per second) and their velocities differ by as much."""
+        a, b = self._people[i], self._people[k]
+        if len(a.trail) < VELOCITY_FRAMES or _stood_still(a):
+            return True
+        fast = PART_SPEED * max(a.box[2], 1.0) / self.fps
+        return float(np.hypot(*a.vel)) < fast or float(np.hypot(*(a.vel - b.vel))) < fast
 
     @staticmethod
     def _is_one(blob: np.ndarray, boxes: list[np.ndarray]) -> bool:
