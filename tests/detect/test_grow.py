@@ -104,6 +104,35 @@ def test_people_of_different_height_are_split_by_their_warm_faces():
     assert split_columns(m.astype(np.uint8), warm_shoulder) == []
 
 
+
+def test_a_head_level_with_a_neighbours_shoulders_is_split_by_the_faces():
+    """The nearer person's crown is level with the farther one's shoulders: no dip in the outline
+    at all, but two faces with clothing between.  A hand held out is as warm as a face, but not
+    at the top of the blob: one person."""
+    # Column heights of such a blob's outline (61 px tall): the nearer head at columns 6-10, the
+    # farther one's shoulders at 11-18 as high, their head at 19-25.
+    top = [32, 38, 42, 43, 43, 42, 48, 50, 51, 51, 51, 50, 50, 50, 51, 52, 52, 52, 53, 59, 60,
+           61, 61, 61, 61, 59, 53, 52, 52, 51, 51, 47, 34]
+    m = np.arange(61)[:, None] >= 61 - np.array(top)[None, :]
+    heat = np.where(m, 302.0, 293.0).astype(np.float32)  # clothing
+    first = 61 - np.array(top)
+    for c in [*range(6, 11), *range(19, 26)]:  # faces
+        heat[first[c]:first[c] + 8, c] = 306.0
+    assert split_columns(m.astype(np.uint8)) == []
+    cuts = split_columns(m.astype(np.uint8), heat)
+    assert len(cuts) == 1 and 11 <= cuts[0] <= 18
+    walker = np.zeros((34, 21), bool)  # a far walker, the front hand held out at the chest
+    walker[0:7, 7:11] = True    # head
+    walker[6:21, 5:14] = True   # trunk
+    walker[10:18, 14:20] = True  # front arm, the hand at its end
+    walker[20:34, 1:7] = True   # back leg
+    walker[20:34, 13:17] = True  # front leg
+    heat = np.where(walker, 300.0, 293.0).astype(np.float32)
+    heat[0:8, 7:11] = 305.5
+    heat[10:18, 16:20] = 304.0
+    assert split_columns(walker.astype(np.uint8), heat) == []
+
+
 def test_a_neck_crossing_a_hot_edge_keeps_head_and_body_one_person():
     t = _room(5)
     t[120:180, 100:220] = 340.0                 # a hot engine

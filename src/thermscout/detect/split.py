@@ -9,11 +9,12 @@ than ``PART_ASPECT`` × its height: a lying body with a raised arm is not cut). 
 fill every column, so the column's pixel count need not be a valley (``VALLEY_FRAC`` = 1).
 Lying or crawling people (wider than tall) are left whole.
 
-With the frame's heat, a shallower dip (``HEAT_DIP_FRAC``) is enough where the crowns differ in
-temperature: each peak's crown (the top ``CROWN_FRAC`` of the blob below its outline) reaches a
-face's warmth, the crown at the cut only clothing's (under half-way from the blob's median to the
-cooler face).  Two people of different height standing close leave only a few pixels of dip, but
-a shoulder is never as warm as the two faces beside it.
+With the frame's heat, no dip is needed where the crowns differ in temperature: the crown (the
+top ``CROWN_FRAC`` of the blob below its outline) reaches a face's warmth on a column at the top
+of the blob on each side, the crown at the cut only clothing's (under half-way from the blob's
+median to the cooler face).  Two people of different height standing close leave little or no
+dip (the nearer one's head level with the farther one's shoulders), but a shoulder is never as
+warm as the two faces beside it.
 """
 
 from __future__ import annotations
@@ -27,9 +28,8 @@ MIN_HEIGHT_PX = 16
 VALLEY_FRAC = 1.0
 # An upright person (arms down, legs apart) is at most this wide for its height.
 PART_ASPECT = 0.8
-# With the heat (module docstring): the shallower dip, the crown's depth as a fraction of the
-# blob height, and how far from clothing to face the crown at a cut may reach.
-HEAT_DIP_FRAC = 0.03
+# With the heat (module docstring): the crown's depth as a fraction of the blob height, and how
+# far from clothing to face the crown at a cut may reach.
 CROWN_FRAC = 0.1
 CROWN_COOL = 0.5
 
@@ -65,10 +65,10 @@ def split_columns(mask: np.ndarray, heat: np.ndarray | None = None) -> list[int]
         dip = min(left.max(), right.max()) - top[c]
         valley = count[c] < VALLEY_FRAC * min(count[start:c].max(), count[c:].max())
         deep = dip >= DIP_FRAC * h
-        if not deep and heat is not None and dip >= HEAT_DIP_FRAC * h:
+        if not deep and heat is not None and dip >= 0:  # (c between two peaks)
             if crown is None:
                 crown = _crowns(mask, heat, first, filled)
-            deep = _cool_between(crown, start, c)
+            deep = _cool_between(crown, high, start, c)
         if not deep or not valley:
             break
         cuts.append(c)
@@ -101,10 +101,11 @@ def _crowns(mask: np.ndarray, heat: np.ndarray, first: np.ndarray, filled: np.nd
     return vals, float(np.median(heat[on]))
 
 
-def _cool_between(crown: tuple[np.ndarray, float], start: int, c: int) -> bool:
-    """Is the crown at column ``c`` clothing-cool between two face-warm crowns?"""
+def _cool_between(crown: tuple[np.ndarray, float], high: np.ndarray, start: int, c: int) -> bool:
+    """Is the crown at column ``c`` clothing-cool between two face-warm crowns, each at the top of
+    the blob (``high`` columns: a hand held out is as warm as a face)?"""
     vals, med = crown
     k = max(1, int(round(0.02 * len(vals))))
     at = vals[max(start, c - k):c + k + 1].max()
-    face = min(vals[start:c].max(), vals[c:].max())
+    face = min(vals[start:c][high[start:c]].max(), vals[c:][high[c:]].max())
     return bool(face > med and at < med + CROWN_COOL * (face - med))
