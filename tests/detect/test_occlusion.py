@@ -328,3 +328,19 @@ def test_a_far_walker_crossing_behind_a_near_one_is_not_taken_for_their_part(far
         assert max(iou(b, (150, 20, 22, 44)) for b in out) >= 0.8 and len(out) == 2
     else:
         assert out == [(140, 20, 50, 96)]
+
+
+def test_a_seated_person_half_behind_one_walker_and_joined_by_another_keeps_their_box() -> None:
+    """A walker in front hides the left half of a seated person, and the right half joins the
+    blob of someone walking behind them: the seated person is not swallowed by either blob (the
+    part in view lies in the joined blob) and is reported with their remembered box."""
+    keep = MergeKeeper(30.0)
+    seated = (114, 127, 37, 63)
+    for t in range(20):  # the two walkers come closer, apart from the seated person
+        near, far = (int(round(68 + 1.5 * t)), 116, 28, 88), (168 - t, 100, 21, 52)
+        keep.apply([_blob(*seated), _blob(*near), _blob(*far)], (256, 320))
+    near, far = (98, 116, 33, 86), (148, 100, 21, 52)
+    out = [b.box_xywh for b in keep.apply([_blob(*near), _merged([(131, 127, 20, 45), far])], (256, 320))]
+    assert len(out) == 3
+    assert max(iou(b, seated) for b in out) >= 0.9
+    assert max(iou(b, far) for b in out) >= 0.8 and max(iou(b, near) for b in out) >= 0.9

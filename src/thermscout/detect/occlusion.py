@@ -24,7 +24,7 @@ from statistics import median
 import cv2
 import numpy as np
 
-from thermscout.boxes import inside_fraction, intersection, iou, iou_matrix, overlap_box
+from thermscout.boxes import inside_fraction, intersection, intersection_matrix, iou, iou_matrix, overlap_box
 from thermscout.detect.confirm import OPERATING_SCORE
 from thermscout.detect.fusion import Blob
 
@@ -32,6 +32,9 @@ from thermscout.detect.fusion import Blob
 MIN_AGE = 5
 # A remembered box counts as inside a blob when this fraction of it lies in the blob's box.
 INSIDE_FRAC = 0.6
+# ... of the part of it left in view by the other blobs, for someone who stands still (at least
+# this fraction of the box counted).
+SEEN_FLOOR = 0.5
 # A remembered box this much inside a larger one is part of that person (a hand, a fragment).
 NESTED_FRAC = 0.85
 # ... unless it walks on its own: faster than this many of its widths per second, and as fast
@@ -135,6 +138,9 @@ class MergeKeeper:
                 cut_from.append(None)
                 continue
             for i, p in parts:
+                q = preds[i]
+                if _stood_still(self._people[i]) and p.box_xywh[2] * p.box_xywh[3] < SIZE_JUMP * q[2] * q[3]:
+                    p = _widen(p, q, shape[1], shape[0])  # the rest hidden by someone in front
                 out.append(p)
                 cut_from.append(i)
             for p in _leftover(b, [q for _, q in parts]):  # someone no one remembered
@@ -186,6 +192,19 @@ class MergeKeeper:
         boxes = np.array([b.box_xywh for b in blobs], dtype=np.float64)
         a = np.array([preds[i] for i in ready], dtype=np.float64)
         inside = inside_fraction(a, boxes)
+        still = [row for row, i in enumerate(ready) if _stood_still(self._people[i])]
+        if still and len(boxes) > 1:
+            # Someone who stands still, partly hidden behind another blob (a walker in front):
+            # the fraction of the box that blob leaves in view; the blob in front (one that is
+            # another remembered person) does not swallow them.
+            inter = intersection_matrix(a[still], boxes)
+            area = a[still, 2] * a[still, 3]
+            seen = area[:, None] - (inter.sum(axis=1, keepdims=True) - inter)
+            frac = inter / np.maximum(seen, SEEN_FLOOR * area[:, None])
+            fits = iou_matrix(a, boxes) >= SAME_IOU
+            for k, row in enumerate(still):
+                front = np.delete(fits, row, axis=0).any(axis=0)
+                inside[row] = np.where(front, inside[row], frac[k])
         last = inside.shape[1] - 1 - np.argmax(inside[:, ::-1], axis=1)  # the last of equals, as a loop keeps
         for row, i in enumerate(ready):
             if inside[row, last[row]] >= INSIDE_FRAC:
