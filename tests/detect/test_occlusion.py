@@ -344,3 +344,15 @@ def test_a_seated_person_half_behind_one_walker_and_joined_by_another_keeps_thei
     assert len(out) == 3
     assert max(iou(b, seated) for b in out) >= 0.9
     assert max(iou(b, far) for b in out) >= 0.8 and max(iou(b, near) for b in out) >= 0.9
+
+
+def test_a_near_walker_cut_off_by_the_bottom_edge_is_kept_apart_from_a_far_one() -> None:
+    """A near walker whose feet the frame's bottom edge cuts off passes below a far walker, their
+    blobs one: cut back into both (only the left and right edges make people come in pieces)."""
+    keep = MergeKeeper(30.0)
+    for t in range(20):
+        far, near = (int(round(211 - 0.7 * t)), 165, 22, 45), (int(round(142 + 1.3 * t)), 187, 29, 69)
+        keep.apply([_blob(*far), _blob(*near)], (256, 320))
+    far, near = (197, 165, 22, 45), (168, 187, 29, 69)
+    out = [b.box_xywh for b in keep.apply([_merged([far, near])], (256, 320))]
+    assert _matches([far, near], out) == 2

@@ -309,9 +309,11 @@ class MergeKeeper:
                    for j, q in enumerate(preds) if j != i)
 
     def _at_edge(self, box: np.ndarray) -> bool:
-        """Touches the frame's edge (a person half in view is often seen in pieces)."""
-        h, w = self._shape
-        return box[0] <= 1 or box[1] <= 1 or box[0] + box[2] >= w - 1 or box[1] + box[3] >= h - 1
+        """Touches the frame's left or right edge: someone walking in or out, half in view, is
+        often seen in pieces.  (Someone near whose feet the bottom edge cuts off is seen whole
+        above it.)"""
+        w = self._shape[1]
+        return box[0] <= 1 or box[0] + box[2] >= w - 1
 
     def _remember(self, out: list[Blob], cut_from: list[int | None], preds: list[np.ndarray],
                   left: set[int]) -> None:
