@@ -8,7 +8,8 @@ blob) instead of being reported as one wide person; what the cut leaves outside 
 shaped like a person (someone who joined the group unseen, or stands farther away above another's
 head) is kept as a blob of its own. A remembered person seen only in part while another
 remembered person covers the rest of their box (a walker passing in front of someone seated) is
-reported with their remembered box. This is the merge handling of classical
+reported with their remembered box, and so is someone who stands still and is cut from a merge
+with only part of their box in view. This is the merge handling of classical
 blob trackers (e.g. W4, Haritaoglu et al. 2000) in its simplest form: constant velocity for at
 most ``MAX_MERGED_S``, after which a merge that has not ended is taken as it is.
 
@@ -202,9 +203,9 @@ class MergeKeeper:
             seen = area[:, None] - (inter.sum(axis=1, keepdims=True) - inter)
             frac = inter / np.maximum(seen, SEEN_FLOOR * area[:, None])
             fits = iou_matrix(a, boxes) >= SAME_IOU
+            fitted = fits.sum(axis=0)  # remembered people each blob is
             for k, row in enumerate(still):
-                front = np.delete(fits, row, axis=0).any(axis=0)
-                inside[row] = np.where(front, inside[row], frac[k])
+                inside[row] = np.where(fitted > fits[row], inside[row], frac[k])
         last = inside.shape[1] - 1 - np.argmax(inside[:, ::-1], axis=1)  # the last of equals, as a loop keeps
         for row, i in enumerate(ready):
             if inside[row, last[row]] >= INSIDE_FRAC:
