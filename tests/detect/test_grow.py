@@ -104,7 +104,6 @@ def test_people_of_different_height_are_split_by_their_warm_faces():
     assert split_columns(m.astype(np.uint8), warm_shoulder) == []
 
 
-
 def test_a_head_level_with_a_neighbours_shoulders_is_split_by_the_faces():
     """The nearer person's crown is level with the farther one's shoulders: no dip in the outline
     at all, but two faces with clothing between.  A hand held out is as warm as a face, but not

@@ -311,7 +311,6 @@ def test_a_person_who_stood_still_is_remembered_while_hidden() -> None:
     assert keep._people == []
 
 
-
 @pytest.mark.parametrize("far_speed", [-1.2, 2.0])
 def test_a_far_walker_crossing_behind_a_near_one_is_not_taken_for_their_part(far_speed: float) -> None:
     """A far walker whose box lies almost all inside a near walker's (only the head shows above)
