@@ -355,3 +355,22 @@ def test_a_near_walker_cut_off_by_the_bottom_edge_is_kept_apart_from_a_far_one()
     far, near = (197, 165, 22, 45), (168, 187, 29, 69)
     out = [b.box_xywh for b in keep.apply([_merged([far, near])], (256, 320))]
     assert _matches([far, near], out) == 2
+
+
+@pytest.mark.parametrize("case", ["walker", "standing", "animal"])
+def test_a_walker_joined_by_someone_unremembered_is_cut_from_them(case: str) -> None:
+    """A far walker seen on their own, then one blob with a near person below their feet whom no
+    one remembered (they came out from behind others): cut into both.  Someone who stands still
+    is not cut from what joins them below (a passer-by's legs in front of them), nor a walker
+    from a low, wide warm shape beside them (an animal)."""
+    keep = MergeKeeper(30.0)
+    speed = 0.0 if case == "standing" else 1.0
+    for t in range(20):
+        keep.apply([_blob(int(round(100 + speed * t)), 40, 11, 26)], (256, 320))
+    far = (int(round(100 + speed * 20)), 40, 11, 26)
+    other = (far[0] + far[2], 50, 14, 18) if case == "animal" else (110, 66, 21, 51)
+    out = [b.box_xywh for b in keep.apply([_merged([far, other])], (256, 320))]
+    if case == "walker":
+        assert len(out) == 2 and _matches([far, other], out) == 2
+    else:
+        assert len(out) == 1

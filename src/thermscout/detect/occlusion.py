@@ -6,7 +6,8 @@ stream, the frames before the overlap saw them apart: a person seen on their own
 predicted boxes of two or more remembered people is cut back into those boxes (clipped to the
 blob) instead of being reported as one wide person; what the cut leaves outside those boxes and
 shaped like a person (someone who joined the group unseen, or stands farther away above another's
-head) is kept as a blob of its own. A remembered person seen only in part while another
+head) is kept as a blob of its own; so is such a person joining the blob of one remembered walker
+(``_newcomers``). A remembered person seen only in part while another
 remembered person covers the rest of their box (a walker passing in front of someone seated) is
 reported with their remembered box, and so is someone who stands still and is cut from a merge
 with only part of their box in view. This is the merge handling of classical
@@ -84,6 +85,9 @@ UPRIGHT = 1.8
 LEFTOVER_FRAC = 0.25
 LEFTOVER_MIN_ASPECT = 0.3
 LEFTOVER_FILL = 0.4
+# A blob this many times one remembered walker's box, with such a leftover beside, above or below
+# them, is the walker and someone no one remembered.
+JOIN_AREA = 2.0
 
 
 @dataclass
@@ -128,6 +132,15 @@ class MergeKeeper:
         left: set[int] = set()  # output blobs a cut left over
         for j, b in enumerate(blobs):
             inside = members.get(j, [])
+            joined = self._newcomers(b, inside[0], preds[inside[0]]) if len(inside) == 1 else None
+            if joined:
+                out.append(joined[0])
+                cut_from.append(inside[0])
+                for e in joined[1]:
+                    left.add(len(out))
+                    out.append(e)
+                    cut_from.append(None)
+                continue
             if len(inside) < 2:
                 out.append(b)
                 cut_from.append(None)
@@ -188,7 +201,7 @@ class MergeKeeper:
         owner: list[int | None] = [None] * len(preds)
         ready = [i for i, p in enumerate(self._people)
                  if not (p.age < MIN_AGE or p.merged >= self.max_merged or self._at_edge(p.box))]
-        if len(ready) < 2 or not blobs:  # a merge needs two people
+        if not ready or not blobs:
             return owner
         boxes = np.array([b.box_xywh for b in blobs], dtype=np.float64)
         a = np.array([preds[i] for i in ready], dtype=np.float64)
@@ -229,6 +242,23 @@ class MergeKeeper:
                 for i in kept:
                     owner[i] = None
         return owner
+
+    def _newcomers(self, blob: Blob, i: int, q: np.ndarray) -> tuple[Blob, list[Blob]] | None:
+        """The part of ``blob`` in walker ``i``'s predicted box ``q`` and the upright people
+        beside, above or below it whom no one remembered (a near person come out from behind
+        others, under a far walker's feet), when the blob is JOIN_AREA times that box; else None.
+        Only for an upright person who walked (PART_SPEED) over a trail of SETTLED_FRAMES: what
+        joins someone standing still is a passer-by's limb as often as a person."""
+        p = self._people[i]
+        if (blob.box_xywh[2] * blob.box_xywh[3] < JOIN_AREA * q[2] * q[3] or q[3] < UPRIGHT * q[2]
+                or len(p.trail) < SETTLED_FRAMES or float(np.hypot(*p.vel)) < PART_SPEED * max(q[2], 1.0) / self.fps):
+            return None
+        part = _clip(blob, q)
+        if part is None:
+            return None
+        extra = [e for e in _leftover(blob, [part])
+                 if _apart(e.box_xywh, part.box_xywh) and e.box_xywh[3] >= UPRIGHT * e.box_xywh[2]]
+        return (part, extra) if extra else None
 
     def _part_of(self, i: int, k: int, preds: list[np.ndarray]) -> bool:
         """Is remembered box ``i`` a part of the larger ``k`` (a hand, a fragment, a head cut from
@@ -432,6 +462,14 @@ def _stacked(a: np.ndarray, b: np.ndarray) -> bool:
     if min(a[3] / max(a[2], 1e-9), b[3] / max(b[2], 1e-9)) >= UPRIGHT:
         return False
     return ox >= STACKED_X_FRAC * min(a[2], b[2]) and oy < STACKED_Y_FRAC * min(a[3], b[3])
+
+
+def _apart(a, b) -> bool:
+    """Do boxes ``a`` and ``b`` share under STACKED_Y_FRAC of the shorter one's rows, or of the
+    narrower one's columns?"""
+    oy = min(a[1] + a[3], b[1] + b[3]) - max(a[1], b[1])
+    ox = min(a[0] + a[2], b[0] + b[2]) - max(a[0], b[0])
+    return oy < STACKED_Y_FRAC * min(a[3], b[3]) or ox < STACKED_Y_FRAC * min(a[2], b[2])
 
 
 def _leftover(blob: Blob, parts: list[Blob]) -> list[Blob]:
