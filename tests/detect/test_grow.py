@@ -190,6 +190,40 @@ def test_a_far_walker_under_a_hot_pipe_is_not_its_glow():
     assert abs(x + w / 2 - 160) <= 2 and y <= 57 and y + h >= 73
 
 
+def _rises_again(d: np.ndarray, c: np.ndarray, reach: int) -> bool:
+    """The glow test's rise rule, ring by ring: a 1 px ring (from GLOW_BAND_PX + 2 out, of at
+    least GLOW_RING_FRAC of the blob and GLOW_RING_PX pixels) GLOW_RISE times as warm as a nearer
+    ring and past GLOW_BODY."""
+    from thermscout.detect import static as st
+
+    means = []
+    for k in range(st.GLOW_BAND_PX + 2, reach + 1):
+        ring = (d >= max(k, st.GLOW_BAND_PX + 2)) & (d < k + 1) & (d <= reach)
+        if ring.sum() >= max(st.GLOW_RING_PX, st.GLOW_RING_FRAC * d.size):
+            means.append(float(c[ring].mean()))
+    return any(m >= st.GLOW_RISE * min(means[:j + 1]) and m >= st.GLOW_BODY for j, m in enumerate(means))
+
+
+def test_a_body_beside_a_hot_spot_is_not_its_glow_where_its_warmth_rises_again():
+    """A blob lying all within a hot window's glow reach, warmer on the side facing it: glow when
+    its warmth only falls away from the window; a walker beside the window when it rises again
+    further out (their blurred near edge, then their body) — the glow fades, a body does not."""
+    from thermscout.detect import static as st
+
+    hh, ww = 256, 320
+    hot = np.zeros((hh, ww), bool)
+    hot[40:200, 200:260] = True  # the window
+    dist = cv2.distanceTransform(cv2.compare(hot.view(np.uint8), 0, cv2.CMP_EQ), cv2.DIST_L2, 3)
+    mask = np.zeros((hh, ww), np.uint8)
+    mask[80:160, 184:196] = 1  # 4 to 16 px from the window
+    n, labels, stats = cv2.connectedComponentsWithStats(mask, connectivity=8)[:3]
+    reach = st.glow_reach((hh, ww))
+    glow = (1.0 + 8.0 * np.exp(-(dist - 4.0) / 3.0)).astype(np.float32)
+    body = np.where(dist < 6.5, 4.0, np.where(dist <= 10.5, 5.5, 3.0)).astype(np.float32)
+    assert st._is_glow(labels, glow, hot, 1, stats[1], reach)
+    assert not st._is_glow(labels, body, hot, 1, stats[1], reach)
+
+
 def test_glow_test_on_blob_boxes_matches_the_full_frame_distances():
     """The glow test reads distances in each blob's neighbourhood only: the same verdicts as
     from the distance transform of the whole frame."""
@@ -216,7 +250,7 @@ def test_glow_test_on_blob_boxes_matches_the_full_frame_distances():
             on = labels == i
             d, c = dist[on], contrast[on]
             near = d <= st.GLOW_FAR_PX
-            want = bool((d <= reach).sum() >= 0.5 * d.size and (
+            want = bool((d <= reach).sum() >= 0.5 * d.size and not _rises_again(d, c, reach) and (
                 (~near).sum() < st.GLOW_MIN_FAR * d.size
                 or (c[near].sum() / max(near.sum(), 1) >= st.GLOW_DECAY * c[~near].sum() / max((~near).sum(), 1)
                     and c[~near].sum() / max((~near).sum(), 1) < st.GLOW_BODY)))

@@ -107,6 +107,13 @@ GLOW_MIN_FAR = 0.1
 # body keeps its warmth (a far walker whose face is under a lamp, warmer than their clothing:
 # 3.8 to 9.6).
 GLOW_BODY = 3.5
+# Glow fades with distance from the spot; a blob whose mean contrast at some distance (1 px rings
+# holding at least GLOW_RING_FRAC of its pixels and GLOW_RING_PX; thinner ones are its ragged
+# edge) is GLOW_RISE times that of a nearer ring, and a body's warmth (GLOW_BODY), is a body
+# beside the spot (a walker passing a hot window), not its glow.
+GLOW_RING_FRAC = 0.05
+GLOW_RING_PX = 5
+GLOW_RISE = 1.25
 # Removed pixels count towards a blob's fill up to this share of its box (more: a person in
 # front of a hot object, not a hot object's rim).
 REMOVED_FILL_MAX = 0.25
@@ -615,6 +622,8 @@ def _is_glow(labels: np.ndarray, contrast: np.ndarray, hot: np.ndarray, i: int, 
     if d.size == 0 or np.count_nonzero(d <= reach) < 0.5 * d.size:
         return False
     c = contrast[y:y + h, x:x + w][on]
+    if _rises(d, c, reach):
+        return False
     near = d <= GLOW_FAR_PX
     n_near = int(np.count_nonzero(near))
     n_far = d.size - n_near
@@ -623,6 +632,23 @@ def _is_glow(labels: np.ndarray, contrast: np.ndarray, hot: np.ndarray, i: int, 
     c_near = float(c[near].sum()) / max(n_near, 1)
     c_far = float(c[~near].sum()) / max(n_far, 1)
     return c_near >= GLOW_DECAY * c_far and c_far < GLOW_BODY
+
+
+def _rises(d: np.ndarray, c: np.ndarray, reach: int) -> bool:
+    """Does the contrast ``c`` of a blob's pixels rise again with their distance ``d`` from the
+    spot: a ring (1 px, within ``reach``, of GLOW_RING_FRAC of the blob and GLOW_RING_PX pixels)
+    GLOW_RISE times as warm as a nearer one and past GLOW_BODY?"""
+    use = (d >= GLOW_BAND_PX + 2) & (d <= reach)  # (the rings next to the band hold mixed pixels)
+    ring = np.floor(d[use]).astype(np.int64)
+    if ring.size == 0:
+        return False
+    n = np.bincount(ring, minlength=reach + 1)
+    ok = n >= max(GLOW_RING_PX, GLOW_RING_FRAC * d.size)
+    if np.count_nonzero(ok) < 2:
+        return False
+    mean = np.bincount(ring, weights=c[use], minlength=reach + 1)[ok] / n[ok]
+    low = np.minimum.accumulate(mean)  # the coolest ring so far, from the spot outwards
+    return bool(np.any((mean >= GLOW_RISE * low) & (mean >= GLOW_BODY)))
 
 
 _NEIGHBOUR_DY, _NEIGHBOUR_DX = (v.reshape(9, 1) - 1 for v in np.divmod(np.arange(9), 3))
