@@ -374,3 +374,21 @@ def test_a_walker_joined_by_someone_unremembered_is_cut_from_them(case: str) -> 
         assert len(out) == 2 and _matches([far, other], out) == 2
     else:
         assert len(out) == 1
+
+
+@pytest.mark.parametrize("w, h, lengths_per_s, still, animal", [
+    (34, 24, 1.6, True, True),     # a dog trotting past
+    (34, 24, 0.3, True, False),    # a person crawling
+    (34, 24, 1.6, False, False),   # the camera moves: the box's motion is not its own
+    (20, 50, 2.0, True, False),    # a walker
+])
+def test_a_wide_box_trotting_past_a_still_camera_is_no_person(w: int, h: int, lengths_per_s: float,
+                                                               still: bool, animal: bool) -> None:
+    """Wider than tall and faster than a person crawls (lengths of the box a second): an animal,
+    scored under the operating point once its trail is full."""
+    keep = MergeKeeper(30.0)
+    step = lengths_per_s * max(w, h) / 30.0
+    scores = [keep.apply([_blob(int(round(40 + step * t)), 100, w, h)], (256, 320), still=still)[0].score
+              for t in range(30)]
+    assert scores[0] == 0.8  # (not before the trail shows the speed)
+    assert (scores[-1] < 0.5) == animal

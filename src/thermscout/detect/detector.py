@@ -359,7 +359,7 @@ class Detector:
         if self.split:
             blobs = split_people(blobs, heat)
         if self.keep_merges and self.mode != "single":
-            blobs = self._merges.apply(blobs, frame.shape)
+            blobs = self._merges.apply(blobs, frame.shape, still=self.mode_now == "still")
         if side:  # (from above a person beside a car lies in its box)
             blobs = absorb_parts(blobs)
         if view is not None and blobs:

@@ -14,13 +14,17 @@ with only part of their box in view. This is the merge handling of classical
 blob trackers (e.g. W4, Haritaoglu et al. 2000) in its simplest form: constant velocity for at
 most ``MAX_MERGED_S``, after which a merge that has not ended is taken as it is.
 
+The same memory knows each box's speed: from a still camera, a box much wider than tall that
+moves faster than a person can crawl (``_quadruped``) is an animal or a vehicle, and scores
+under the operating point.
+
 The tracker of ``thermscout.track`` runs on these detections; this stage only stops a merged
 blob from replacing the people in it.
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from statistics import median
 
 import cv2
@@ -85,6 +89,12 @@ UPRIGHT = 1.8
 LEFTOVER_FRAC = 0.25
 LEFTOVER_MIN_ASPECT = 0.3
 LEFTOVER_FILL = 0.4
+# From a still camera, a box ANIMAL_ASPECT times wider than tall over its trail, moving faster
+# than ANIMAL_SPEED of its lengths a second, is an animal or a vehicle (a search dog trots 1-2
+# lengths/s; a person lying that wide crawls under 0.5): scored at most ANIMAL_CAP.
+ANIMAL_SPEED = 1.0
+ANIMAL_ASPECT = 1.25
+ANIMAL_CAP = 0.45
 # A blob this many times one remembered walker's box, with such a leftover beside, above or below
 # them, is the walker and someone no one remembered.
 JOIN_AREA = 2.0
@@ -119,9 +129,10 @@ class MergeKeeper:
     def reset(self) -> None:
         self._people = []
 
-    def apply(self, blobs: list[Blob], shape: tuple[int, int]) -> list[Blob]:
+    def apply(self, blobs: list[Blob], shape: tuple[int, int], *, still: bool = False) -> list[Blob]:
         """``blobs`` of a frame of ``shape`` (H, W) with merges cut back into the people they
-        swallowed; updates the memory."""
+        swallowed; updates the memory.  ``still``: the camera stands still, so a box's motion is
+        its own (``_quadruped``)."""
         self._shape = shape
         self._t += 1
         preds = [p.predicted() for p in self._people]
@@ -162,7 +173,10 @@ class MergeKeeper:
                 out.append(p)
                 cut_from.append(None)
         self._complete(out, cut_from, preds)
-        self._remember(out, cut_from, preds, left)
+        seen = self._remember(out, cut_from, preds, left)
+        if still:
+            out = [replace(b, score=min(b.score, ANIMAL_CAP)) if k in seen and self._quadruped(seen[k]) else b
+                   for k, b in enumerate(out)]
         return out
 
     def _complete(self, out: list[Blob], cut_from: list[int | None], preds: list[np.ndarray]) -> None:
@@ -260,6 +274,16 @@ class MergeKeeper:
                  if _apart(e.box_xywh, part.box_xywh) and e.box_xywh[3] >= UPRIGHT * e.box_xywh[2]]
         return (part, extra) if extra else None
 
+    def _quadruped(self, p: _Person) -> bool:
+        """Is ``p`` ANIMAL_ASPECT times wider than tall over a full trail and faster than
+        ANIMAL_SPEED of its length a second: an animal trotting past (a person that wide lies or
+        crawls, far slower)?"""
+        if len(p.trail) < VELOCITY_FRAMES:
+            return False
+        w = median([b[2] for _, b in p.trail])
+        h = median([b[3] for _, b in p.trail])
+        return w >= ANIMAL_ASPECT * h and float(np.hypot(*p.vel)) * self.fps >= ANIMAL_SPEED * w
+
     def _part_of(self, i: int, k: int, preds: list[np.ndarray]) -> bool:
         """Is remembered box ``i`` a part of the larger ``k`` (a hand, a fragment, a head cut from
         its legs): NESTED_FRAC inside it or stacked on it, and moving with it (or the same box)?"""
@@ -347,8 +371,9 @@ class MergeKeeper:
         return box[0] <= 1 or box[0] + box[2] >= w - 1
 
     def _remember(self, out: list[Blob], cut_from: list[int | None], preds: list[np.ndarray],
-                  left: set[int]) -> None:
-        """Match the remembered people to this frame's blobs and update them.  A person matched
+                  left: set[int]) -> dict[int, _Person]:
+        """Match the remembered people to this frame's blobs and update them; returns the person
+        each matched blob (index in ``out``) continues.  A person matched
         to what a cut left over (``left``) is still in that merge: a piece of one person
         remembered apart would otherwise be seen "on their own" every frame and keep the cut
         going for good."""
@@ -405,7 +430,8 @@ class MergeKeeper:
         for k, b in enumerate(boxes):
             if k not in taken:
                 people.append(_Person(b, np.zeros(2)))
-        self._people = people
+        old, self._people = self._people, people
+        return {k: old[i] for i, k in matched.items()}
 
 
 def _stood_still(p: _Person) -> bool:
