@@ -392,3 +392,15 @@ def test_a_wide_box_trotting_past_a_still_camera_is_no_person(w: int, h: int, le
               for t in range(30)]
     assert scores[0] == 0.8  # (not before the trail shows the speed)
     assert (scores[-1] < 0.5) == animal
+
+
+def test_an_animal_stays_one_while_it_leaves_the_view() -> None:
+    """Once seen trotting past, a box stays an animal while the frame's edge cuts it (one edge
+    of its box stands still there, so its box no longer shows the speed)."""
+    keep = MergeKeeper(30.0)
+    for t in range(45):
+        x = int(round(60 - 1.8 * t))
+        box = (x, 100, 34, 24) if x > 0 else (0, 100, 34 + x, 24)  # then at the left edge, going out
+        out = keep.apply([_blob(*box)], (256, 320), still=True)
+        if t >= 20:
+            assert out[0].score < 0.5, box

@@ -95,6 +95,7 @@ LEFTOVER_FILL = 0.4
 ANIMAL_SPEED = 1.0
 ANIMAL_ASPECT = 1.25
 ANIMAL_CAP = 0.45
+ANIMAL_FRAMES = 6  # of clean matches in the trail, for the speed
 # A blob this many times one remembered walker's box, with such a leftover beside, above or below
 # them, is the walker and someone no one remembered.
 JOIN_AREA = 2.0
@@ -108,6 +109,7 @@ class _Person:
     misses: int = 0
     merged: int = 0  # consecutive frames spent inside a merge
     trail: list = field(default_factory=list)  # (frame, box) of the last clean matches
+    animal: bool = False  # seen trotting past (``MergeKeeper._quadruped``)
 
     def predicted(self) -> np.ndarray:
         b = self.box.copy()
@@ -175,8 +177,10 @@ class MergeKeeper:
         self._complete(out, cut_from, preds)
         seen = self._remember(out, cut_from, preds, left)
         if still:
-            out = [replace(b, score=min(b.score, ANIMAL_CAP)) if k in seen and self._quadruped(seen[k]) else b
-                   for k, b in enumerate(out)]
+            for k, p in seen.items():
+                p.animal = p.animal or self._quadruped(p)  # (also once half out of view, leaving)
+                if p.animal:
+                    out[k] = replace(out[k], score=min(out[k].score, ANIMAL_CAP))
         return out
 
     def _complete(self, out: list[Blob], cut_from: list[int | None], preds: list[np.ndarray]) -> None:
@@ -275,10 +279,10 @@ class MergeKeeper:
         return (part, extra) if extra else None
 
     def _quadruped(self, p: _Person) -> bool:
-        """Is ``p`` ANIMAL_ASPECT times wider than tall over a full trail and faster than
+        """Is ``p`` ANIMAL_ASPECT times wider than tall over its trail (ANIMAL_FRAMES at least) and faster than
         ANIMAL_SPEED of its length a second: an animal trotting past (a person that wide lies or
         crawls, far slower)?"""
-        if len(p.trail) < VELOCITY_FRAMES:
+        if len(p.trail) < ANIMAL_FRAMES:
             return False
         w = median([b[2] for _, b in p.trail])
         h = median([b[3] for _, b in p.trail])
