@@ -269,7 +269,7 @@ class MergeKeeper:
         joins someone standing still is a passer-by's limb as often as a person."""
         p = self._people[i]
         if (blob.box_xywh[2] * blob.box_xywh[3] < JOIN_AREA * q[2] * q[3] or q[3] < UPRIGHT * q[2]
-                or len(p.trail) < SETTLED_FRAMES or float(np.hypot(*p.vel)) < PART_SPEED * max(q[2], 1.0) / self.fps):
+                or len(p.trail) < SETTLED_FRAMES or float(np.hypot(*p.vel)) < self._walking(p)):
             return None
         part = _clip(blob, q)
         if part is None:
@@ -279,9 +279,9 @@ class MergeKeeper:
         return (part, extra) if extra else None
 
     def _quadruped(self, p: _Person) -> bool:
-        """Is ``p`` ANIMAL_ASPECT times wider than tall over its trail (ANIMAL_FRAMES at least) and faster than
-        ANIMAL_SPEED of its length a second: an animal trotting past (a person that wide lies or
-        crawls, far slower)?"""
+        """Is ``p`` ANIMAL_ASPECT times wider than tall over its trail (of ANIMAL_FRAMES at least)
+        and faster than ANIMAL_SPEED of its length a second: an animal trotting past (a person
+        that wide lies or crawls, far slower)?"""
         if len(p.trail) < ANIMAL_FRAMES:
             return False
         w = median([b[2] for _, b in p.trail])
@@ -302,8 +302,13 @@ class MergeKeeper:
         a, b = self._people[i], self._people[k]
         if len(a.trail) < VELOCITY_FRAMES or _stood_still(a):
             return True
-        fast = PART_SPEED * max(a.box[2], 1.0) / self.fps
+        fast = self._walking(a)
         return float(np.hypot(*a.vel)) < fast or float(np.hypot(*(a.vel - b.vel))) < fast
+
+    def _walking(self, p: _Person) -> float:
+        """The speed (px/frame) from which ``p`` walks on their own: PART_SPEED of their width a
+        second."""
+        return PART_SPEED * max(p.box[2], 1.0) / self.fps
 
     @staticmethod
     def _is_one(blob: np.ndarray, boxes: list[np.ndarray]) -> bool:
