@@ -404,3 +404,14 @@ def test_an_animal_stays_one_while_it_leaves_the_view() -> None:
         out = keep.apply([_blob(*box)], (256, 320), still=True)
         if t >= 20:
             assert out[0].score < 0.5, box
+
+
+def test_a_head_and_shoulders_walking_past_is_no_animal() -> None:
+    """A walker seen only by head and shoulders (above a wall: a box wider than tall at walking
+    speed) is no animal: their outline rises to a head in its middle."""
+    keep = MergeKeeper(30.0)
+    for t in range(30):
+        x = int(round(40 + 2.0 * t))
+        blob = _merged([(x, 110, 34, 14), (x + 11, 100, 12, 10)])  # shoulders, head between them
+        out = keep.apply([blob], (256, 320), still=True)
+    assert out[0].score >= 0.5

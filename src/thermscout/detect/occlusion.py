@@ -96,6 +96,9 @@ ANIMAL_SPEED = 1.0
 ANIMAL_ASPECT = 1.25
 ANIMAL_CAP = 0.45
 ANIMAL_FRAMES = 6  # of clean matches in the trail, for the speed
+# ... but not a blob whose outline rises this much of its height in its middle third above both
+# outer thirds: a head between shoulders (a walker seen only above a wall).
+HEAD_RISE = 0.2
 # A blob this many times one remembered walker's box, with such a leftover beside, above or below
 # them, is the walker and someone no one remembered.
 JOIN_AREA = 2.0
@@ -178,7 +181,8 @@ class MergeKeeper:
         seen = self._remember(out, cut_from, preds, left)
         if still:
             for k, p in seen.items():
-                p.animal = p.animal or self._quadruped(p)  # (also once half out of view, leaving)
+                # (kept once half out of view, leaving)
+                p.animal = p.animal or (self._quadruped(p) and not _head_and_shoulders(out[k].mask))
                 if p.animal:
                     out[k] = replace(out[k], score=min(out[k].score, ANIMAL_CAP))
         return out
@@ -497,6 +501,17 @@ def _stacked(a: np.ndarray, b: np.ndarray) -> bool:
     if min(a[3] / max(a[2], 1e-9), b[3] / max(b[2], 1e-9)) >= UPRIGHT:
         return False
     return ox >= STACKED_X_FRAC * min(a[2], b[2]) and oy < STACKED_Y_FRAC * min(a[3], b[3])
+
+
+def _head_and_shoulders(mask: np.ndarray) -> bool:
+    """Does the outline of ``mask`` rise in its middle third by HEAD_RISE of its height above both
+    outer thirds (a head between shoulders; an animal's head and rump are at its ends)?"""
+    h, w = mask.shape
+    if w < 3:
+        return False
+    top = np.where(mask.any(axis=0), np.argmax(mask, axis=0), h)
+    a, b = w // 3, w - w // 3
+    return min(int(top[:a].min()), int(top[b:].min())) - int(top[a:b].min()) >= HEAD_RISE * h
 
 
 def _apart(a, b) -> bool:
