@@ -181,7 +181,7 @@ class MergeKeeper:
         seen = self._remember(out, cut_from, preds, left)
         if still:
             for k, p in seen.items():
-                # (kept once half out of view, leaving)
+                # (an animal stays one, also half out of view on its way out)
                 p.animal = p.animal or (self._quadruped(p) and not _head_and_shoulders(out[k].mask))
                 if p.animal:
                     out[k] = replace(out[k], score=min(out[k].score, ANIMAL_CAP))
