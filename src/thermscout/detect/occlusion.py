@@ -496,8 +496,7 @@ def _step(old: np.ndarray, new: np.ndarray) -> np.ndarray:
 def _stacked(a: np.ndarray, b: np.ndarray) -> bool:
     """Is one box above the other, in the same columns (head and legs of one person cut apart)?
     Not when both are as upright as a whole person (a far one standing above a near one's head)."""
-    ox = min(a[0] + a[2], b[0] + b[2]) - max(a[0], b[0])
-    oy = min(a[1] + a[3], b[1] + b[3]) - max(a[1], b[1])
+    ox, oy = _shared(a, b)
     if min(a[3] / max(a[2], 1e-9), b[3] / max(b[2], 1e-9)) >= UPRIGHT:
         return False
     return ox >= STACKED_X_FRAC * min(a[2], b[2]) and oy < STACKED_Y_FRAC * min(a[3], b[3])
@@ -514,11 +513,16 @@ def _head_and_shoulders(mask: np.ndarray) -> bool:
     return min(int(top[:a].min()), int(top[b:].min())) - int(top[a:b].min()) >= HEAD_RISE * h
 
 
+def _shared(a, b) -> tuple[float, float]:
+    """The columns and the rows (counts, negative when apart) two boxes share."""
+    return (min(a[0] + a[2], b[0] + b[2]) - max(a[0], b[0]),
+            min(a[1] + a[3], b[1] + b[3]) - max(a[1], b[1]))
+
+
 def _apart(a, b) -> bool:
     """Do boxes ``a`` and ``b`` share under STACKED_Y_FRAC of the shorter one's rows, or of the
     narrower one's columns?"""
-    oy = min(a[1] + a[3], b[1] + b[3]) - max(a[1], b[1])
-    ox = min(a[0] + a[2], b[0] + b[2]) - max(a[0], b[0])
+    ox, oy = _shared(a, b)
     return oy < STACKED_Y_FRAC * min(a[3], b[3]) or ox < STACKED_Y_FRAC * min(a[2], b[2])
 
 
