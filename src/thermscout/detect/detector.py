@@ -25,6 +25,7 @@ from thermscout.detect.flow import (
     refined_moments,
 )
 from thermscout.detect.fusion import Blob, fuse, split_people
+from thermscout.detect.heights import HeightModel
 from thermscout.detect.motion import MOVING_LEAVE_PX, ModeSwitch, Reduced, ShiftEstimator, compensate, valid_mask
 from thermscout.detect.occlusion import MergeKeeper
 from thermscout.detect.parts import absorb_parts
@@ -156,6 +157,7 @@ class Detector:
         self.side_view = side_view
         self._confirm = Confirmer()
         self._merges = MergeKeeper(self.fps)
+        self._heights = HeightModel()
         # Subtract the frame one paper frame interval (1/5 s) back, so θ = 20 sees the motion
         # the paper's 5 fps camera saw, at any frame rate.
         self.diff_lag = max(1, int(round(self.fps / PAPER_FPS)))
@@ -178,6 +180,7 @@ class Detector:
         self._switch.reset()
         self._shift.reset()
         self._merges.reset()
+        self._heights.reset()
         self._confirm.reset()
         self.camera_shift: tuple[float, float] | None = None
         self.motion_frac = np.zeros(0)
@@ -356,10 +359,16 @@ class Detector:
 
     def _finish(self, frame: Frame, blobs: list[Blob], view: GroundView | None,
                 heat: np.ndarray | None, side: bool) -> Detections:
+        still = self.mode != "single" and self.mode_now == "still"
+        if not still:
+            self._heights.reset()  # (a camera that moved sees another ground)
         if self.split:
             blobs = split_people(blobs, heat)
         if self.keep_merges and self.mode != "single":
-            blobs = self._merges.apply(blobs, frame.shape, still=self.mode_now == "still")
+            blobs = self._merges.apply(blobs, frame.shape, still=still,
+                                       heights=self._heights if still and self.split else None)
+            if still:
+                self._heights.learn(self._merges.walkers, frame.shape)
         if side:  # (from above a person beside a car lies in its box)
             blobs = absorb_parts(blobs)
         if view is not None and blobs:

@@ -265,12 +265,13 @@ def split_people(blobs: list[Blob], heat: np.ndarray | None = None) -> list[Blob
             part = np.zeros_like(b.mask)
             part[:, c0:c1] = b.mask[:, c0:c1]
             if part.any():
-                box, m = _tight((x, y, w, h), part)
+                box, m = tight((x, y, w, h), part)
                 out.append(Blob(box, m, b.score, b.motion_frac))
     return out
 
 
-def _tight(box: tuple[int, int, int, int], m: np.ndarray) -> tuple[tuple[int, int, int, int], np.ndarray]:
+def tight(box: tuple[int, int, int, int], m: np.ndarray) -> tuple[tuple[int, int, int, int], np.ndarray]:
+    """The box and crop of mask ``m`` (of a blob at ``box``) tightened to its pixels."""
     rows = np.flatnonzero(m.any(axis=1))
     cols = np.flatnonzero(m.any(axis=0))
     y0, y1, x0, x1 = rows[0], rows[-1] + 1, cols[0], cols[-1] + 1

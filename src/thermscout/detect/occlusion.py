@@ -26,6 +26,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field, replace
 from statistics import median
+from typing import TYPE_CHECKING
 
 import cv2
 import numpy as np
@@ -33,6 +34,9 @@ import numpy as np
 from thermscout.boxes import inside_fraction, intersection, intersection_matrix, iou, iou_matrix, overlap_box
 from thermscout.detect.confirm import OPERATING_SCORE
 from thermscout.detect.fusion import Blob
+
+if TYPE_CHECKING:
+    from thermscout.detect.heights import HeightModel
 
 # Frames a person must be seen on their own before a merge is cut back into them.
 MIN_AGE = 5
@@ -130,14 +134,18 @@ class MergeKeeper:
         self._people: list[_Person] = []
         self._shape = (0, 0)
         self._t = 0
+        self.walkers: list[np.ndarray] = []
 
     def reset(self) -> None:
         self._people = []
+        self.walkers = []
 
-    def apply(self, blobs: list[Blob], shape: tuple[int, int], *, still: bool = False) -> list[Blob]:
+    def apply(self, blobs: list[Blob], shape: tuple[int, int], *, still: bool = False,
+              heights: HeightModel | None = None) -> list[Blob]:
         """``blobs`` of a frame of ``shape`` (H, W) with merges cut back into the people they
         swallowed; updates the memory.  ``still``: the camera stands still, so a box's motion is
-        its own (``_quadruped``)."""
+        its own (``_quadruped``).  ``heights``: the still camera's person heights, which cut a
+        blob the memory leaves whole into a far and a near person (``heights.py``)."""
         self._shape = shape
         self._t += 1
         preds = [p.predicted() for p in self._people]
@@ -158,8 +166,9 @@ class MergeKeeper:
                     cut_from.append(None)
                 continue
             if len(inside) < 2:
-                out.append(b)
-                cut_from.append(None)
+                pieces = (heights.cut(b, shape) if heights is not None else None) or [b]
+                out.extend(pieces)
+                cut_from.extend([None] * len(pieces))
                 continue
             parts = [(i, _clip(b, preds[i])) for i in inside]
             parts = [(i, p) for i, p in parts if p is not None]
@@ -179,6 +188,11 @@ class MergeKeeper:
                 cut_from.append(None)
         self._complete(out, cut_from, preds)
         seen = self._remember(out, cut_from, preds, left)
+        # People walking on their own this frame (``walkers``): no cut, no merge, a full trail.
+        self.walkers = [np.asarray(out[k].box_xywh, dtype=np.float64) for k, p in seen.items()
+                        if cut_from[k] is None and k not in left and out[k].score >= OPERATING_SCORE
+                        and not p.merged and not p.animal and len(p.trail) >= SETTLED_FRAMES
+                        and float(np.hypot(*p.vel)) >= self._walking(p)]
         if still:
             for k, p in seen.items():
                 # (an animal stays one, also half out of view on its way out)

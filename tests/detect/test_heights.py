@@ -1,0 +1,137 @@
+"""A still camera's person heights learned from walkers, and the cut of a far person from a near one."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from thermscout.boxes import iou
+from thermscout.detect import Detector
+from thermscout.detect.fusion import Blob
+from thermscout.detect.heights import HeightModel
+from thermscout.types import Frame, Units
+
+SHAPE = (256, 320)
+K, V0 = 0.45, 100.0  # the ground of these tests: h = K (foot - V0)
+
+
+def _box(x: float, foot: float, k: float = K, v0: float = V0) -> tuple[int, int, int, int]:
+    """The box of a standing person whose feet are at row ``foot`` (a third as wide as tall)."""
+    h = int(round(k * (foot - v0)))
+    return int(round(x)), int(round(foot)) - h, max(1, h // 3), h
+
+
+def _taught(k: float = K, v0: float = V0, feet: tuple[float, float] = (150.0, 240.0), seed: int = 0) -> HeightModel:
+    """A model fed walkers at feet rows across ``feet`` for 200 frames: 3 % spread of heights,
+    and a quarter of the samples wrong (merged pairs 1.5x as tall, hidden feet 0.6x)."""
+    rng = np.random.default_rng(seed)
+    model = HeightModel()
+    for _ in range(200):
+        boxes = []
+        for foot in rng.uniform(*feet, size=3):
+            x, y, w, h = _box(rng.uniform(20, 280), foot, k, v0)
+            h2 = h * rng.normal(1.0, 0.03) * rng.choice([1.0, 1.5, 0.6], p=[0.75, 0.125, 0.125])
+            boxes.append(np.array([x, y + h - h2, w, h2]))
+        model.learn(boxes, SHAPE)
+    return model
+
+
+def test_the_fit_recovers_the_ground_from_walkers_with_wrong_samples_among_them() -> None:
+    model = _taught()
+    assert model.fit is not None
+    k, v0 = model.fit
+    assert abs(k - K) < 0.02 and abs(v0 - V0) < 3.0
+    assert abs(model.height(200.0) - K * 100.0) < 1.5
+    # a person whose head is at row 144 stands with their feet at 180: 36 px tall
+    assert abs(model.height_below(144.0) - 36.0) < 1.5
+
+
+@pytest.mark.parametrize("case", ["one row", "head height", "too few"])
+def test_no_fit_without_rows_to_span_or_with_the_camera_at_head_height(case: str) -> None:
+    """Walkers all at one distance give no slope; a camera at head height (heads on one row)
+    sees no one above another; a few dozen samples are no fit yet."""
+    if case == "one row":
+        model = _taught(feet=(200.0, 204.0))
+    elif case == "head height":
+        model = _taught(k=0.95, v0=60.0)
+    else:
+        model = HeightModel()
+        for t in range(40):
+            model.learn([np.array(_box(100 + t, 150 + 2 * t), float)], SHAPE)
+    assert model.fit is None
+    assert model.height(200.0) is None
+
+
+def _blob(boxes: list[tuple[int, int, int, int]]) -> Blob:
+    """One blob of ellipses filling ``boxes`` (people merged in the image)."""
+    x0, y0 = min(b[0] for b in boxes), min(b[1] for b in boxes)
+    x1, y1 = max(b[0] + b[2] for b in boxes), max(b[1] + b[3] for b in boxes)
+    yy, xx = np.mgrid[y0:y1, x0:x1]
+    m = np.zeros((y1 - y0, x1 - x0), bool)
+    for x, y, w, h in boxes:
+        m |= ((xx - x - (w - 1) / 2) / (w / 2)) ** 2 + ((yy - y - (h - 1) / 2) / (h / 2)) ** 2 <= 1.0
+    return Blob((x0, y0, x1 - x0, y1 - y0), m, 1.0)
+
+
+def test_a_far_person_above_a_near_ones_head_is_cut_from_them() -> None:
+    model = _taught()
+    near, far = _box(100, 220), _box(103, 180)  # far: feet hidden behind the near one
+    parts = model.cut(_blob([near, far]), SHAPE)
+    assert parts is not None and len(parts) == 2
+    got = [p.box_xywh for p in parts]
+    assert max(iou(far, g) for g in got) >= 0.7 and max(iou(near, g) for g in got) >= 0.7
+
+
+@pytest.mark.parametrize("case", ["alone", "arms up", "lying", "bottom edge", "no fit"])
+def test_one_person_is_not_cut(case: str) -> None:
+    """A person of the expected height, one with raised arms (1.2x as tall), one lying (wider
+    than tall): kept whole; so is a far-and-near pair cut by the frame's bottom edge (the feet
+    are out of view), and any blob before the model has a fit."""
+    model = HeightModel() if case == "no fit" else _taught()
+    x, y, w, h = _box(100, 220)
+    if case == "alone" or case == "no fit":
+        blob = _blob([(x, y, w, h)] if case == "alone" else [_box(100, 220), _box(103, 180)])
+    elif case == "arms up":
+        blob = _blob([(x, y, w, h), (x + 1, y - int(0.2 * h), 2, int(0.4 * h)), (x + w - 3, y - int(0.2 * h), 2, int(0.4 * h))])
+    elif case == "lying":
+        blob = _blob([(x - 30, 220 - 14, 60, 14)])
+    else:
+        near, far = _box(100, 256), _box(103, 200)
+        blob = _blob([near, far])
+        blob = Blob(blob.box_xywh, blob.mask, 1.0)
+    assert model.cut(blob, SHAPE) is None
+
+
+def _stream(n: int, pair_from: int) -> tuple[list[Frame], list[tuple[int, int, int, int]]]:
+    """Walkers crossing a still camera's view alone at two distances; from frame ``pair_from`` a
+    far and a near person walk in together, the far one's head above the near one's (one blob
+    from the first frame).  Returns the frames and the pair's boxes in the last frame."""
+    rng = np.random.default_rng(5)
+    h, w = SHAPE
+    yy, xx = np.mgrid[0:h, 0:w]
+    frames = []
+    pair: list[tuple[int, int, int, int]] = []
+    for t in range(n):
+        f = np.full((h, w), 288.0, np.float32) + rng.normal(0, 0.05, (h, w)).astype(np.float32)
+        people = [_box(20 + 1.5 * t, 170), _box(290 - 1.2 * t, 235)]
+        if t >= pair_from:
+            s = t - pair_from
+            pair = [_box(40 + 1.4 * s, 186), _box(36 + 1.4 * s, 225)]
+            people += pair
+        for x, y, bw, bh in people:
+            body = ((xx - x - (bw - 1) / 2) / (bw / 2)) ** 2 + ((yy - y - (bh - 1) / 2) / (bh / 2)) ** 2 <= 1.0
+            f[body] = 304.0
+        frames.append(Frame(f, t / 30.0, Units.KELVIN, t))
+    return frames, pair
+
+
+def test_a_pair_walking_in_one_above_the_other_is_found_as_two() -> None:
+    """The detector learns the ground from the walkers, then reports the pair that never showed
+    apart as two people."""
+    frames, pair = _stream(200, 150)
+    det = Detector(mode="still", fps=30.0)
+    for f in frames:
+        out = det.update(f)
+    assert det._heights.fit is not None
+    got = [tuple(b) for b, s in zip(out.boxes_xywh, out.scores) if s >= 0.5]
+    assert all(max(iou(p, g) for g in got) >= 0.5 for p in pair), (pair, got)
