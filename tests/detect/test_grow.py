@@ -132,6 +132,38 @@ def test_a_head_level_with_a_neighbours_shoulders_is_split_by_the_faces():
     assert split_columns(walker.astype(np.uint8), heat) == []
 
 
+def test_people_at_different_depths_are_split_where_both_fill_the_column():
+    """A near person's crown just above a farther one's shoulders, beside them: the columns
+    where the two overlap hold the far one's shoulder and the near one's legs, a pixel more
+    than the near one's fullest column.  The faces still tell them apart."""
+    m = np.zeros((61, 32), bool)
+    m[18:61, 1:15] = True    # near person, shoulders to feet
+    m[50:61, 6:11] = False   # ... the gap between their legs, under the head
+    m[10:18, 6:11] = True    # near head
+    m[11:56, 11:32] = True   # far person, shoulders to feet (higher: farther away)
+    m[0:11, 19:26] = True    # far head
+    heat = np.where(m, 302.0, 293.0).astype(np.float32)  # clothing
+    heat[10:18, 6:11] = 306.0                            # faces
+    heat[0:9, 19:26] = 306.0
+    cuts = split_columns(m.astype(np.uint8), heat)
+    assert len(cuts) == 1 and 11 <= cuts[0] <= 19
+
+
+def test_a_hand_held_at_shoulder_height_is_not_a_second_face():
+    """One person, a hand held out at the height of their shoulder: warm skin at the head and
+    at the hand, clothing between, but the outline runs flat from the shoulder to the hand (no
+    dip, however shallow, before a second crown): one person."""
+    m = np.zeros((61, 34), bool)
+    m[12:61, 2:24] = True    # shoulders to feet
+    m[50:61, 11:15] = False  # between the legs
+    m[0:12, 9:17] = True     # head
+    m[12:20, 24:33] = True   # the arm held out, the hand at its end
+    heat = np.where(m, 302.0, 293.0).astype(np.float32)  # clothing
+    heat[0:10, 9:17] = 306.0   # face
+    heat[12:20, 29:33] = 305.5  # hand
+    assert split_columns(m.astype(np.uint8), heat) == []
+
+
 def test_a_neck_crossing_a_hot_edge_keeps_head_and_body_one_person():
     t = _room(5)
     t[120:180, 100:220] = 340.0                 # a hot engine

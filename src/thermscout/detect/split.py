@@ -14,7 +14,8 @@ top ``CROWN_FRAC`` of the blob below its outline) reaches a face's warmth on a c
 of the blob on each side, the crown at the cut only clothing's (under half-way from the blob's
 median to the cooler face).  Two people of different height standing close leave little or no
 dip (the nearer one's head level with the farther one's shoulders), but a shoulder is never as
-warm as the two faces beside it.
+warm as the two faces beside it.  The outline must still fall at the cut, however little: a
+hand held out at shoulder height leaves it flat between the face and the hand.
 """
 
 from __future__ import annotations
@@ -26,6 +27,9 @@ PEAK_FRAC = 0.25
 MIN_PART_FRAC = 0.2  # of the blob height: the narrowest part a cut may leave
 MIN_HEIGHT_PX = 16
 VALLEY_FRAC = 1.0
+# ... and with the heat a column may count this much more: people at different depths overlap
+# there (the far one's shoulder above the near one's head, the near one's legs below it).
+VALLEY_HEAT = 1.02
 # An upright person (arms down, legs apart) is at most this wide for its height.
 PART_ASPECT = 0.8
 # With the heat (module docstring): the crown's depth as a fraction of the blob height, and how
@@ -65,10 +69,11 @@ def split_columns(mask: np.ndarray, heat: np.ndarray | None = None) -> list[int]
         dip = min(left.max(), right.max()) - top[c]
         valley = count[c] < VALLEY_FRAC * min(count[start:c].max(), count[c:].max())
         deep = dip >= DIP_FRAC * h
-        if not deep and heat is not None and dip >= 0:  # (c between two peaks)
+        if not deep and heat is not None and dip > 0:  # (an outline falling at c: a plateau is no gap)
             if crown is None:
                 crown = _crowns(mask, heat, first, filled)
             deep = _cool_between(crown, high, start, c)
+            valley = count[c] < VALLEY_HEAT * min(count[start:c].max(), count[c:].max())
         if not deep or not valley:
             break
         cuts.append(c)
