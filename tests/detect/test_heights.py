@@ -135,3 +135,12 @@ def test_a_pair_walking_in_one_above_the_other_is_found_as_two() -> None:
     assert det._heights.fit is not None
     got = [tuple(b) for b, s in zip(out.boxes_xywh, out.scores) if s >= 0.5]
     assert all(max(iou(p, g) for g in got) >= 0.5 for p in pair), (pair, got)
+
+
+def test_the_papers_fusion_learns_no_heights() -> None:
+    """The paper's fusion reports motion regions, whose boxes do not follow the ground."""
+    frames, _ = _stream(160, 150)
+    det = Detector(mode="still", fps=30.0, paper_fusion=True)
+    for f in frames:
+        det.update(f)
+    assert det._heights.fit is None

@@ -360,15 +360,17 @@ class Detector:
     def _finish(self, frame: Frame, blobs: list[Blob], view: GroundView | None,
                 heat: np.ndarray | None, side: bool) -> Detections:
         still = self.mode != "single" and self.mode_now == "still"
-        if not still:
+        # The ground's heights: from a still camera, learned from the heat blobs of walkers (the
+        # paper's fusion reports motion regions, whose boxes do not follow the ground).
+        heights = self._heights if still and self.split and not self.paper_fusion else None
+        if heights is None:
             self._heights.reset()  # (a camera that moved sees another ground)
         if self.split:
             blobs = split_people(blobs, heat)
         if self.keep_merges and self.mode != "single":
-            blobs = self._merges.apply(blobs, frame.shape, still=still,
-                                       heights=self._heights if still and self.split else None)
-            if still:
-                self._heights.learn(self._merges.walkers, frame.shape)
+            blobs = self._merges.apply(blobs, frame.shape, still=still, heights=heights)
+            if heights is not None:
+                heights.learn(self._merges.walkers, frame.shape)
         if side:  # (from above a person beside a car lies in its box)
             blobs = absorb_parts(blobs)
         if view is not None and blobs:
