@@ -7,7 +7,7 @@ within some 10 %).  The fit comes from people who walk alone in view (``MergeKee
 they cover many rows, and a seated person or a warm fixture is no sample.
 
 From a camera above head height (k < 1) a farther person's head shows above a nearer one's,
-and the two make one blob too tall for its bottom row: ``split`` cuts it into the near person
+and the two make one blob too tall for its bottom row: ``cut`` parts it into the near person
 (the expected height up from the bottom row) and the far one (from the top row down by the
 height that a person whose head is there has, k (t - v0) / (1 - k)).  A person lying,
 crouching or half hidden is shorter than expected, never taller, so only a blob STACK_RATIO

@@ -145,7 +145,8 @@ class MergeKeeper:
         """``blobs`` of a frame of ``shape`` (H, W) with merges cut back into the people they
         swallowed; updates the memory.  ``still``: the camera stands still, so a box's motion is
         its own (``_quadruped``).  ``heights``: the still camera's person heights, which cut a
-        blob the memory leaves whole into a far and a near person (``heights.py``)."""
+        blob the memory leaves whole into a far and a near person (``heights.py``); with it,
+        ``walkers`` holds the boxes of the people seen walking alone this frame."""
         self._shape = shape
         self._t += 1
         preds = [p.predicted() for p in self._people]
@@ -188,11 +189,13 @@ class MergeKeeper:
                 cut_from.append(None)
         self._complete(out, cut_from, preds)
         seen = self._remember(out, cut_from, preds, left)
-        # People walking on their own this frame (``walkers``): no cut, no merge, a full trail.
-        self.walkers = [np.asarray(out[k].box_xywh, dtype=np.float64) for k, p in seen.items()
-                        if cut_from[k] is None and k not in left and out[k].score >= OPERATING_SCORE
-                        and not p.merged and not p.animal and len(p.trail) >= SETTLED_FRAMES
-                        and float(np.hypot(*p.vel)) >= self._walking(p)]
+        # People walking on their own this frame (``walkers``, what ``heights`` learns from): no
+        # cut, no merge, a full trail.
+        self.walkers = [] if heights is None else [
+            np.asarray(out[k].box_xywh, dtype=np.float64) for k, p in seen.items()
+            if cut_from[k] is None and k not in left and out[k].score >= OPERATING_SCORE
+            and not p.merged and not p.animal and len(p.trail) >= SETTLED_FRAMES
+            and float(np.hypot(*p.vel)) >= self._walking(p)]
         if still:
             for k, p in seen.items():
                 # (an animal stays one, also half out of view on its way out)
