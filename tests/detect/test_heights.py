@@ -96,9 +96,7 @@ def test_one_person_is_not_cut(case: str) -> None:
     elif case == "lying":
         blob = _blob([(x - 30, 220 - 14, 60, 14)])
     else:
-        near, far = _box(100, 256), _box(103, 200)
-        blob = _blob([near, far])
-        blob = Blob(blob.box_xywh, blob.mask, 1.0)
+        blob = _blob([_box(100, 256), _box(103, 200)])  # (cut were it clear of the edge)
     assert model.cut(blob, SHAPE) is None
 
 
