@@ -21,6 +21,7 @@ from collections import deque
 import numpy as np
 
 from thermscout.detect.fusion import Blob, tight
+from thermscout.detect.occlusion import UPRIGHT  # samples: boxes as upright as a standing person
 
 # Samples (foot row, height) kept, and how many before a fit; refit every FIT_EVERY frames.
 MAX_SAMPLES = 900
@@ -41,8 +42,6 @@ MIN_HEIGHT_PX = 12
 STACK_RATIO = 1.3
 MAX_RATIO = 2.5
 REST_FRAC = 0.25
-# Samples only from boxes this many times taller than wide (standing or walking).
-UPRIGHT = 1.8
 
 
 class HeightModel:
