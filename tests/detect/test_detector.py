@@ -406,6 +406,46 @@ def test_legs_crossing_a_hot_engine_stay_with_the_body():
     assert best >= 0.8, dets.boxes_xywh
 
 
+def test_thin_legs_striding_across_a_hot_engine_stay_with_the_body():
+    """A walker's two legs, 4 px each and apart in mid-stride, cross a 70 °C engine: every leg
+    pixel lies within the skin band of the blurred, too-warm edges on both sides.  Body pixels in
+    a gap of the hot object are not cut off as that band, or the person ends at the engine's top."""
+    rng = np.random.default_rng(6)
+    yy, xx = np.mgrid[0:256, 0:320]
+    img = np.full((256, 320), 281.0, np.float32)  # a cold night
+    img[130:160, 60:260] = 343.0  # the engine
+    img[((xx - 160) / 4.0) ** 2 + ((yy - 100) / 5.0) ** 2 < 1] = 305.0  # head
+    img[((xx - 160) / 6.0) ** 2 + ((yy - 120) / 15.0) ** 2 < 1] = 296.0  # clothed torso
+    for x0, x1 in ((152, 156), (164, 168)):
+        img[128:166, x0:x1] = 296.0  # the legs, across the engine and below it
+    img[128:134, 154:166] = 296.0  # the hips
+    img = cv2.GaussianBlur(img, (0, 0), 0.8) + rng.normal(0, 0.05, img.shape).astype(np.float32)
+    truth = (152, 95, 16, 71)
+    dets = Detector(mode="single").update(Frame(img, 0.0, Units.KELVIN, 0))
+    best = max((_iou(tuple(b), truth) for b in dets.boxes_xywh), default=0.0)
+    assert best >= 0.8, dets.boxes_xywh
+
+
+def test_a_head_in_front_of_a_hot_window_is_no_glow():
+    """A small walker in clothing 3 K over the room, the head seen against a hot window (a gap
+    in it): the whole body lies within the window's glow reach and is cool, but the head's pixels
+    in front of the window are no glow fading from it.  Found, with the head."""
+    rng = np.random.default_rng(7)
+    yy, xx = np.mgrid[0:256, 0:320]
+    img = np.full((256, 320), 293.0, np.float32)  # a room
+    img[60:110, 120:240] = 345.0  # a sunlit window
+    img[((xx - 180) / 4.0) ** 2 + ((yy - 101) / 5.0) ** 2 < 1] = 305.0  # head, in front of it
+    img[104:110, 178:183] = 296.0  # neck
+    img[((xx - 180) / 6.0) ** 2 + ((yy - 116) / 8.0) ** 2 < 1] = 296.0  # body, below the sill
+    img[118:132, 175:178] = 296.0  # legs
+    img[118:132, 182:185] = 296.0
+    img = cv2.GaussianBlur(img, (0, 0), 0.8) + rng.normal(0, 0.05, img.shape).astype(np.float32)
+    truth = (175, 96, 10, 36)
+    dets = Detector(mode="single").update(Frame(img, 0.0, Units.KELVIN, 0))
+    best = max((_iou(tuple(b), truth) for b in dets.boxes_xywh), default=0.0)
+    assert best >= 0.8, dets.boxes_xywh
+
+
 def test_the_contrast_floor_rises_on_coarse_sensors():
     """A smooth scene's threshold is the 1 K floor at 320×256 and above, and rises with the
     square root of the pixel size below 256 px (coarse pixels mix a texture's patches, so its

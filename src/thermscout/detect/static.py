@@ -359,7 +359,7 @@ def static_blobs(
     if ties is not None:
         mask = cv2.morphologyEx(mask, cv2.MORPH_CLOSE, ties)
     any_hot = bool(hot.any())
-    removed = dropped = None
+    removed = dropped = front = None
     if GLOW_BAND_PX > 0 and any_hot:
         # The glow band right next to an incandescent pixel is dropped, so a person in front of a
         # hot object is not joined to it by that band.
@@ -393,7 +393,7 @@ def static_blobs(
             x, y, w, h = st0[i, :4]
             sub = eroded[by + y:by + y + h, bx + x:bx + x + w]
             sub[lab0[y:y + h, x:x + w] == i] = 255
-        mask = eroded if overheat is None else _apart(eroded, overheat)
+        mask = eroded if overheat is None else _apart(eroded, overheat, front)
     n, labels, stats = components(mask)
     area = stats[:, cv2.CC_STAT_AREA].astype(np.float64)
     fill = _fill(stats, dropped)  # of the seeds, before they grow
@@ -438,7 +438,7 @@ def static_blobs(
             used &= ~warm  # (too warm for a person whatever it is: fusion caps it)
         ids = np.flatnonzero(used)
         for i in ids[hot_within(spot_ii, stats[ids], reach)]:
-            halo[i] = _is_glow(labels, contrast, spot, i, stats[i], reach)
+            halo[i] = _is_glow(labels, contrast, spot, i, stats[i], reach, front)
         keep &= ~halo
         stats = stats.copy()
         stats[halo, cv2.CC_STAT_AREA] = 0
@@ -475,11 +475,15 @@ def _gaps(hot: np.ndarray, r: int) -> np.ndarray:
     return cv2.bitwise_or(cv2.morphologyEx(hot, cv2.MORPH_CLOSE, across), cv2.morphologyEx(hot, cv2.MORPH_CLOSE, down))
 
 
-def _apart(seeds: np.ndarray, overheat: np.ndarray) -> np.ndarray:
+def _apart(seeds: np.ndarray, overheat: np.ndarray, front: np.ndarray | None = None) -> np.ndarray:
     """``seeds`` without the pixels under ``MAX_SKIN_K`` within ``SKIN_BAND_PX`` of one past it:
     an object too warm for skin and the body touching it become two seeds (the watershed growth
-    shares the band out along the step between them)."""
+    shares the band out along the step between them).  Not those in ``front`` (a gap of the hot
+    object): legs striding across an engine are a few pixels wide, all of them in that band, and
+    without them the flood gives the legs to the background."""
     band = cv2.subtract(cv2.dilate(overheat, _chamfer_disc(SKIN_BAND_PX)), overheat)
+    if front is not None:
+        band = cv2.bitwise_and(band, cv2.compare(front, 0, cv2.CMP_EQ))
     return cv2.subtract(seeds, band)
 
 
@@ -602,22 +606,27 @@ def hot_distance(hot: np.ndarray, box: tuple[int, int, int, int], reach: int) ->
     return dist
 
 
-def _is_glow(labels: np.ndarray, contrast: np.ndarray, hot: np.ndarray, i: int, box: np.ndarray, reach: int) -> bool:
+def _is_glow(labels: np.ndarray, contrast: np.ndarray, hot: np.ndarray, i: int, box: np.ndarray, reach: int,
+             front: np.ndarray | None = None) -> bool:
     """Is blob ``i`` (``box`` its stats row) the glow round an incandescent spot?
 
     Glow lies mostly within ``reach`` pixels of the spot and fades within a few: a blob with half
     its pixels in reach and under ``GLOW_MIN_FAR`` of them beyond ``GLOW_FAR_PX``, or whose
     contrast there is under 1/``GLOW_DECAY`` of that nearer and under ``GLOW_BODY``, is glow.
     (A person in front of a hot engine has most of their pixels near it but keeps their warmth
-    away from it.)  The distances come from the blob's box widened by ``reach`` only: every hot
-    pixel within reach of the blob is in it, so they are those of the whole frame up to
-    ``reach`` (``hot_distance``).
+    away from it.)  Pixels in ``front`` (gaps of the hot object) are left out: glow fades out from
+    the spot, it does not fill a cool hole in it, so they are a body's (a head seen against a
+    hot window, warm and next to it).  The distances come from the blob's box widened by
+    ``reach`` only: every hot pixel within reach of the blob is in it, so they are those of the
+    whole frame up to ``reach`` (``hot_distance``).
     """
     x, y, w, h = (int(v) for v in box[:4])
     dist = hot_distance(hot, (x, y, w, h), reach)
     if dist is None:
         return False
     on = labels[y:y + h, x:x + w] == i
+    if front is not None:
+        on &= front[y:y + h, x:x + w] == 0
     d = dist[on]
     if d.size == 0 or np.count_nonzero(d <= reach) < 0.5 * d.size:
         return False
