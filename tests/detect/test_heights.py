@@ -9,6 +9,7 @@ from thermscout.boxes import iou
 from thermscout.detect import Detector
 from thermscout.detect.fusion import Blob
 from thermscout.detect.heights import HeightModel
+from thermscout.detect.occlusion import MergeKeeper
 from thermscout.types import Frame, Units
 
 SHAPE = (256, 320)
@@ -142,3 +143,31 @@ def test_the_papers_fusion_learns_no_heights() -> None:
     for f in frames:
         det.update(f)
     assert det._heights.fit is None
+
+
+def _rects(parts: list[tuple[int, int, int, int]], score: float = 1.0) -> Blob:
+    """One blob of filled rectangles."""
+    x0, y0 = min(p[0] for p in parts), min(p[1] for p in parts)
+    x1, y1 = max(p[0] + p[2] for p in parts), max(p[1] + p[3] for p in parts)
+    m = np.zeros((y1 - y0, x1 - x0), bool)
+    for x, y, w, h in parts:
+        m[y - y0:y - y0 + h, x - x0:x - x0 + w] = True
+    return Blob((x0, y0, x1 - x0, y1 - y0), m, score)
+
+
+@pytest.mark.parametrize("learned", [True, False])
+def test_a_near_person_under_a_far_walker_comes_out_whole_not_as_legs(learned: bool) -> None:
+    """A far walker the memory knows meets a nearer person whose head and shoulders lie within
+    the walker's box: what the walker's box leaves is the near one's legs.  With the ground's
+    heights the near person is reported to the height a person standing there has."""
+    model = _taught() if learned else None
+    keep = MergeKeeper(30.0)
+    for t in range(12):  # the far walker alone, feet at row 195 (43 px tall), 2 px a frame
+        keep.apply([_rects([(60 + 2 * t, 152, 20, 43)])], SHAPE, still=True, heights=model)
+    far, near = (84, 152, 20, 43), (84, 174, 22, 61)  # near: feet at 235, 61 px tall
+    torso, legs = (87, 174, 16, 21), (84, 195, 22, 40)  # (the torso within the walker's columns)
+    out = keep.apply([_rects([far, torso, legs])], SHAPE, still=True, heights=model)
+    boxes = [o.box_xywh for o in out]
+    assert max(iou(b, far) for b in boxes) >= 0.8, boxes
+    best = max(iou(b, near) for b in boxes)
+    assert (best >= 0.8) if learned else (best < 0.7), boxes

@@ -33,7 +33,7 @@ import numpy as np
 
 from thermscout.boxes import inside_fraction, intersection, intersection_matrix, iou, iou_matrix, overlap_box
 from thermscout.detect.confirm import OPERATING_SCORE
-from thermscout.detect.fusion import Blob
+from thermscout.detect.fusion import Blob, tight
 
 if TYPE_CHECKING:
     from thermscout.detect.heights import HeightModel
@@ -103,6 +103,9 @@ ANIMAL_FRAMES = 6  # of clean matches in the trail, for the speed
 # ... but not a blob whose outline rises this much of its height in its middle third above both
 # outer thirds: a head between shoulders (a walker seen only above a wall).
 HEAD_RISE = 0.2
+# A newcomer below a walker's box under this share of a person's height at its feet' row (a
+# still camera's ``HeightModel``) is the legs of someone whose upper body lies in that box.
+NEWCOMER_TALL = 0.75
 # A blob this many times one remembered walker's box, with such a leftover beside, above or below
 # them, is the walker and someone no one remembered.
 JOIN_AREA = 2.0
@@ -157,7 +160,7 @@ class MergeKeeper:
         left: set[int] = set()  # output blobs a cut left over
         for j, b in enumerate(blobs):
             inside = members.get(j, [])
-            joined = self._newcomers(b, inside[0], preds[inside[0]]) if len(inside) == 1 else None
+            joined = self._newcomers(b, inside[0], preds[inside[0]], heights) if len(inside) == 1 else None
             if joined:
                 out.append(joined[0])
                 cut_from.append(inside[0])
@@ -282,7 +285,8 @@ class MergeKeeper:
                     owner[i] = None
         return owner
 
-    def _newcomers(self, blob: Blob, i: int, q: np.ndarray) -> tuple[Blob, list[Blob]] | None:
+    def _newcomers(self, blob: Blob, i: int, q: np.ndarray,
+                   heights: HeightModel | None = None) -> tuple[Blob, list[Blob]] | None:
         """The part of ``blob`` in walker ``i``'s predicted box ``q`` and the upright people
         beside, above or below it whom no one remembered (a near person come out from behind
         others, under a far walker's feet), when the blob is JOIN_AREA times that box; else None.
@@ -295,7 +299,7 @@ class MergeKeeper:
         part = _clip(blob, q)
         if part is None:
             return None
-        extra = [e for e in _leftover(blob, [part])
+        extra = [_stood_up(blob, e, part.box_xywh, heights) for e in _leftover(blob, [part])
                  if _apart(e.box_xywh, part.box_xywh) and e.box_xywh[3] >= UPRIGHT * e.box_xywh[2]]
         return (part, extra) if extra else None
 
@@ -517,6 +521,24 @@ def _stacked(a: np.ndarray, b: np.ndarray) -> bool:
     if min(a[3] / max(a[2], 1e-9), b[3] / max(b[2], 1e-9)) >= UPRIGHT:
         return False
     return ox >= STACKED_X_FRAC * min(a[2], b[2]) and oy < STACKED_Y_FRAC * min(a[3], b[3])
+
+
+def _stood_up(blob: Blob, e: Blob, part: tuple[int, int, int, int], heights: HeightModel | None) -> Blob:
+    """Piece ``e`` of ``blob``, below ``part``: under NEWCOMER_TALL of a person's height at its
+    bottom row (``heights``) it is the legs of someone whose upper body lies in the part's box,
+    and it becomes the blob's pixels in its columns up to that height."""
+    x, y, w, h = e.box_xywh
+    if heights is None or y < part[1] + part[3]:
+        return e
+    t = heights.height(y + h)
+    if t is None or h >= NEWCOMER_TALL * t:
+        return e
+    bx, by = blob.box_xywh[:2]
+    top = max(by, y + h - int(round(t)))
+    m = np.zeros_like(blob.mask)
+    m[top - by:y + h - by, x - bx:x + w - bx] = blob.mask[top - by:y + h - by, x - bx:x + w - bx]
+    box, crop = tight(blob.box_xywh, m)
+    return Blob(box, crop, e.score, e.motion_frac)
 
 
 def _head_and_shoulders(mask: np.ndarray) -> bool:
