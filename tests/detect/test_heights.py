@@ -83,6 +83,19 @@ def test_a_far_person_above_a_near_ones_head_is_cut_from_them() -> None:
     assert max(iou(far, g) for g in got) >= 0.7 and max(iou(near, g) for g in got) >= 0.7
 
 
+def test_a_far_walker_seen_by_head_and_chest_above_a_near_one_gets_a_walkers_width() -> None:
+    """Above the near one's head only the far walker's head and chest show (8 px wide); their
+    striding arms and legs, 16 px wide, lie in the rows they share with the near one.  The far
+    box is as wide as the walkers the model learned from (a third of their height), not the
+    chest's width."""
+    model = _taught()
+    near, far = _box(98, 222), (100, 144, 16, 36)
+    parts = model.cut(_blob([near, (105, 144, 6, 8), (104, 150, 8, 18), (100, 167, 16, 13)]), SHAPE)
+    assert parts is not None and len(parts) == 2
+    got = [p.box_xywh for p in parts]
+    assert max(iou(far, g) for g in got) >= 0.7 and max(iou(near, g) for g in got) >= 0.9, got
+
+
 @pytest.mark.parametrize("case", ["alone", "arms up", "lying", "bottom edge", "no fit"])
 def test_one_person_is_not_cut(case: str) -> None:
     """A person of the expected height, one with raised arms (1.2x as tall), one lying (wider

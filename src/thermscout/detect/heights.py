@@ -9,7 +9,9 @@ they cover many rows, and a seated person or a warm fixture is no sample.
 From a camera above head height (k < 1) a farther person's head shows above a nearer one's,
 and the two make one blob too tall for its bottom row: ``cut`` parts it into the near person
 (the expected height up from the bottom row) and the far one (from the top row down by the
-height that a person whose head is there has, k (t - v0) / (1 - k)).  A person lying,
+height that a person whose head is there has, k (t - v0) / (1 - k); at least as wide as the
+walkers were for their height, since above the near one's head only the far one's head and chest
+show, their arms and legs lie in the rows the two share).  A person lying,
 crouching or half hidden is shorter than expected, never taller, so only a blob STACK_RATIO
 times too tall is cut.
 """
@@ -48,7 +50,7 @@ class HeightModel:
     """The row-to-height fit of a still camera (module docstring); ``reset`` when it moves."""
 
     def __init__(self) -> None:
-        self._samples: deque[tuple[float, float]] = deque(maxlen=MAX_SAMPLES)
+        self._samples: deque[tuple[float, float, float]] = deque(maxlen=MAX_SAMPLES)
         self.reset()
 
     def reset(self) -> None:
@@ -56,6 +58,7 @@ class HeightModel:
         self._since = 0
         self.fit: tuple[float, float] | None = None  # (k, v0)
         self._rows = (0.0, 0.0)  # foot rows the fit has seen
+        self.aspect = 0.0  # the fitted walkers' median width over height (their stride's mean)
 
     def learn(self, boxes: list[np.ndarray], shape: tuple[int, int]) -> None:
         """Add the boxes (x, y, w, h) of people seen walking alone in a frame of ``shape``
@@ -63,7 +66,7 @@ class HeightModel:
         h_img, w_img = shape
         for x, y, w, h in boxes:
             if h >= UPRIGHT * w and y > 1 and y + h < h_img - 1 and x > 1 and x + w < w_img - 1:
-                self._samples.append((float(y + h), float(h)))
+                self._samples.append((float(y + h), float(h), float(w)))
         self._since += 1
         if self._since >= FIT_EVERY and len(self._samples) >= MIN_SAMPLES:
             self._since = 0
@@ -71,7 +74,7 @@ class HeightModel:
 
     def _refit(self, h_img: int) -> None:
         a = np.array(self._samples)
-        foot, h = a[:, 0], a[:, 1]
+        foot, h, w = a[:, 0], a[:, 1], a[:, 2]
         keep = np.ones(len(a), bool)
         k = v0 = 0.0
         # Least squares, then again on the samples near it: merged pairs (too tall) and people
@@ -87,6 +90,7 @@ class HeightModel:
               and np.ptp(foot[keep]) >= MIN_SPAN * h_img)
         self.fit = (k, v0) if ok else None
         self._rows = (float(foot[keep].min()), float(foot[keep].max())) if ok else (0.0, 0.0)
+        self.aspect = float(np.median(w[keep] / h[keep])) if ok else 0.0
 
     def height(self, foot: float) -> float | None:
         """Expected height (px) of a person whose feet are at row ``foot``; None without a fit
@@ -128,7 +132,11 @@ class HeightModel:
         high = np.zeros_like(b.mask)
         if len(cols):
             rows = min(h, int(round(far)))
-            high[:rows, cols[0]:cols[-1] + 1] = b.mask[:rows, cols[0]:cols[-1] + 1]
+            c0, c1 = int(cols[0]), int(cols[-1]) + 1
+            grow = int(round(self.aspect * far)) - (c1 - c0)
+            if grow > 0:
+                c0, c1 = max(0, c0 - grow // 2), min(w, c1 + grow - grow // 2)
+            high[:rows, c0:c1] = b.mask[:rows, c0:c1]
         if not low.any() or not high.any():
             return None
         parts = []
