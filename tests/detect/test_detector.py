@@ -10,7 +10,7 @@ from thermscout.boxes import iou as _iou
 from thermscout.detect import DetectError, Detector, KOfN
 from thermscout.detect.static import kelvin_masks, masks_with_background
 from thermscout.errors import ConfigError, FrameError
-from thermscout.radiometry import kelvin_to_counts
+from thermscout.radiometry import kelvin_to_counts, to_display8
 from thermscout.synth import generate
 from thermscout.types import Detections, Frame, PlanckCalib, Units
 
@@ -406,13 +406,12 @@ def test_legs_crossing_a_hot_engine_stay_with_the_body():
     assert best >= 0.8, dets.boxes_xywh
 
 
-def test_thin_legs_striding_across_a_hot_engine_stay_with_the_body():
-    """A walker's two legs, 4 px each and apart in mid-stride, cross a 70 °C engine: every leg
-    pixel lies within the skin band of the blurred, too-warm edges on both sides.  Body pixels in
-    a gap of the hot object are not cut off as that band, or the person ends at the engine's top."""
+def _striding_across_an_engine() -> tuple[np.ndarray, tuple[int, int, int, int]]:
+    """A walker's two legs, 4 px each and apart in mid-stride, crossing a 70 °C engine on a cold
+    night (kelvin frame, the walker's box)."""
     rng = np.random.default_rng(6)
     yy, xx = np.mgrid[0:256, 0:320]
-    img = np.full((256, 320), 281.0, np.float32)  # a cold night
+    img = np.full((256, 320), 281.0, np.float32)
     img[130:160, 60:260] = 343.0  # the engine
     img[((xx - 160) / 4.0) ** 2 + ((yy - 100) / 5.0) ** 2 < 1] = 305.0  # head
     img[((xx - 160) / 6.0) ** 2 + ((yy - 120) / 15.0) ** 2 < 1] = 296.0  # clothed torso
@@ -420,8 +419,19 @@ def test_thin_legs_striding_across_a_hot_engine_stay_with_the_body():
         img[128:166, x0:x1] = 296.0  # the legs, across the engine and below it
     img[128:134, 154:166] = 296.0  # the hips
     img = cv2.GaussianBlur(img, (0, 0), 0.8) + rng.normal(0, 0.05, img.shape).astype(np.float32)
-    truth = (152, 95, 16, 71)
-    dets = Detector(mode="single").update(Frame(img, 0.0, Units.KELVIN, 0))
+    return img, (152, 95, 16, 71)
+
+
+@pytest.mark.parametrize("units", [Units.KELVIN, Units.AGC])
+def test_thin_legs_striding_across_a_hot_engine_stay_with_the_body(units: Units) -> None:
+    """Every leg pixel lies within the glow band of the engine and, in kelvin, within the skin
+    band of its blurred too-warm edges on both sides.  Body pixels in a gap of the hot object are
+    neither dropped as that band nor cut off as the skin band, or the person ends at the engine's
+    top."""
+    img, truth = _striding_across_an_engine()
+    if units is Units.AGC:
+        img = to_display8(Frame(img, 0.0, Units.KELVIN, 0), span_k=(278.0, 318.0))
+    dets = Detector(mode="single").update(Frame(img, 0.0, units, 0))
     best = max((_iou(tuple(b), truth) for b in dets.boxes_xywh), default=0.0)
     assert best >= 0.8, dets.boxes_xywh
 

@@ -95,9 +95,9 @@ ERODE_MIN_AREA = 1.5
 # contrast within GLOW_FAR_PX of the spot is this many times that farther out, or with under
 # GLOW_MIN_FAR of its pixels farther out, is glow.
 GLOW_BAND_PX = 3
-# Pixels no warmer than skin in a gap of a hot object (up to twice this fraction of the shorter
-# image side wide along a row or column, 12 px at 256) are in front of it (a person's legs
-# crossing a car's engine): the band does not drop them.
+# Pixels in a gap of a hot object (up to twice this fraction of the shorter image side wide along
+# a row or column, 12 px at 256; in kelvin those no warmer than skin) are in front of it (a
+# person's legs crossing a car's engine): the band does not drop them.
 FRONT_GAP_FRAC = 6.0 / 256.0
 GLOW_FAR_PX = 10
 GLOW_DECAY = 1.5
@@ -366,10 +366,12 @@ def static_blobs(
         near = cv2.dilate(hot.view(np.uint8), _chamfer_disc(GLOW_BAND_PX))  # 1 near a hot pixel
         removed = dropped = cv2.integral(near)
         band = near
-        if overheat is not None:  # but not skin-warm pixels in a gap of the hot object: in front of it
-            front = _gaps(hot.view(np.uint8), max(1, int(round(FRONT_GAP_FRAC * min(hot.shape)))))
-            band = cv2.bitwise_and(near, cv2.bitwise_or(cv2.bitwise_not(front), overheat))
-            dropped = cv2.integral(band)
+        # but not the pixels in a gap of the hot object (in kelvin, those no warmer than skin):
+        # in front of it
+        front = _gaps(hot.view(np.uint8), max(1, int(round(FRONT_GAP_FRAC * min(hot.shape)))))
+        behind = cv2.bitwise_not(front)
+        band = cv2.bitwise_and(near, behind if overheat is None else cv2.bitwise_or(behind, overheat))
+        dropped = cv2.integral(band)
         outside = cv2.compare(band, 0, cv2.CMP_EQ)
         mask = cv2.bitwise_and(mask, outside)
         if soft is not None:
