@@ -58,7 +58,7 @@ class HeightModel:
         self._since = 0
         self.fit: tuple[float, float] | None = None  # (k, v0)
         self._rows = (0.0, 0.0)  # foot rows the fit has seen
-        self.aspect = 0.0  # the fitted walkers' median width over height (their stride's mean)
+        self.aspect = 0.0  # the fitted walkers' median width over height
 
     def learn(self, boxes: list[np.ndarray], shape: tuple[int, int]) -> None:
         """Add the boxes (x, y, w, h) of people seen walking alone in a frame of ``shape``
