@@ -359,7 +359,7 @@ def static_blobs(
     if ties is not None:
         mask = cv2.morphologyEx(mask, cv2.MORPH_CLOSE, ties)
     any_hot = bool(hot.any())
-    removed = dropped = front = None
+    removed = dropped = front = behind = None
     if GLOW_BAND_PX > 0 and any_hot:
         # The glow band right next to an incandescent pixel is dropped, so a person in front of a
         # hot object is not joined to it by that band.
@@ -369,7 +369,7 @@ def static_blobs(
         # but not the pixels in a gap of the hot object (in kelvin, those no warmer than skin):
         # in front of it
         front = _gaps(hot.view(np.uint8), max(1, int(round(FRONT_GAP_FRAC * min(hot.shape)))))
-        behind = cv2.bitwise_not(front)
+        behind = cv2.compare(front, 0, cv2.CMP_EQ)
         band = cv2.bitwise_and(near, behind if overheat is None else cv2.bitwise_or(behind, overheat))
         dropped = cv2.integral(band)
         outside = cv2.compare(band, 0, cv2.CMP_EQ)
@@ -395,7 +395,7 @@ def static_blobs(
             x, y, w, h = st0[i, :4]
             sub = eroded[by + y:by + y + h, bx + x:bx + x + w]
             sub[lab0[y:y + h, x:x + w] == i] = 255
-        mask = eroded if overheat is None else _apart(eroded, overheat, front)
+        mask = eroded if overheat is None else _apart(eroded, overheat, behind)
     n, labels, stats = components(mask)
     area = stats[:, cv2.CC_STAT_AREA].astype(np.float64)
     fill = _fill(stats, dropped)  # of the seeds, before they grow
@@ -477,15 +477,15 @@ def _gaps(hot: np.ndarray, r: int) -> np.ndarray:
     return cv2.bitwise_or(cv2.morphologyEx(hot, cv2.MORPH_CLOSE, across), cv2.morphologyEx(hot, cv2.MORPH_CLOSE, down))
 
 
-def _apart(seeds: np.ndarray, overheat: np.ndarray, front: np.ndarray | None = None) -> np.ndarray:
+def _apart(seeds: np.ndarray, overheat: np.ndarray, behind: np.ndarray | None = None) -> np.ndarray:
     """``seeds`` without the pixels under ``MAX_SKIN_K`` within ``SKIN_BAND_PX`` of one past it:
     an object too warm for skin and the body touching it become two seeds (the watershed growth
-    shares the band out along the step between them).  Not those in ``front`` (a gap of the hot
-    object): legs striding across an engine are a few pixels wide, all of them in that band, and
-    without them the flood gives the legs to the background."""
+    shares the band out along the step between them).  Only those ``behind`` (0 / 255: not in a
+    gap of the hot object): legs striding across an engine are a few pixels wide, all of them in
+    that band, and without them the flood gives the legs to the background."""
     band = cv2.subtract(cv2.dilate(overheat, _chamfer_disc(SKIN_BAND_PX)), overheat)
-    if front is not None:
-        band = cv2.bitwise_and(band, cv2.compare(front, 0, cv2.CMP_EQ))
+    if behind is not None:
+        band = cv2.bitwise_and(band, behind)
     return cv2.subtract(seeds, band)
 
 
