@@ -85,6 +85,22 @@ def test_side_by_side_people_are_split_at_the_dip_between_heads():
     assert split_columns(one.astype(np.uint8)) == []
 
 
+def test_a_small_pair_side_by_side_is_split_too():
+    """Two far people 14 px tall side by side (a 160×120 sensor's crowd): their heads, 4 px wide,
+    stand 3 px above the shoulders with a gap between; split like a near pair.  One such person
+    alone is kept whole."""
+    m = np.zeros((14, 12), bool)
+    m[3:14, 0:12] = True  # shoulders to feet, overlapping
+    m[0:3, 1:4] = True  # heads
+    m[0:3, 7:11] = True
+    cuts = split_columns(m.astype(np.uint8))
+    assert len(cuts) == 1 and 4 <= cuts[0] <= 7, cuts
+    one = np.zeros((14, 7), bool)
+    one[3:14, 0:7] = True
+    one[0:3, 2:5] = True
+    assert split_columns(one.astype(np.uint8)) == []
+
+
 def test_people_of_different_height_are_split_by_their_warm_faces():
     # the left person's crown (row 8) is only a few pixels above the right one's shoulders
     # (row 11): too shallow a dip for the outline alone

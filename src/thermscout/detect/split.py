@@ -25,7 +25,9 @@ import numpy as np
 DIP_FRAC = 0.08
 PEAK_FRAC = 0.25
 MIN_PART_FRAC = 0.2  # of the blob height: the narrowest part a cut may leave
-MIN_HEIGHT_PX = 16
+# The shortest blob cut (pixels: a dip of one or two rows is still resolved; a far pair on a
+# 160×120 sensor is 13–15 px tall).
+MIN_HEIGHT_PX = 12
 VALLEY_FRAC = 1.0
 # ... and with the heat a column may count this much more: people at different depths overlap
 # there (the far one's shoulder above the near one's head, the near one's legs below it).
