@@ -456,6 +456,24 @@ def test_a_head_in_front_of_a_hot_window_is_no_glow():
     assert best >= 0.8, dets.boxes_xywh
 
 
+def test_a_lamps_glow_on_a_roof_is_no_person_on_a_large_sensor():
+    """At 640×512 the lamp's heated fitting warms the roof of the building under it over twice as
+    many pixels as at 320×256 (the glow is an angle, not a pixel): the glow test's near zone
+    grows with the image, so the warm roof is the lamp's glow at both sizes.  Every detection is
+    someone in the truth."""
+    scene = generate("crowd-night", seed=0, frames=16, size=(640, 512), units="kelvin")
+    det = Detector(mode="still", fps=scene.fps)
+    stray = []
+    for f in scene.frames():
+        out = det.update(f)
+        if f.index < 10:
+            continue
+        truth = [q["box_xywh"] for q in f.meta["truth"]["people"]]
+        stray += [tuple(b) for b, s in zip(out.boxes_xywh, out.scores)
+                  if s >= 0.5 and max((_iou(tuple(b), tuple(t)) for t in truth), default=0.0) < 0.1]
+    assert stray == [], stray
+
+
 def test_the_contrast_floor_rises_on_coarse_sensors():
     """A smooth scene's threshold is the 1 K floor at 320×256 and above, and rises with the
     square root of the pixel size below 256 px (coarse pixels mix a texture's patches, so its

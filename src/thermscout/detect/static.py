@@ -99,6 +99,8 @@ GLOW_BAND_PX = 3
 # a row or column, 12 px at 256; in kelvin those no warmer than skin) are in front of it (a
 # person's legs crossing a car's engine): the band does not drop them.
 FRONT_GAP_FRAC = 6.0 / 256.0
+# (on images over FLOOR_REF_PX on the short side, in proportion: the optics blur a few pixels, but
+# a lamp's heated fitting and what it warms are an angle, more pixels on a finer sensor)
 GLOW_FAR_PX = 10
 GLOW_DECAY = 1.5
 GLOW_MIN_FAR = 0.1
@@ -635,7 +637,7 @@ def _is_glow(labels: np.ndarray, contrast: np.ndarray, hot: np.ndarray, i: int, 
     c = contrast[y:y + h, x:x + w][on]
     if _rises(d, c, reach):
         return False
-    near = d <= GLOW_FAR_PX
+    near = d <= GLOW_FAR_PX * max(1.0, min(labels.shape) / FLOOR_REF_PX)
     n_near = int(np.count_nonzero(near))
     n_far = d.size - n_near
     if n_far < GLOW_MIN_FAR * d.size:
