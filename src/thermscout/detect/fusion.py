@@ -276,3 +276,20 @@ def tight(box: tuple[int, int, int, int], m: np.ndarray) -> tuple[tuple[int, int
     cols = np.flatnonzero(m.any(axis=0))
     y0, y1, x0, x1 = rows[0], rows[-1] + 1, cols[0], cols[-1] + 1
     return (box[0] + int(x0), box[1] + int(y0), int(x1 - x0), int(y1 - y0)), m[y0:y1, x0:x1]
+
+
+def clip(blob: Blob, box) -> Blob | None:
+    """The part of ``blob`` inside ``box`` (x, y, w, h in the frame; tightened to its pixels),
+    or None if it holds none."""
+    x, y, w, h = blob.box_xywh
+    x0 = max(int(np.floor(box[0])), x)
+    y0 = max(int(np.floor(box[1])), y)
+    x1 = min(int(np.ceil(box[0] + box[2])), x + w)
+    y1 = min(int(np.ceil(box[1] + box[3])), y + h)
+    if x1 <= x0 or y1 <= y0:
+        return None
+    m = blob.mask[y0 - y:y1 - y, x0 - x:x1 - x]
+    if not m.any():
+        return None
+    b, crop = tight((x0, y0, x1 - x0, y1 - y0), m)
+    return Blob(b, crop, blob.score, blob.motion_frac)

@@ -22,7 +22,7 @@ from collections import deque
 
 import numpy as np
 
-from thermscout.detect.fusion import Blob, tight
+from thermscout.detect.fusion import Blob, clip
 from thermscout.detect.occlusion import UPRIGHT  # samples: boxes as upright as a standing person
 
 # Samples (foot row, height) kept, and how many before a fit; refit every FIT_EVERY frames.
@@ -126,21 +126,13 @@ class HeightModel:
         head = h - int(round(near))  # the near person's head row in the crop
         if head < REST_FRAC * far:
             return None
-        low = np.zeros_like(b.mask)
-        low[head:] = b.mask[head:]
         cols = np.flatnonzero(b.mask[:head].any(axis=0))
-        high = np.zeros_like(b.mask)
-        if len(cols):
-            rows = min(h, int(round(far)))
-            c0, c1 = int(cols[0]), int(cols[-1]) + 1
-            grow = int(round(self.aspect * far)) - (c1 - c0)
-            if grow > 0:
-                c0, c1 = max(0, c0 - grow // 2), min(w, c1 + grow - grow // 2)
-            high[:rows, c0:c1] = b.mask[:rows, c0:c1]
-        if not low.any() or not high.any():
+        if len(cols) == 0:
             return None
-        parts = []
-        for m in (high, low):
-            box, crop = tight(b.box_xywh, m)
-            parts.append(Blob(box, crop, b.score, b.motion_frac))
-        return parts
+        c0, c1 = int(cols[0]), int(cols[-1]) + 1
+        grow = int(round(self.aspect * far)) - (c1 - c0)
+        if grow > 0:
+            c0, c1 = max(0, c0 - grow // 2), min(w, c1 + grow - grow // 2)
+        high = clip(b, (x + c0, y, c1 - c0, min(h, int(round(far)))))
+        low = clip(b, (x, y + head, w, h - head))
+        return [high, low] if high is not None and low is not None else None

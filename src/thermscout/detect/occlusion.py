@@ -33,7 +33,7 @@ import numpy as np
 
 from thermscout.boxes import inside_fraction, intersection, intersection_matrix, iou, iou_matrix, overlap_box
 from thermscout.detect.confirm import OPERATING_SCORE
-from thermscout.detect.fusion import Blob, tight
+from thermscout.detect.fusion import Blob, clip
 
 if TYPE_CHECKING:
     from thermscout.detect.heights import HeightModel
@@ -174,7 +174,7 @@ class MergeKeeper:
                 out.extend(pieces)
                 cut_from.extend([None] * len(pieces))
                 continue
-            parts = [(i, _clip(b, preds[i])) for i in inside]
+            parts = [(i, clip(b, preds[i])) for i in inside]
             parts = [(i, p) for i, p in parts if p is not None]
             if len(parts) < 2:
                 out.append(b)
@@ -296,7 +296,7 @@ class MergeKeeper:
         if (blob.box_xywh[2] * blob.box_xywh[3] < JOIN_AREA * q[2] * q[3] or q[3] < UPRIGHT * q[2]
                 or len(p.trail) < SETTLED_FRAMES or float(np.hypot(*p.vel)) < self._walking(p)):
             return None
-        part = _clip(blob, q)
+        part = clip(blob, q)
         if part is None:
             return None
         extra = [_stood_up(blob, e, part.box_xywh, heights) for e in _leftover(blob, [part])
@@ -533,12 +533,8 @@ def _stood_up(blob: Blob, e: Blob, part: tuple[int, int, int, int], heights: Hei
     t = heights.height(y + h)
     if t is None or h >= NEWCOMER_TALL * t:
         return e
-    bx, by = blob.box_xywh[:2]
-    top = max(by, y + h - int(round(t)))
-    m = np.zeros_like(blob.mask)
-    m[top - by:y + h - by, x - bx:x + w - bx] = blob.mask[top - by:y + h - by, x - bx:x + w - bx]
-    box, crop = tight(blob.box_xywh, m)
-    return Blob(box, crop, e.score, e.motion_frac)
+    top = max(blob.box_xywh[1], y + h - int(round(t)))
+    return clip(blob, (x, top, w, y + h - top)) or e
 
 
 def _head_and_shoulders(mask: np.ndarray) -> bool:
@@ -596,21 +592,3 @@ def _widen(blob: Blob, box: np.ndarray, w: int, h: int) -> Blob:
     m = np.zeros((y1 - y0, x1 - x0), bool)
     m[y - y0:y - y0 + bh, x - x0:x - x0 + bw] = blob.mask
     return Blob((x0, y0, x1 - x0, y1 - y0), m, blob.score, blob.motion_frac)
-
-
-def _clip(blob: Blob, box: np.ndarray) -> Blob | None:
-    """The part of ``blob`` inside ``box`` (tightened to its pixels), or None if empty."""
-    x, y, w, h = blob.box_xywh
-    x0 = max(int(np.floor(box[0])), x)
-    y0 = max(int(np.floor(box[1])), y)
-    x1 = min(int(np.ceil(box[0] + box[2])), x + w)
-    y1 = min(int(np.ceil(box[1] + box[3])), y + h)
-    if x1 <= x0 or y1 <= y0:
-        return None
-    m = blob.mask[y0 - y:y1 - y, x0 - x:x1 - x]
-    rows = np.flatnonzero(m.any(axis=1))
-    if len(rows) == 0:
-        return None
-    cols = np.flatnonzero(m.any(axis=0))
-    m = m[rows[0]:rows[-1] + 1, cols[0]:cols[-1] + 1]
-    return Blob((x0 + int(cols[0]), y0 + int(rows[0]), m.shape[1], m.shape[0]), m, blob.score, blob.motion_frac)
