@@ -486,13 +486,13 @@ def test_the_contrast_floor_rises_on_coarse_sensors():
 
 
 def _stone_and_far_person():
-    """A warm stone (9 x 8 px, a corner broken off, 4 K over the ground), a far person standing
+    """A warm stone (9 x 8 px, a corner broken off, 6 K over the ground), a far person standing
     (5 x 16 px: head, body, two legs) and a person entering at the left edge (4 x 5 px of them in
     view): frames of a still camera."""
     rng = np.random.default_rng(4)
     img = np.full((256, 320), 280.0, np.float32)
-    img[60:68, 200:209] += 4.0
-    img[60:64, 200:204] -= 4.0
+    img[60:68, 200:209] += 6.0
+    img[60:64, 200:204] -= 6.0
     img[100:103, 101:104] = 290.0  # head
     img[103:110, 100:105] = 290.0  # body
     img[110:116, 100:102] = 290.0  # legs
@@ -518,14 +518,16 @@ def test_a_compact_speck_is_no_person_seen_from_the_side(mode, side_view, stone_
     assert _scores_at(dets, 1, 152)[0] >= 0.5    # cut by the frame: maybe a person entering
 
 
-@pytest.mark.parametrize(("floor_k", "patch_counts"), [(285.0, False), (303.0, True)])
-def test_a_faint_warm_patch_is_no_person_unless_the_room_is_near_skin(floor_k, patch_counts):
-    # A sun-warmed patch 2 K over a 12 C floor holds neither skin nor clothing; a clothed person
-    # (+10 K) does.  In a 30 C room people themselves show only a few kelvin: the rule is off.
+@pytest.mark.parametrize(("floor_k", "patch_k", "patch_counts"),
+                         [(285.0, 2.0, False), (285.0, 3.5, False), (303.0, 2.0, True)])
+def test_a_faint_warm_patch_is_no_person_unless_the_room_is_near_skin(floor_k, patch_k, patch_counts):
+    # A sun-warmed patch 2 or 3.5 K over a 12 C floor (a sixth of the way to skin) holds neither
+    # skin nor clothing; a clothed person (+10 K) does.  In a 30 C room people themselves show
+    # only a few kelvin: the rule is off.
     rng = np.random.default_rng(6)
     img = np.full((256, 320), floor_k, np.float32)
     yy, xx = np.mgrid[0:256, 0:320]
-    img[((xx - 220) / 9.0) ** 2 + ((yy - 180) / 6.5) ** 2 < 1.0] += 2.0
+    img[((xx - 220) / 9.0) ** 2 + ((yy - 180) / 6.5) ** 2 < 1.0] += patch_k
     img[((xx - 100) / 10.0) ** 2 + ((yy - 120) / 32.0) ** 2 < 1.0] = floor_k + 10.0 if floor_k < 300 else floor_k + 2.5
     img += rng.normal(0, 0.05, img.shape).astype(np.float32)
     dets = Detector(mode="single", min_score=0.0).update(Frame(img, 0.0, Units.KELVIN, 0))

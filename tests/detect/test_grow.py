@@ -31,7 +31,7 @@ def _single(t: np.ndarray, **kw: object) -> np.ndarray:
 def test_blob_grows_over_the_blurred_edge_of_the_body():
     t = _room()
     body = np.zeros((H, W), np.float32)
-    body[_ellipse(100, 120, 10, 40)] = 2.0  # a body 2 K over the room, edges blurred by the optics
+    body[_ellipse(100, 120, 10, 40)] = 4.0  # a clothed body 4 K over the room, edges blurred by the optics
     t += cv2.GaussianBlur(body, (0, 0), 3.0)
     grown = _single(t)
     plain = _single(t, grow=False)

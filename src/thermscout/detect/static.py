@@ -51,10 +51,12 @@ MIN_PERSON_K = 301.15
 MIN_CONTRAST_K = 1.0
 # Skin as a person shows it (33 C); clothing lies about half-way between the air and the skin.
 # A blob whose warmest pixel stands under FAINT_FRAC of the way from its surroundings to skin
-# (an eighth: a quarter of clothing's usual lead) holds neither (a sun-warmed stone, a warm
-# patch of floor).  Not where the room is within FAINT_ROOM_K of skin: there people look faint.
+# (a fifth: under half of clothing's usual lead) holds neither (a sun-warmed stone, a warm patch
+# of floor).  In the synthetic scenes 95 % of people's blobs stand at 0.34 and more (the rest
+# mostly bodies entering at an image edge, which motion still lifts), rubble at 0.10-0.2.
+# Not where the room is within FAINT_ROOM_K of skin: there people look faint.
 SKIN_K = 306.15
-FAINT_FRAC = 0.125
+FAINT_FRAC = 0.2
 FAINT_ROOM_K = 4.0
 # Under this many pixels on the short side the floor rises with the square root of the pixel
 # size: coarse pixels mix neighbouring patches of a textured scene (rubble), so the texture's
