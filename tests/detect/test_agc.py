@@ -2,12 +2,14 @@
 
 from __future__ import annotations
 
+import cv2
+import numpy as np
 import pytest
 
 from thermscout.detect import Detector
 from thermscout.errors import ConfigError
 from thermscout.synth import generate
-from thermscout.types import Units
+from thermscout.types import Frame, Units
 
 from .test_occlusion import _matches
 
@@ -45,3 +47,50 @@ def test_people_are_found_in_agc_frames_with_a_lamp_in_view(agc_hall):
 def test_agc_threshold_must_be_known():
     with pytest.raises(ConfigError, match="agc_threshold"):
         Detector(agc_threshold="ratio")
+
+
+def _near_person_saturated(with_person: bool = True):
+    """An 8-bit frame whose linear AGC clips below a near person's clothing: the person (a body
+    outline 50 x 90 px) at full scale, beside a lamp and an engine block also at full scale and a
+    sun-warmed stone a third of the way up the scale."""
+    rng = np.random.default_rng(3)
+    img = 40.0 + cv2.GaussianBlur(rng.normal(0, 6, (256, 320)), (0, 0), 2.0)
+    body = np.zeros((256, 320), np.uint8)
+    cv2.circle(body, (80, 70), 9, 1, -1)                      # head
+    cv2.rectangle(body, (66, 80), (94, 125), 1, -1)           # torso
+    cv2.rectangle(body, (56, 82), (62, 122), 1, -1)           # arms
+    cv2.rectangle(body, (98, 82), (104, 122), 1, -1)
+    cv2.rectangle(body, (67, 126), (77, 160), 1, -1)          # legs
+    cv2.rectangle(body, (83, 126), (93, 160), 1, -1)
+    cv2.rectangle(body, (56, 80), (104, 84), 1, -1)           # shoulders
+    if with_person:
+        img = np.where(cv2.GaussianBlur(body.astype(np.float32), (0, 0), 1.0) > 0.5, 255.0, img)
+    cv2.circle(img, (250, 30), 3, 255.0, -1)                  # lamp
+    cv2.rectangle(img, (200, 150), (244, 176), 255.0, -1)    # engine block
+    yy, xx = np.mgrid[0:256, 0:320]
+    img[((xx - 160) / 9.0) ** 2 + ((yy - 210) / 6.0) ** 2 < 1.0] = 40.0 + 0.3 * 215.0
+    frame = Frame(np.clip(img + rng.normal(0, 1.0, img.shape), 0, 255).astype(np.uint8), 0.0, Units.AGC, 0)
+    return frame, (56, 61, 49, 100)
+
+
+def _score_at(dets, x0, y0):
+    return max([s for (x, y, w, h), s in zip(dets.boxes_xywh, dets.scores) if x <= x0 < x + w and y <= y0 < y + h],
+               default=0.0)
+
+
+def test_a_near_person_saturating_the_agc_is_a_person_not_an_incandescent_spot(iou):
+    frame, person = _near_person_saturated()
+    dets = Detector(mode="single", min_score=0.0).update(frame)
+    found = [(b, s) for b, s in zip(dets.boxes_xywh, dets.scores) if iou(b, person) >= 0.5]
+    assert found and max(s for _, s in found) >= 0.5
+    assert _score_at(dets, 250, 30) < 0.5   # the lamp stays incandescent
+    assert _score_at(dets, 222, 163) < 0.5  # the engine block too (it fills its box)
+
+
+@pytest.mark.parametrize("with_person", [True, False])
+def test_a_faint_stone_beside_a_saturated_body_is_no_person(with_person):
+    # the saturated body's top is a level skin reaches, twice as far up as clothing: the stone
+    # stands under 0.4 of the way to it.  Without such a body an 8-bit frame has no skin level.
+    frame, _ = _near_person_saturated(with_person)
+    dets = Detector(mode="single", min_score=0.0).update(frame)
+    assert (_score_at(dets, 160, 210) < 0.5) == with_person

@@ -31,6 +31,7 @@ from thermscout.detect.occlusion import MergeKeeper
 from thermscout.detect.parts import absorb_parts
 from thermscout.detect.scale import SIZE_CAP, GroundView
 from thermscout.detect.static import (
+    AGC_FAINT_FRAC,
     BACKGROUND_EVERY,
     BACKGROUND_FRAC,
     MAX_SKIN_K,
@@ -196,9 +197,11 @@ class Detector:
         side = self._side_view(view)
         shape = frame.shape
         img = static_image(frame)
+        top = None
         if frame.units is Units.AGC and self.agc_threshold == "contrast":
             bf = BACKGROUND_FRAC if self.background_frac == "auto" else self.background_frac
-            mask, soft, contrast, hot, bg = agc_masks(img, background_frac=bf, known=self._known_background(moving))
+            mask, soft, contrast, hot, bg, top = agc_masks(img, background_frac=bf,
+                                                           known=self._known_background(moving))
             self._keep_background(bg)
             soft = soft if self.grow else None
         elif frame.units is Units.AGC:
@@ -218,8 +221,11 @@ class Detector:
             overheat = None
         st = static_blobs(mask, contrast, hot, min_area=min_area_px(shape, min_area_frac=self.min_area_frac),
                           ties=ties, soft=soft, overheat=overheat)
-        scoring = {"min_score": self.min_score, "side_view": side,
-                   "faint": faint_blobs(st, contrast, bg) if frame.units is not Units.AGC else None}
+        if frame.units is not Units.AGC:
+            faint = faint_blobs(st, contrast, bg)
+        else:  # levels: only with a saturated body's top for skin
+            faint = None if top is None else faint_blobs(st, contrast, bg, skin=top, room=0.0, frac=AGC_FAINT_FRAC)
+        scoring = {"min_score": self.min_score, "side_view": side, "faint": faint}
         if self.mode == "single":
             self.camera_shift = None
             return self._finish(frame, fuse(st, None, kind="static", **scoring), view, img, side)

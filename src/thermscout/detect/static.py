@@ -58,6 +58,10 @@ MIN_CONTRAST_K = 1.0
 SKIN_K = 306.15
 FAINT_FRAC = 0.2
 FAINT_ROOM_K = 4.0
+# An AGC frame has no skin level, but a saturated body (SATURATED_BODY_*) is mostly clothing, at
+# most about half-way from the air to skin: skin stands at least twice as far above the
+# background as the body's top level, so a blob under twice FAINT_FRAC of the way to it is faint.
+AGC_FAINT_FRAC = 2.0 * FAINT_FRAC
 # Under this many pixels on the short side the floor rises with the square root of the pixel
 # size: coarse pixels mix neighbouring patches of a textured scene (rubble), so the texture's
 # measured spread falls while its patches keep their contrast (160×120: 1.46 × the floor).
@@ -67,6 +71,14 @@ AGC_MIN_CONTRAST = 3.0
 # Incandescent pixels of an AGC frame are at least this bright (78 % of the scale; F flat from
 # 170 to 230 on the 8-bit synthetic scenes).
 AGC_HOT_FLOOR = 200.0
+# A linear AGC clipping at a high percentile saturates a near person who fills more of the view
+# than that: a region at the top of the scale of at least SATURATED_BODY_AREA × B_min, filling
+# under SATURATED_BODY_FILL of its box (a body's outline; an engine's block, a radiator or a
+# window fills it) and under SATURATED_BODY_LONG times longer than thick (a pipe is), is a body,
+# not an incandescent spot (a lamp's is a few B_min).
+SATURATED_BODY_AREA = 10.0
+SATURATED_BODY_FILL = 0.75
+SATURATED_BODY_LONG = 6.0
 CONTRAST_SIGMAS = 4.0
 # A still camera's background (level, local background, threshold) is measured again every
 # BACKGROUND_EVERY frames, or sooner when the sampled mean moves by BACKGROUND_SHIFT × the
@@ -283,10 +295,13 @@ def masks_with_background(
     contrast_sigmas: float = CONTRAST_SIGMAS,
     background_frac: float | None = BACKGROUND_FRAC,
     soft_frac: float = SOFT_FRAC,
+    hot: np.ndarray | None = None,
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, Background]:
     """``kelvin_masks`` and the ``Background`` it used: ``known`` (measured on an earlier frame of
-    a still camera) when it still fits this frame (``Background.fits``), else measured anew."""
-    hot = temp_k > np.float32(max_person_k)
+    a still camera) when it still fits this frame (``Background.fits``), else measured anew.
+    ``hot``: the incandescent pixels, when not all those past ``max_person_k`` are."""
+    if hot is None:
+        hot = temp_k > np.float32(max_person_k)
     step = max(1, min(temp_k.shape) // 32)
     grid = temp_k[::step, ::step]
     sample = grid[grid <= max_person_k]
@@ -328,15 +343,48 @@ def masks_with_background(
 
 def agc_masks(levels: np.ndarray, *, gamma: float = GAMMA, min_contrast: float = AGC_MIN_CONTRAST,
               background_frac: float | None = BACKGROUND_FRAC,
-              known: Background | None = None) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, Background]:
+              known: Background | None = None,
+              ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, Background, float | None]:
     """``kelvin_masks`` on 8-bit AGC levels: the same contrast to the local background in units of
     the background's own spread, with the paper's incandescent rule (eq. 2: above 3·(5/4)·γ on
-    the mean-normalised scale) for the hot spots and ``min_contrast`` grey levels as the floor;
-    no absolute temperatures (an AGC level has none).  Also returns the ``Background`` used
-    (``known`` when it fits, as in ``masks_with_background``)."""
+    the mean-normalised scale) for the hot spots, but for saturated bodies
+    (``SATURATED_BODY_*``), and ``min_contrast`` grey levels as the floor; no absolute
+    temperatures (an AGC level has none).  Also returns the ``Background`` used (``known`` when it
+    fits, as in ``masks_with_background``) and the top level of a saturated body in view (None
+    if none is): no warmer than skin, it is a level skin reaches."""
     theta_i = max(INCANDESCENT_FACTOR * max(float(levels.mean()), 1.0), AGC_HOT_FLOOR)
-    return masks_with_background(levels, known, max_person_k=theta_i, min_person_k=np.inf,
-                                 min_contrast_k=min_contrast, background_frac=background_frac)
+    hot = levels > np.float32(theta_i)
+    top = None
+    if bool(hot.any()):
+        spots = _without_bodies(hot)
+        if spots is not hot:
+            top = float(levels[hot & ~spots].max())
+            hot = spots
+    out = masks_with_background(levels, known, max_person_k=theta_i, min_person_k=np.inf,
+                                min_contrast_k=min_contrast, background_frac=background_frac, hot=hot)
+    return (*out, top)
+
+
+def _without_bodies(hot: np.ndarray) -> np.ndarray:
+    """``hot`` (bool) without its regions that are a saturated body (``SATURATED_BODY_*``)."""
+    min_area = SATURATED_BODY_AREA * MIN_AREA_FRAC * hot.size
+    n, labels, stats, _ = cv2.connectedComponentsWithStats(hot.view(np.uint8), connectivity=8)
+    big = np.flatnonzero(stats[:, 4] >= min_area)
+    bodies = [i for i in big[big > 0]
+              if stats[i, 4] < SATURATED_BODY_FILL * stats[i, 2] * stats[i, 3] and not _long(labels, stats[i], i)]
+    if not bodies:
+        return hot
+    return hot & ~np.isin(labels, bodies)
+
+
+def _long(labels: np.ndarray, row: np.ndarray, i: int) -> bool:
+    """Is component ``i`` (stats ``row``) over ``SATURATED_BODY_LONG`` times longer than thick
+    (second moments)?"""
+    x, y, w, h = (int(v) for v in row[:4])
+    mo = cv2.moments((labels[y:y + h, x:x + w] == i).view(np.uint8), binaryImage=True)
+    a, b, c = mo["mu20"], mo["mu02"], mo["mu11"]
+    r = np.hypot(0.5 * (a - b), c)
+    return 0.5 * (a + b) + r >= SATURATED_BODY_LONG ** 2 * max(0.5 * (a + b) - r, 1e-9)
 
 
 def static_blobs(
@@ -451,16 +499,17 @@ def static_blobs(
     return StaticResult(labels, stats, excess, keep, min_area, hot, fill, removed, warm)
 
 
-def faint_blobs(st: StaticResult, contrast: np.ndarray, bg: Background) -> np.ndarray | None:
+def faint_blobs(st: StaticResult, contrast: np.ndarray, bg: Background,
+                skin: float = SKIN_K, room: float = FAINT_ROOM_K, frac: float = FAINT_FRAC) -> np.ndarray | None:
     """Per blob of ``st`` kept at B_min (bool; False for the others): is its warmest pixel under
-    ``FAINT_FRAC`` of the way from its local background to ``SKIN_K`` (kelvin frames;
-    ``contrast`` and ``bg`` those of ``masks_with_background``)?  None in a room within
-    ``FAINT_ROOM_K`` of skin."""
-    lead = SKIN_K - bg.level
-    if lead < FAINT_ROOM_K:
+    ``FAINT_FRAC`` of the way from its local background to ``skin`` (``contrast`` and ``bg``
+    those of ``masks_with_background``; in an AGC frame ``skin`` is a level skin reaches, the
+    top of a saturated body)?  None in a room within ``room`` of skin."""
+    lead = skin - bg.level
+    if lead < room:
         return None
     out = np.zeros(len(st.stats), bool)
-    limit = FAINT_FRAC * lead / bg.contrast_k  # in the contrast image's units
+    limit = frac * lead / bg.contrast_k  # in the contrast image's units
     for i in np.flatnonzero(st.keep):  # (only blobs of B_min can score 0.5: a handful per frame)
         x, y, w, h = (int(v) for v in st.stats[i, :4])
         c = contrast[y:y + h, x:x + w]
