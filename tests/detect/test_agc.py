@@ -51,8 +51,9 @@ def test_agc_threshold_must_be_known():
 
 def _near_person_saturated(with_person: bool = True):
     """An 8-bit frame whose linear AGC clips below a near person's clothing: the person (a body
-    outline 50 x 90 px) at full scale, beside a lamp and an engine block also at full scale and a
-    sun-warmed stone a third of the way up the scale."""
+    outline 50 x 90 px) at full scale but for a cooler belt (legs and trunk saturate apart),
+    beside a lamp and an engine block also at full scale and a sun-warmed stone a third of the
+    way up the scale."""
     rng = np.random.default_rng(3)
     img = 40.0 + cv2.GaussianBlur(rng.normal(0, 6, (256, 320)), (0, 0), 2.0)
     body = np.zeros((256, 320), np.uint8)
@@ -65,6 +66,7 @@ def _near_person_saturated(with_person: bool = True):
     cv2.rectangle(body, (56, 80), (104, 84), 1, -1)           # shoulders
     if with_person:
         img = np.where(cv2.GaussianBlur(body.astype(np.float32), (0, 0), 1.0) > 0.5, 255.0, img)
+        img[124:129, 60:100] = np.where(img[124:129, 60:100] > 250, 170.0, img[124:129, 60:100])  # a belt
     cv2.circle(img, (250, 30), 3, 255.0, -1)                  # lamp
     cv2.rectangle(img, (200, 150), (244, 176), 255.0, -1)    # engine block
     yy, xx = np.mgrid[0:256, 0:320]
@@ -81,7 +83,7 @@ def _score_at(dets, x0, y0):
 def test_a_near_person_saturating_the_agc_is_a_person_not_an_incandescent_spot(iou):
     frame, person = _near_person_saturated()
     dets = Detector(mode="single", min_score=0.0).update(frame)
-    found = [(b, s) for b, s in zip(dets.boxes_xywh, dets.scores) if iou(b, person) >= 0.5]
+    found = [(b, s) for b, s in zip(dets.boxes_xywh, dets.scores) if iou(b, person) >= 0.8]  # legs too
     assert found and max(s for _, s in found) >= 0.5
     assert _score_at(dets, 250, 30) < 0.5   # the lamp stays incandescent
     assert _score_at(dets, 222, 163) < 0.5  # the engine block too (it fills its box)

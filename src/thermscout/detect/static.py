@@ -79,6 +79,7 @@ AGC_HOT_FLOOR = 200.0
 SATURATED_BODY_AREA = 10.0
 SATURATED_BODY_FILL = 0.75
 SATURATED_BODY_LONG = 6.0
+SATURATED_BODY_SHARE = 0.25
 CONTRAST_SIGMAS = 4.0
 # A still camera's background (level, local background, threshold) is measured again every
 # BACKGROUND_EVERY frames, or sooner when the sampled mean moves by BACKGROUND_SHIFT × the
@@ -356,7 +357,8 @@ def agc_masks(levels: np.ndarray, *, gamma: float = GAMMA, min_contrast: float =
     hot = levels > np.float32(theta_i)
     top = None
     if bool(hot.any()):
-        spots = _without_bodies(hot)
+        mean = max(float(levels.mean()), 1.0)
+        spots = _without_bodies(hot, cv2.compare(levels, 0.5 * (mean + theta_i), cv2.CMP_GT) // 255)
         if spots is not hot:
             top = float(levels[hot & ~spots].max())
             hot = spots
@@ -365,16 +367,31 @@ def agc_masks(levels: np.ndarray, *, gamma: float = GAMMA, min_contrast: float =
     return (*out, top)
 
 
-def _without_bodies(hot: np.ndarray) -> np.ndarray:
-    """``hot`` (bool) without its regions that are a saturated body (``SATURATED_BODY_*``)."""
+def _without_bodies(hot: np.ndarray, bright: np.ndarray) -> np.ndarray:
+    """``hot`` (bool) without the pixels of its regions that are a saturated body: regions of
+    ``bright`` (uint8 0/1, the pixels half-way to the incandescent level: a body's parts that
+    saturate apart, joined by the rest of it) that meet ``SATURATED_BODY_*`` and are at least
+    ``SATURATED_BODY_SHARE`` hot (a lamp on a warm wall is a few pixels of it)."""
     min_area = SATURATED_BODY_AREA * MIN_AREA_FRAC * hot.size
-    n, labels, stats, _ = cv2.connectedComponentsWithStats(hot.view(np.uint8), connectivity=8)
-    big = np.flatnonzero(stats[:, 4] >= min_area)
+    n, labels, stats, _ = cv2.connectedComponentsWithStats(bright, connectivity=8)
+    share = np.bincount(labels[hot], minlength=n) / np.maximum(stats[:, 4], 1)
+    big = np.flatnonzero((stats[:, 4] >= min_area) & (share >= SATURATED_BODY_SHARE))
     bodies = [i for i in big[big > 0]
-              if stats[i, 4] < SATURATED_BODY_FILL * stats[i, 2] * stats[i, 3] and not _long(labels, stats[i], i)]
+              if stats[i, 4] < SATURATED_BODY_FILL * stats[i, 2] * stats[i, 3] and not _long(labels, stats[i], i)
+              and not _filled(hot, labels, stats[i], i)]
     if not bodies:
         return hot
     return hot & ~np.isin(labels, bodies)
+
+
+def _filled(hot: np.ndarray, labels: np.ndarray, row: np.ndarray, i: int) -> bool:
+    """Do the hot pixels of region ``i`` fill ``SATURATED_BODY_FILL`` of their own box (a hot
+    window or engine block with a person's warm head or legs in front of it)?"""
+    x, y, w, h = (int(v) for v in row[:4])
+    m = hot[y:y + h, x:x + w] & (labels[y:y + h, x:x + w] == i)
+    rows, cols = np.flatnonzero(m.any(axis=1)), np.flatnonzero(m.any(axis=0))
+    box = (rows[-1] - rows[0] + 1) * (cols[-1] - cols[0] + 1)
+    return int(np.count_nonzero(m)) >= SATURATED_BODY_FILL * box
 
 
 def _long(labels: np.ndarray, row: np.ndarray, i: int) -> bool:
