@@ -49,7 +49,7 @@ def test_agc_threshold_must_be_known():
         Detector(agc_threshold="ratio")
 
 
-def _near_person_saturated(with_person: bool = True):
+def _near_person_saturated(with_person: bool = True, person: float = 255.0, stone: float = 0.3 * 215.0):
     """An 8-bit frame whose linear AGC clips below a near person's clothing: the person (a body
     outline 50 x 90 px) at full scale but for a cooler belt (legs and trunk saturate apart),
     beside a lamp and an engine block also at full scale and a sun-warmed stone a third of the
@@ -65,12 +65,12 @@ def _near_person_saturated(with_person: bool = True):
     cv2.rectangle(body, (83, 126), (93, 160), 1, -1)
     cv2.rectangle(body, (56, 80), (104, 84), 1, -1)           # shoulders
     if with_person:
-        img = np.where(cv2.GaussianBlur(body.astype(np.float32), (0, 0), 1.0) > 0.5, 255.0, img)
-        img[124:129, 60:100] = np.where(img[124:129, 60:100] > 250, 170.0, img[124:129, 60:100])  # a belt
+        img = np.where(cv2.GaussianBlur(body.astype(np.float32), (0, 0), 1.0) > 0.5, person, img)
+        img[124:129, 60:100] = np.where(img[124:129, 60:100] > 0.98 * person, 170.0, img[124:129, 60:100])  # a belt
     cv2.circle(img, (250, 30), 3, 255.0, -1)                  # lamp
     cv2.rectangle(img, (200, 150), (244, 176), 255.0, -1)    # engine block
     yy, xx = np.mgrid[0:256, 0:320]
-    img[((xx - 160) / 9.0) ** 2 + ((yy - 210) / 6.0) ** 2 < 1.0] = 40.0 + 0.3 * 215.0
+    img[((xx - 160) / 9.0) ** 2 + ((yy - 210) / 6.0) ** 2 < 1.0] = 40.0 + stone
     frame = Frame(np.clip(img + rng.normal(0, 1.0, img.shape), 0, 255).astype(np.uint8), 0.0, Units.AGC, 0)
     return frame, (56, 61, 49, 100)
 
@@ -92,7 +92,17 @@ def test_a_near_person_saturating_the_agc_is_a_person_not_an_incandescent_spot(i
 @pytest.mark.parametrize("with_person", [True, False])
 def test_a_faint_stone_beside_a_saturated_body_is_no_person(with_person):
     # the saturated body's top is a level skin reaches, twice as far up as clothing: the stone
-    # stands under 0.4 of the way to it.  Without such a body an 8-bit frame has no skin level.
+    # stands under 0.4 of the way to it.  Without a body an 8-bit frame has no skin level.
     frame, _ = _near_person_saturated(with_person)
     dets = Detector(mode="single", min_score=0.0).update(frame)
     assert (_score_at(dets, 160, 210) < 0.5) == with_person
+
+
+@pytest.mark.parametrize(("stone", "faint"), [(25.0, True), (45.0, False)])
+def test_a_stone_is_faint_beside_a_person_whose_warmest_pixel_it_falls_far_short_of(stone, faint):
+    # A linear gain keeps ratios: a person's warmest pixel (150 levels up) is no warmer than skin,
+    # so a stone 25 levels up stands under a fifth of the way to skin; 45 levels up it may not.
+    frame, person = _near_person_saturated(True, person=190.0, stone=stone)
+    dets = Detector(mode="single", min_score=0.0).update(frame)
+    assert (_score_at(dets, 160, 210) < 0.5) == faint
+    assert _score_at(dets, 80, 100) >= 0.5

@@ -31,7 +31,6 @@ from thermscout.detect.occlusion import MergeKeeper
 from thermscout.detect.parts import absorb_parts
 from thermscout.detect.scale import SIZE_CAP, GroundView
 from thermscout.detect.static import (
-    AGC_FAINT_FRAC,
     BACKGROUND_EVERY,
     BACKGROUND_FRAC,
     MAX_SKIN_K,
@@ -39,6 +38,7 @@ from thermscout.detect.static import (
     SUB_AREA_FRAC,
     Background,
     StaticResult,
+    agc_faint_blobs,
     agc_masks,
     faint_blobs,
     masks_with_background,
@@ -223,8 +223,8 @@ class Detector:
                           ties=ties, soft=soft, overheat=overheat)
         if frame.units is not Units.AGC:
             faint = faint_blobs(st, contrast, bg)
-        else:  # levels: only with a saturated body's top for skin
-            faint = None if top is None else faint_blobs(st, contrast, bg, skin=top, room=0.0, frac=AGC_FAINT_FRAC)
+        else:  # levels: skin at its least, from the blobs in view (agc_faint_blobs)
+            faint = agc_faint_blobs(st, contrast, bg, top) if self.agc_threshold == "contrast" else None
         scoring = {"min_score": self.min_score, "side_view": side, "faint": faint}
         if self.mode == "single":
             self.camera_shift = None

@@ -58,10 +58,13 @@ MIN_CONTRAST_K = 1.0
 SKIN_K = 306.15
 FAINT_FRAC = 0.2
 FAINT_ROOM_K = 4.0
-# An AGC frame has no skin level, but a saturated body (SATURATED_BODY_*) is mostly clothing, at
-# most about half-way from the air to skin: skin stands at least twice as far above the
-# background as the body's top level, so a blob under twice FAINT_FRAC of the way to it is faint.
-AGC_FAINT_FRAC = 2.0 * FAINT_FRAC
+# An AGC frame has no skin level, but a linear gain keeps ratios of level differences: skin
+# stands at least as far above the background as the warmest pixel of any person in view, and
+# at least TOP_TO_SKIN times as far as the top of a saturated body (SATURATED_BODY_*: mostly
+# clothing, at most about half-way from the air to skin).
+TOP_TO_SKIN = 2.0
+# (fusion's filled rectangle: RECT_FILL of its box)
+RECT_FILL_OUTLINE = 0.9
 # Under this many pixels on the short side the floor rises with the square root of the pixel
 # size: coarse pixels mix neighbouring patches of a textured scene (rubble), so the texture's
 # measured spread falls while its patches keep their contrast (160×120: 1.46 × the floor).
@@ -517,21 +520,45 @@ def static_blobs(
 
 
 def faint_blobs(st: StaticResult, contrast: np.ndarray, bg: Background,
-                skin: float = SKIN_K, room: float = FAINT_ROOM_K, frac: float = FAINT_FRAC) -> np.ndarray | None:
+                skin: float = SKIN_K, room: float = FAINT_ROOM_K,
+                warm: np.ndarray | None = None) -> np.ndarray | None:
     """Per blob of ``st`` kept at B_min (bool; False for the others): is its warmest pixel under
     ``FAINT_FRAC`` of the way from its local background to ``skin`` (``contrast`` and ``bg``
-    those of ``masks_with_background``; in an AGC frame ``skin`` is a level skin reaches, the
-    top of a saturated body)?  None in a room within ``room`` of skin."""
+    those of ``masks_with_background``; ``warm``: ``warmest`` of them if known)?  None in a room
+    within ``room`` of skin."""
     lead = skin - bg.level
     if lead < room:
         return None
-    out = np.zeros(len(st.stats), bool)
-    limit = frac * lead / bg.contrast_k  # in the contrast image's units
+    warm = warmest(st, contrast) if warm is None else warm
+    limit = FAINT_FRAC * lead / bg.contrast_k  # in the contrast image's units
+    return st.keep & (warm < limit)
+
+
+def warmest(st: StaticResult, contrast: np.ndarray) -> np.ndarray:
+    """Per blob of ``st``: the largest ``contrast`` among its pixels (0 for blobs under B_min)."""
+    out = np.zeros(len(st.stats))
     for i in np.flatnonzero(st.keep):  # (only blobs of B_min can score 0.5: a handful per frame)
         x, y, w, h = (int(v) for v in st.stats[i, :4])
         c = contrast[y:y + h, x:x + w]
-        out[i] = float(c[st.labels[y:y + h, x:x + w] == i].max()) < limit
+        out[i] = float(c[st.labels[y:y + h, x:x + w] == i].max())
     return out
+
+
+def agc_faint_blobs(st: StaticResult, contrast: np.ndarray, bg: Background,
+                    top: float | None) -> np.ndarray | None:
+    """``faint_blobs`` of an AGC frame, with skin's level taken at its least (``TOP_TO_SKIN``):
+    from the top level of a saturated body (``top``, from ``agc_masks``) and the warmest pixel
+    of the blobs that do not fill their box (a person's outline; a radiator or a window fills
+    its box).  None without either."""
+    warm = warmest(st, contrast)
+    s = st.stats
+    outline = st.keep & (s[:, 4] < RECT_FILL_OUTLINE * s[:, 2] * s[:, 3])
+    lead = float(warm[outline].max()) * bg.contrast_k if outline.any() else 0.0
+    if top is not None:
+        lead = max(lead, TOP_TO_SKIN * (top - bg.level))
+    if lead <= 0.0:
+        return None
+    return faint_blobs(st, contrast, bg, skin=bg.level + lead, room=0.0, warm=warm)
 
 
 @functools.lru_cache(maxsize=8)
