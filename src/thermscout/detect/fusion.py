@@ -29,7 +29,15 @@ import numpy as np
 
 from thermscout.boxes import union
 from thermscout.detect.split import split_columns
-from thermscout.detect.static import SUB_AREA_FRAC, StaticResult, glow_reach, hot_distance, hot_within
+from thermscout.detect.static import (
+    RECT_FILL,
+    SUB_AREA_FRAC,
+    StaticResult,
+    axes,
+    glow_reach,
+    hot_distance,
+    hot_within,
+)
 
 MOTION_FULL_FRAC = 0.1
 # Heat alone scores STATIC_MIN…STATIC_MAX; motion lifts a blob above it.  A blob of 2·B_min
@@ -42,9 +50,8 @@ AREA_FULL = 2.0  # size counts fully from this many B_min
 PAPER_MIN_MOTION_FRAC = 0.02
 # Blobs below B_min down to SUB_AREA_FRAC of it stay as low-score candidates (ROC sweep only).
 SUB_CAP = 0.49
-# Blobs filling this much of their box (with both sides at least RECT_MIN_SIDE_PX) are man-made
-# rectangles; heat alone scores them at most RECT_CAP.
-RECT_FILL = 0.9
+# Blobs filling static.RECT_FILL of their box (with both sides at least RECT_MIN_SIDE_PX) are
+# man-made rectangles; heat alone scores them at most RECT_CAP.
 RECT_MIN_SIDE_PX = 5
 RECT_CAP = 0.45
 # No person is this many times longer than thick (second moments: a standing person ~4, a
@@ -113,10 +120,7 @@ def _thin(labels: np.ndarray, stats: np.ndarray, ids: np.ndarray, hot: np.ndarra
 def _elongated(m: np.ndarray, x: int, y: int, big_w: int, big_h: int) -> bool:
     """Is the crop ``m`` (at x, y in a big_w × big_h frame) longer than THIN_RATIO × its thickness
     by its second moments, and not lying along an image edge it touches (cut by the frame)?"""
-    mo = cv2.moments(m.view(np.uint8))  # 0/1: as binary, faster
-    a, b, c = mo["mu20"], mo["mu02"], mo["mu11"]
-    r = np.hypot(0.5 * (a - b), c)
-    major, minor = 0.5 * (a + b) + r, max(0.5 * (a + b) - r, 1e-9)
+    a, b, c, major, minor = axes(m)
     if major < THIN_RATIO ** 2 * minor:
         return False
     rows, cols = np.flatnonzero(m.any(axis=1)), np.flatnonzero(m.any(axis=0))

@@ -63,8 +63,9 @@ FAINT_ROOM_K = 4.0
 # at least TOP_TO_SKIN times as far as the top of a saturated body (SATURATED_BODY_*: mostly
 # clothing, at most about half-way from the air to skin).
 TOP_TO_SKIN = 2.0
-# (fusion's filled rectangle: RECT_FILL of its box)
-RECT_FILL_OUTLINE = 0.9
+# Blobs filling this much of their box are man-made rectangles (a window, a screen, a radiator;
+# fusion caps them): no person's outline.
+RECT_FILL = 0.9
 # Under this many pixels on the short side the floor rises with the square root of the pixel
 # size: coarse pixels mix neighbouring patches of a textured scene (rubble), so the texture's
 # measured spread falls while its patches keep their contrast (160×120: 1.46 × the floor).
@@ -398,13 +399,19 @@ def _filled(hot: np.ndarray, labels: np.ndarray, row: np.ndarray, i: int) -> boo
 
 
 def _long(labels: np.ndarray, row: np.ndarray, i: int) -> bool:
-    """Is component ``i`` (stats ``row``) over ``SATURATED_BODY_LONG`` times longer than thick
-    (second moments)?"""
+    """Is component ``i`` (stats ``row``) over ``SATURATED_BODY_LONG`` times longer than thick?"""
     x, y, w, h = (int(v) for v in row[:4])
-    mo = cv2.moments((labels[y:y + h, x:x + w] == i).view(np.uint8), binaryImage=True)
+    *_, major, minor = axes(labels[y:y + h, x:x + w] == i)
+    return major >= SATURATED_BODY_LONG ** 2 * minor
+
+
+def axes(m: np.ndarray) -> tuple[float, float, float, float, float]:
+    """Second moments of the bool crop ``m``: (mu20, mu02, mu11, major, minor), the last two
+    along its principal axes (their ratio is the square of its length over its thickness)."""
+    mo = cv2.moments(m.view(np.uint8), binaryImage=True)
     a, b, c = mo["mu20"], mo["mu02"], mo["mu11"]
-    r = np.hypot(0.5 * (a - b), c)
-    return 0.5 * (a + b) + r >= SATURATED_BODY_LONG ** 2 * max(0.5 * (a + b) - r, 1e-9)
+    r = float(np.hypot(0.5 * (a - b), c))
+    return a, b, c, 0.5 * (a + b) + r, max(0.5 * (a + b) - r, 1e-9)
 
 
 def static_blobs(
@@ -552,7 +559,7 @@ def agc_faint_blobs(st: StaticResult, contrast: np.ndarray, bg: Background,
     its box).  None without either."""
     warm = warmest(st, contrast)
     s = st.stats
-    outline = st.keep & (s[:, 4] < RECT_FILL_OUTLINE * s[:, 2] * s[:, 3])
+    outline = st.keep & (s[:, 4] < RECT_FILL * s[:, 2] * s[:, 3])
     lead = float(warm[outline].max()) * bg.contrast_k if outline.any() else 0.0
     if top is not None:
         lead = max(lead, TOP_TO_SKIN * (top - bg.level))
