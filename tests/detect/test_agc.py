@@ -106,3 +106,28 @@ def test_a_stone_is_faint_beside_a_person_whose_warmest_pixel_it_falls_far_short
     dets = Detector(mode="single", min_score=0.0).update(frame)
     assert (_score_at(dets, 160, 210) < 0.5) == faint
     assert _score_at(dets, 80, 100) >= 0.5
+
+
+def _bright_street_with_a_lamp():
+    """8-bit frames of a still camera whose gain stretched a night street to mid-grey (mean ~80,
+    so the paper's θ_i = 3.75 × the mean lies past the scale): a lamp's core at full scale with its
+    glow, and a person (170 levels)."""
+    rng = np.random.default_rng(5)
+    yy, xx = np.mgrid[0:120, 0:160]
+    img = 80.0 + 175.0 * np.exp(-(((xx - 30) ** 2 + (yy - 20) ** 2) / (2 * 2.5 ** 2)))
+    img[(xx - 30) ** 2 + (yy - 20) ** 2 <= 4] = 255.0
+    img[55:60, 101:105] = 170.0  # head
+    img[60:75, 100:106] = 170.0  # trunk
+    img[75:90, 100:102] = 170.0  # legs
+    img[75:90, 104:106] = 170.0
+    return [Frame(np.clip(img + rng.normal(0, 1.0, img.shape), 0, 255).astype(np.uint8), t / 30.0, Units.AGC, t)
+            for t in range(4)]
+
+
+@pytest.mark.parametrize(("side_view", "lamp_counts"), [(None, False), (False, True)])
+def test_a_saturated_lamp_seen_from_the_side_is_incandescent_even_past_the_papers_level(side_view, lamp_counts):
+    det = Detector(mode="still", min_score=0.0, side_view=side_view)
+    for f in _bright_street_with_a_lamp():
+        dets = det.update(f)
+    assert (_score_at(dets, 30, 20) >= 0.5) == lamp_counts  # from above a saturated spot may be a person
+    assert _score_at(dets, 102, 75) >= 0.5

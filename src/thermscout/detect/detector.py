@@ -200,7 +200,7 @@ class Detector:
         top = None
         if frame.units is Units.AGC and self.agc_threshold == "contrast":
             bf = BACKGROUND_FRAC if self.background_frac == "auto" else self.background_frac
-            mask, soft, contrast, hot, bg, top = agc_masks(img, background_frac=bf,
+            mask, soft, contrast, hot, bg, top = agc_masks(img, background_frac=bf, side_view=side,
                                                            known=self._known_background(moving))
             self._keep_background(bg)
             soft = soft if self.grow else None

@@ -75,6 +75,11 @@ AGC_MIN_CONTRAST = 3.0
 # Incandescent pixels of an AGC frame are at least this bright (78 % of the scale; F flat from
 # 170 to 230 on the 8-bit synthetic scenes).
 AGC_HOT_FLOOR = 200.0
+# Seen from the side (a robot's or a mast's view), pixels at the top of the scale count as
+# incandescent even where θ_i lies past it (a night street stretched to mid-grey: 3.75 × the mean
+# is off the scale): a lamp's core saturates a linear gain its few pixels do not stretch.  From
+# above (aerial image collections) sun-warmed people and cars saturate instead.
+AGC_TOP = 254.5
 # A linear AGC clipping at a high percentile saturates a near person who fills more of the view
 # than that: a region at the top of the scale of at least SATURATED_BODY_AREA × B_min, filling
 # under SATURATED_BODY_FILL of its box (a body's outline; an engine's block, a radiator or a
@@ -348,7 +353,7 @@ def masks_with_background(
 
 def agc_masks(levels: np.ndarray, *, gamma: float = GAMMA, min_contrast: float = AGC_MIN_CONTRAST,
               background_frac: float | None = BACKGROUND_FRAC,
-              known: Background | None = None,
+              known: Background | None = None, side_view: bool = False,
               ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, Background, float | None]:
     """``kelvin_masks`` on 8-bit AGC levels: the same contrast to the local background in units of
     the background's own spread, with the paper's incandescent rule (eq. 2: above 3·(5/4)·γ on
@@ -356,8 +361,11 @@ def agc_masks(levels: np.ndarray, *, gamma: float = GAMMA, min_contrast: float =
     (``SATURATED_BODY_*``), and ``min_contrast`` grey levels as the floor; no absolute
     temperatures (an AGC level has none).  Also returns the ``Background`` used (``known`` when it
     fits, as in ``masks_with_background``) and the top level of a saturated body in view (None
-    if none is): no warmer than skin, it is a level skin reaches."""
+    if none is): no warmer than skin, it is a level skin reaches.  ``side_view``: θ_i at most
+    ``AGC_TOP``."""
     theta_i = max(INCANDESCENT_FACTOR * max(float(levels.mean()), 1.0), AGC_HOT_FLOOR)
+    if side_view:
+        theta_i = min(theta_i, AGC_TOP)
     hot = levels > np.float32(theta_i)
     top = None
     if bool(hot.any()):
