@@ -518,6 +518,24 @@ def test_a_compact_speck_is_no_person_seen_from_the_side(mode, side_view, stone_
     assert _scores_at(dets, 1, 152)[0] >= 0.5    # cut by the frame: maybe a person entering
 
 
+def test_motion_does_not_lift_a_faint_patch():
+    # A sun-warmed patch (3 K over a 12 C floor) sliding across the view of a still camera (a
+    # shadow's edge moving, a panning camera's residue): motion evidence, but neither skin nor
+    # clothing.  A clothed person walking beside it is lifted as before.
+    rng = np.random.default_rng(8)
+    yy, xx = np.mgrid[0:256, 0:320]
+    det = Detector(mode="still", min_score=0.0)
+    for t in range(8):
+        img = np.full((256, 320), 285.0, np.float32)
+        img[((xx - 200 - 2 * t) / 8.0) ** 2 + ((yy - 180) / 12.0) ** 2 < 1.0] += 3.0
+        img[((xx - 80 - 2 * t) / 8.0) ** 2 + ((yy - 100) / 30.0) ** 2 < 1.0] = 295.0
+        dets = det.update(Frame(img + rng.normal(0, 0.05, img.shape).astype(np.float32), t / 30.0, Units.KELVIN, t))
+    assert det.mode_now == "still"
+    (patch,) = _scores_at(dets, 214, 180)  # (upright: no animal's speed rule caps it)
+    assert patch < 0.5
+    assert _scores_at(dets, 94, 100)[0] >= 0.5
+
+
 @pytest.mark.parametrize(("floor_k", "patch_k", "patch_counts"),
                          [(285.0, 2.0, False), (285.0, 3.5, False), (303.0, 2.0, True)])
 def test_a_faint_warm_patch_is_no_person_unless_the_room_is_near_skin(floor_k, patch_k, patch_counts):

@@ -206,6 +206,8 @@ def fuse(
     if st.overheated is not None:
         s_static[st.overheated] = np.minimum(s_static[st.overheated], RECT_CAP)
         cap[st.overheated] = s_static[st.overheated]
+    if faint is not None:  # nor one holding neither skin nor clothing (moving or not)
+        cap[faint] = s_static[faint]
     if kind == "flow":
         # After compensation flow still holds parallax and compensation error: it lifts a
         # blob only as far as the blob's own heat evidence goes.
