@@ -131,3 +131,22 @@ def test_a_saturated_lamp_seen_from_the_side_is_incandescent_even_past_the_paper
         dets = det.update(f)
     assert (_score_at(dets, 30, 20) >= 0.5) == lamp_counts  # from above a saturated spot may be a person
     assert _score_at(dets, 102, 75) >= 0.5
+
+
+def test_a_lamp_with_its_glow_is_no_saturated_body_on_a_small_sensor():
+    """160 x 120, a dark room: a lamp's saturated core and the glow round it hold 12 B_min past
+    half-way to the incandescent level, less than the 1 % of the view a body must fill to saturate
+    the gain."""
+    rng = np.random.default_rng(6)
+    yy, xx = np.mgrid[0:120, 0:160]
+    r2 = (xx - 48) ** 2 + (yy - 7) ** 2
+    img = 20.0 + 235.0 * np.exp(-r2 / (2 * 3.0 ** 2))
+    img[r2 <= 4] = 255.0  # the core, with the fitting's hot spokes
+    img[7, 43:54] = 255.0
+    img[2:13, 48] = 255.0
+    frames = [Frame(np.clip(img + rng.normal(0, 1.0, img.shape), 0, 255).astype(np.uint8), t / 30.0, Units.AGC, t)
+              for t in range(4)]
+    det = Detector(mode="still", min_score=0.0)
+    for f in frames:
+        dets = det.update(f)
+    assert _score_at(dets, 48, 7) < 0.5

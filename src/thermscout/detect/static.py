@@ -80,12 +80,13 @@ AGC_HOT_FLOOR = 200.0
 # is off the scale): a lamp's core saturates a linear gain its few pixels do not stretch.  From
 # above (aerial image collections) sun-warmed people and cars saturate instead.
 AGC_TOP = 254.5
-# A linear AGC clipping at a high percentile saturates a near person who fills more of the view
-# than that: a region at the top of the scale of at least SATURATED_BODY_AREA × B_min, filling
-# under SATURATED_BODY_FILL of its box (a body's outline; an engine's block, a radiator or a
-# window fills it) and under SATURATED_BODY_LONG times longer than thick (a pipe is), is a body,
-# not an incandescent spot (a lamp's is a few B_min).
-SATURATED_BODY_AREA = 10.0
+# A linear AGC clipping at a high percentile (the 99th) saturates a near person who fills more of
+# the view than that: a region at the top of the scale of at least SATURATED_BODY_AREA × B_min
+# (1 % of the frame), filling under SATURATED_BODY_FILL of its box (a body's outline; an engine's
+# block, a radiator or a window fills it) and under SATURATED_BODY_LONG times longer than thick
+# (a pipe is), is a body, not an incandescent spot (a lamp's with its glow is a few B_min; 12 on
+# a 160×120 sensor, where 10 took it for a body).
+SATURATED_BODY_AREA = 40.0
 SATURATED_BODY_FILL = 0.75
 SATURATED_BODY_LONG = 6.0
 SATURATED_BODY_SHARE = 0.25
