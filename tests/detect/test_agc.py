@@ -150,3 +150,24 @@ def test_a_lamp_with_its_glow_is_no_saturated_body_on_a_small_sensor():
     for f in frames:
         dets = det.update(f)
     assert _score_at(dets, 48, 7) < 0.5
+
+
+def test_an_engine_block_with_legs_across_it_stays_incandescent(iou):
+    """Two walkers (150 levels) whose legs cross a saturated engine block: the block with the
+    legs' gaps in it is no body outline, and the walkers come out on their own."""
+    rng = np.random.default_rng(7)
+    img = 40.0 + cv2.GaussianBlur(rng.normal(0, 6, (256, 320)), (0, 0), 2.0)
+    img[150:178, 96:150] = 255.0                    # the engine block
+    people = []
+    for x in (101, 125):
+        walker = np.zeros((256, 320), bool)
+        walker[122:130, x + 4:x + 12] = True        # head
+        walker[130:150, x:x + 16] = True            # trunk
+        walker[150:184, x + 1:x + 6] = True         # legs, across the block and below it
+        walker[150:184, x + 10:x + 15] = True
+        img[walker] = 150.0
+        people.append((x, 122, 16, 62))
+    frame = Frame(np.clip(img + rng.normal(0, 1.0, img.shape), 0, 255).astype(np.uint8), 0.0, Units.AGC, 0)
+    dets = Detector(mode="single", min_score=0.0).update(frame)
+    for person in people:
+        assert any(iou(b, person) >= 0.8 and s >= 0.5 for b, s in zip(dets.boxes_xywh, dets.scores))  # no engine in it

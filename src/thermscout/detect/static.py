@@ -398,10 +398,13 @@ def _without_bodies(hot: np.ndarray, bright: np.ndarray) -> np.ndarray:
 
 
 def _filled(hot: np.ndarray, labels: np.ndarray, row: np.ndarray, i: int) -> bool:
-    """Do the hot pixels of region ``i`` fill ``SATURATED_BODY_FILL`` of their own box (a hot
-    window or engine block with a person's warm head or legs in front of it)?"""
+    """Do the hot pixels of region ``i``, their gaps up to ``FRONT_GAP_FRAC`` closed, fill
+    ``SATURATED_BODY_FILL`` of their own box (a hot window or engine block with a person's warm
+    head or legs in front of it)?"""
     x, y, w, h = (int(v) for v in row[:4])
-    m = hot[y:y + h, x:x + w] & (labels[y:y + h, x:x + w] == i)
+    r = max(1, int(round(FRONT_GAP_FRAC * min(hot.shape))))
+    m = np.pad(hot[y:y + h, x:x + w] & (labels[y:y + h, x:x + w] == i), r)
+    m = _gaps(m.view(np.uint8), r)[r:-r, r:-r] > 0
     rows, cols = np.flatnonzero(m.any(axis=1)), np.flatnonzero(m.any(axis=0))
     box = (rows[-1] - rows[0] + 1) * (cols[-1] - cols[0] + 1)
     return int(np.count_nonzero(m)) >= SATURATED_BODY_FILL * box
