@@ -364,13 +364,13 @@ def agc_masks(levels: np.ndarray, *, gamma: float = GAMMA, min_contrast: float =
     fits, as in ``masks_with_background``) and the top level of a saturated body in view (None
     if none is): no warmer than skin, it is a level skin reaches.  ``side_view``: θ_i at most
     ``AGC_TOP``."""
-    theta_i = max(INCANDESCENT_FACTOR * max(float(levels.mean()), 1.0), AGC_HOT_FLOOR)
+    mean = max(float(levels.mean()), 1.0)
+    theta_i = max(INCANDESCENT_FACTOR * mean, AGC_HOT_FLOOR)
     if side_view:
         theta_i = min(theta_i, AGC_TOP)
     hot = levels > np.float32(theta_i)
     top = None
     if bool(hot.any()):
-        mean = max(float(levels.mean()), 1.0)
         spots = _without_bodies(hot, cv2.compare(levels, 0.5 * (mean + theta_i), cv2.CMP_GT) // 255)
         if spots is not hot:
             top = float(levels[hot & ~spots].max())
@@ -402,7 +402,7 @@ def _filled(hot: np.ndarray, labels: np.ndarray, row: np.ndarray, i: int) -> boo
     ``SATURATED_BODY_FILL`` of their own box (a hot window or engine block with a person's warm
     head or legs in front of it)?"""
     x, y, w, h = (int(v) for v in row[:4])
-    r = max(1, int(round(FRONT_GAP_FRAC * min(hot.shape))))
+    r = _gap_px(hot.shape)
     m = np.pad(hot[y:y + h, x:x + w] & (labels[y:y + h, x:x + w] == i), r)
     m = _gaps(m.view(np.uint8), r)[r:-r, r:-r] > 0
     rows, cols = np.flatnonzero(m.any(axis=1)), np.flatnonzero(m.any(axis=0))
@@ -459,7 +459,7 @@ def static_blobs(
         band = near
         # but not the pixels in a gap of the hot object (in kelvin, those no warmer than skin):
         # in front of it
-        front = _gaps(hot.view(np.uint8), max(1, int(round(FRONT_GAP_FRAC * min(hot.shape)))))
+        front = _gaps(hot.view(np.uint8), _gap_px(hot.shape))
         behind = cv2.compare(front, 0, cv2.CMP_EQ)
         band = cv2.bitwise_and(near, behind if overheat is None else cv2.bitwise_or(behind, overheat))
         dropped = cv2.integral(band)
@@ -583,6 +583,11 @@ def agc_faint_blobs(st: StaticResult, contrast: np.ndarray, bg: Background,
 @functools.lru_cache(maxsize=8)
 def _lines(r: int) -> tuple[np.ndarray, np.ndarray]:
     return np.ones((1, 2 * r + 1), np.uint8), np.ones((2 * r + 1, 1), np.uint8)
+
+
+def _gap_px(shape: tuple[int, ...]) -> int:
+    """Half the widest gap of a hot object that a body in front of it leaves (``FRONT_GAP_FRAC``)."""
+    return max(1, int(round(FRONT_GAP_FRAC * min(shape))))
 
 
 def _gaps(hot: np.ndarray, r: int) -> np.ndarray:
