@@ -182,8 +182,7 @@ def fuse(
     s_static = static_score(st.excess, area, st.min_area)
     # A filled rectangle (window, screen, radiator, pipe) is not a person's silhouette.
     bw, bh = stats[:, 2].astype(np.float64), stats[:, 3].astype(np.float64)
-    fill = area / np.maximum(bw * bh, 1.0) if st.fill is None else st.fill  # grown blobs: their seed's
-    rect = (fill >= RECT_FILL) & (np.minimum(bw, bh) >= RECT_MIN_SIDE_PX)
+    rect = (st.box_fill() >= RECT_FILL) & (np.minimum(bw, bh) >= RECT_MIN_SIDE_PX)
     s_static[rect] = np.minimum(s_static[rect], RECT_CAP)
     if faint is not None:
         s_static[faint] = np.minimum(s_static[faint], RECT_CAP)

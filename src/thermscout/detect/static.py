@@ -172,6 +172,13 @@ class StaticResult:
     # (N+1,) bool: most of the blob past MAX_SKIN_K, too warm for a person (None: none is)
     overheated: np.ndarray | None = None
 
+    def box_fill(self) -> np.ndarray:
+        """(N+1,) the share of its box each blob fills (grown blobs: their seed's, ``fill``)."""
+        if self.fill is not None:
+            return self.fill
+        s = self.stats.astype(np.float64)
+        return s[:, 4] / np.maximum(s[:, 2] * s[:, 3], 1.0)
+
 
 def min_area_px(shape: tuple[int, int], *, min_area_frac: float = MIN_AREA_FRAC) -> int:
     """B_min of paper 001 §3.1 for an image of ``shape`` (H, W), at least 4 pixels."""
@@ -371,50 +378,45 @@ def agc_masks(levels: np.ndarray, *, gamma: float = GAMMA, min_contrast: float =
     hot = levels > np.float32(theta_i)
     top = None
     if bool(hot.any()):
-        spots = _without_bodies(hot, cv2.compare(levels, 0.5 * (mean + theta_i), cv2.CMP_GT) // 255)
-        if spots is not hot:
-            top = float(levels[hot & ~spots].max())
-            hot = spots
+        body = _saturated_bodies(hot, cv2.compare(levels, 0.5 * (mean + theta_i), cv2.CMP_GT) // 255)
+        if body is not None:
+            top = float(levels[body].max())
+            hot = hot & ~body
     out = masks_with_background(levels, known, max_person_k=theta_i, min_person_k=np.inf,
                                 min_contrast_k=min_contrast, background_frac=background_frac, hot=hot)
     return (*out, top)
 
 
-def _without_bodies(hot: np.ndarray, bright: np.ndarray) -> np.ndarray:
-    """``hot`` (bool) without the pixels of its regions that are a saturated body: regions of
+def _saturated_bodies(hot: np.ndarray, bright: np.ndarray) -> np.ndarray | None:
+    """The pixels of ``hot`` (bool) in a saturated body (None if there are none): regions of
     ``bright`` (uint8 0/1, the pixels half-way to the incandescent level: a body's parts that
-    saturate apart, joined by the rest of it) that meet ``SATURATED_BODY_*`` and are at least
-    ``SATURATED_BODY_SHARE`` hot (a lamp on a warm wall is a few pixels of it)."""
+    saturate apart, joined by the rest of it) at least ``SATURATED_BODY_SHARE`` hot (a lamp on a
+    warm wall is a few pixels of it) that ``_is_body``."""
     min_area = SATURATED_BODY_AREA * MIN_AREA_FRAC * hot.size
     n, labels, stats, _ = cv2.connectedComponentsWithStats(bright, connectivity=8)
     share = np.bincount(labels[hot], minlength=n) / np.maximum(stats[:, 4], 1)
     big = np.flatnonzero((stats[:, 4] >= min_area) & (share >= SATURATED_BODY_SHARE))
-    bodies = [i for i in big[big > 0]
-              if stats[i, 4] < SATURATED_BODY_FILL * stats[i, 2] * stats[i, 3] and not _long(labels, stats[i], i)
-              and not _filled(hot, labels, stats[i], i)]
-    if not bodies:
-        return hot
-    return hot & ~np.isin(labels, bodies)
+    bodies = [i for i in big[big > 0] if _is_body(labels, hot, stats[i], i)]
+    return hot & np.isin(labels, bodies) if bodies else None
 
 
-def _filled(hot: np.ndarray, labels: np.ndarray, row: np.ndarray, i: int) -> bool:
-    """Do the hot pixels of region ``i``, their gaps up to ``FRONT_GAP_FRAC`` closed, fill
-    ``SATURATED_BODY_FILL`` of their own box (a hot window or engine block with a person's warm
-    head or legs in front of it)?"""
+def _is_body(labels: np.ndarray, hot: np.ndarray, row: np.ndarray, i: int) -> bool:
+    """Is region ``i`` (stats ``row``) a body's outline: under ``SATURATED_BODY_FILL`` of its box,
+    under ``SATURATED_BODY_LONG`` times longer than thick (a pipe is), and its hot pixels, their
+    gaps up to ``FRONT_GAP_FRAC`` closed, not filling that share of their own box (a hot window or
+    engine block with a person's warm head or legs in front of it)?"""
     x, y, w, h = (int(v) for v in row[:4])
+    if row[4] >= SATURATED_BODY_FILL * w * h:
+        return False
+    m = labels[y:y + h, x:x + w] == i
+    *_, major, minor = axes(m)
+    if major >= SATURATED_BODY_LONG ** 2 * minor:
+        return False
     r = _gap_px(hot.shape)
-    m = np.pad(hot[y:y + h, x:x + w] & (labels[y:y + h, x:x + w] == i), r)
-    m = _gaps(m.view(np.uint8), r)[r:-r, r:-r] > 0
+    m = _gaps(np.pad(hot[y:y + h, x:x + w] & m, r).view(np.uint8), r)[r:-r, r:-r] > 0
     rows, cols = np.flatnonzero(m.any(axis=1)), np.flatnonzero(m.any(axis=0))
     box = (rows[-1] - rows[0] + 1) * (cols[-1] - cols[0] + 1)
-    return int(np.count_nonzero(m)) >= SATURATED_BODY_FILL * box
-
-
-def _long(labels: np.ndarray, row: np.ndarray, i: int) -> bool:
-    """Is component ``i`` (stats ``row``) over ``SATURATED_BODY_LONG`` times longer than thick?"""
-    x, y, w, h = (int(v) for v in row[:4])
-    *_, major, minor = axes(labels[y:y + h, x:x + w] == i)
-    return major >= SATURATED_BODY_LONG ** 2 * minor
+    return int(np.count_nonzero(m)) < SATURATED_BODY_FILL * box
 
 
 def axes(m: np.ndarray) -> tuple[float, float, float, float, float]:
@@ -570,8 +572,7 @@ def agc_faint_blobs(st: StaticResult, contrast: np.ndarray, bg: Background,
     of the blobs that do not fill their box (a person's outline; a radiator or a window fills
     its box).  None without either."""
     warm = warmest(st, contrast)
-    s = st.stats
-    outline = st.keep & (s[:, 4] < RECT_FILL * s[:, 2] * s[:, 3])
+    outline = st.keep & (st.box_fill() < RECT_FILL)
     lead = float(warm[outline].max()) * bg.contrast_k if outline.any() else 0.0
     if top is not None:
         lead = max(lead, TOP_TO_SKIN * (top - bg.level))
