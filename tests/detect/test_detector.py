@@ -109,6 +109,34 @@ def test_verifier_is_applied_last(make_scene):
     assert seen == [1, 1, 1]
 
 
+def test_motion_evidence_follows_what_the_verifier_keeps(make_scene):
+    """A verifier that drops the walker leaves the standing person with its own motion share
+    (none), not the walker's."""
+    frames, _ = make_scene(8, pipe=False)  # a walker from x = 80
+    yy, xx = np.mgrid[0:256, 0:320]
+    for f in frames:  # and a person standing at x = 230
+        f.data[((xx - 230) / 10.0) ** 2 + ((yy - 120) / 32.0) ** 2 < 1.0] = 306.0
+
+    def drop_left(frame: Frame, dets: Detections) -> Detections:
+        return dets[dets.boxes_xywh[:, 0] > 160]
+
+    plain, kept = _run(Detector(mode="still"), frames)[-1], _run(Detector(mode="still", verifier=drop_left), frames)[-1]
+    walker = plain[0].boxes_xywh[:, 0] < 160
+    assert walker.sum() == 1 and plain[1][walker][0] > 0.2 and len(plain[0]) == 2
+    assert len(kept[0]) == 1 and kept[0].boxes_xywh[0, 0] > 160
+    assert np.array_equal(kept[1], plain[1][~walker]) and (kept[0].ids == -1).all()
+
+
+def test_a_verifier_must_pass_ids_through(make_scene):
+    frames, _ = make_scene(3, pipe=False)
+
+    def renumber(frame: Frame, dets: Detections) -> Detections:
+        return Detections(dets.boxes_xywh, dets.scores, np.full(len(dets), 7), dets.masks)
+
+    with pytest.raises(ConfigError, match="pass each detection's id"):
+        Detector(mode="single", verifier=renumber).update(frames[0])
+
+
 def test_box_margin_grows_every_box_in_the_frame(make_scene):
     """The same blobs, each box grown by the margin on every side and cut at the frame's edge;
     masks padded to their new boxes."""

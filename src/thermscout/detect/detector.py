@@ -394,11 +394,25 @@ class Detector:
         else:
             dets = Detections(np.zeros((0, 4)), np.zeros(0), np.zeros(0, dtype=np.int64), ())
         if self.verifier is not None:
-            dets = self.verifier(frame, dets)
-            if not isinstance(dets, Detections):
-                raise ConfigError(f"verifier returned {type(dets).__name__}, not Detections")
-            dets = dets[dets.scores >= self.min_score]  # a verifier may score them anew
+            dets = self._verified(frame, dets)
         return dets.widened(self.box_margin, frame.shape)  # (after the verifier: it scores the blob's box)
+
+    def _verified(self, frame: Frame, dets: Detections) -> Detections:
+        """``dets`` through the verifier, then those under ``min_score`` dropped (a verifier may
+        score them anew); ``motion_frac`` follows the detections kept, which the verifier's
+        ids (it passes them through) name."""
+        n = len(dets)
+        out = self.verifier(frame, replace(dets, ids=np.arange(n)))
+        if not isinstance(out, Detections):
+            raise ConfigError(f"verifier returned {type(out).__name__}, not Detections")
+        kept = out.ids
+        if len(kept) and (kept.min() < 0 or kept.max() >= n or len(np.unique(kept)) != len(kept)):
+            raise ConfigError("verifier must pass each detection's id through")
+        self.motion_frac = self.motion_frac[kept]
+        out = replace(out, ids=dets.ids[kept])
+        keep = out.scores >= self.min_score
+        self.motion_frac = self.motion_frac[keep]
+        return out[keep]
 
     def _confirmed(self, blobs: list[Blob]) -> list[Blob]:
         """Blobs not yet seen in ``confirm_frames`` consecutive frames capped under 0.5
