@@ -329,6 +329,21 @@ def test_a_far_walker_crossing_behind_a_near_one_is_not_taken_for_their_part(far
         assert out == [(140, 20, 50, 96)]
 
 
+def test_a_walker_who_speeds_up_in_a_merge_is_kept_within_it() -> None:
+    """A near walker overtakes a far one and quickens as they merge: their remembered box keeps
+    to the blob's leading edge, which is theirs, instead of lagging at the old speed."""
+    keep = MergeKeeper(30.0)
+    for t in range(48):
+        far = (int(round(200 - 1.0 * t)), 40, 12, 40)
+        near = (int(round(230 - 1.5 * t if t < 36 else 176 - 1.8 * (t - 36))), 30, 20, 60)
+        blobs = [_blob(*far), _blob(*near)] if near[0] > far[0] + far[2] else [_merged([far, near])]
+        out = [o.box_xywh for o in keep.apply(blobs, (120, 320))]
+        if t >= 36:
+            assert len(blobs) == 1 and len(out) == 2
+            assert max(iou(o, near) for o in out) >= 0.9  # (0.75 at the old speed)
+            assert max(iou(o, far) for o in out) >= 0.9
+
+
 def test_a_seated_person_half_behind_one_walker_and_joined_by_another_keeps_their_box() -> None:
     """A walker in front hides the left half of a seated person, and the right half joins the
     blob of someone walking behind them: the seated person is not swallowed by either blob (the

@@ -86,6 +86,8 @@ STACKED_X_FRAC = 0.5
 STACKED_Y_FRAC = 0.3
 # ... unless both are at least this many times taller than wide (whole people, not a head).
 UPRIGHT = 1.8
+# A walker's predicted box sticking out of their merge by this share of its width is moved in.
+WITHIN_FRAC = 0.15
 # What a cut leaves outside the remembered people's boxes is a blob of its own when shaped like
 # a person: at least this fraction of the smallest part's pixels (an arm or a stride is less),
 # upright but no sliver (width between LEFTOVER_MIN_ASPECT × its height and its height), and
@@ -174,6 +176,9 @@ class MergeKeeper:
                 out.extend(pieces)
                 cut_from.extend([None] * len(pieces))
                 continue
+            for i in inside:  # (a walker in a merge lies within its blob)
+                if not _stood_still(self._people[i]):
+                    preds[i] = _within(preds[i], b.box_xywh)
             parts = [(i, clip(b, preds[i])) for i in inside]
             parts = [(i, p) for i, p in parts if p is not None]
             if len(parts) < 2:
@@ -579,6 +584,22 @@ def _leftover(blob: Blob, parts: list[Blob]) -> list[Blob]:
         area = int(stats[k, cv2.CC_STAT_AREA])
         if area >= LEFTOVER_FRAC * least and LEFTOVER_MIN_ASPECT * bh <= bw <= bh and area >= LEFTOVER_FILL * bw * bh:
             out.append(Blob((x + bx, y + by, bw, bh), lab[by:by + bh, bx:bx + bw] == k, blob.score, blob.motion_frac))
+    return out
+
+
+def _within(q: np.ndarray, box: tuple[int, int, int, int]) -> np.ndarray:
+    """Predicted box ``q`` moved sideways into a merged blob's ``box`` when it sticks out by
+    WITHIN_FRAC of its width: the speed of someone walking in a merge for seconds drifts, and
+    the blob's side edges are theirs where they are the outermost in it.  (Not up or down: a
+    blob's top and bottom are often someone else's head or a hidden pair of legs.)"""
+    x, w = box[0], box[2]
+    if q[2] > w:
+        return q
+    nx = min(max(q[0], x), x + w - q[2])
+    if abs(nx - q[0]) < WITHIN_FRAC * q[2]:
+        return q
+    out = q.copy()
+    out[0] = nx
     return out
 
 
