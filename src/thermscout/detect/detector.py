@@ -408,11 +408,9 @@ class Detector:
         kept = out.ids
         if len(kept) and (kept.min() < 0 or kept.max() >= n or len(np.unique(kept)) != len(kept)):
             raise ConfigError("verifier must pass each detection's id through")
-        self.motion_frac = self.motion_frac[kept]
-        out = replace(out, ids=dets.ids[kept])
         keep = out.scores >= self.min_score
-        self.motion_frac = self.motion_frac[keep]
-        return out[keep]
+        self.motion_frac = self.motion_frac[kept[keep]]
+        return replace(out, ids=dets.ids[kept])[keep]
 
     def _confirmed(self, blobs: list[Blob]) -> list[Blob]:
         """Blobs not yet seen in ``confirm_frames`` consecutive frames capped under 0.5

@@ -12,7 +12,8 @@ remembered person covers the rest of their box (a walker passing in front of som
 reported with their remembered box, and so is someone who stands still and is cut from a merge
 with only part of their box in view. This is the merge handling of classical
 blob trackers (e.g. W4, Haritaoglu et al. 2000) in its simplest form: constant velocity for at
-most ``MAX_MERGED_S``, after which a merge that has not ended is taken as it is.
+most ``MAX_MERGED_S`` (a walker's box kept within the blob's sides, ``_within``), after which a
+merge that has not ended is taken as it is.
 
 The same memory knows each box's speed: from a still camera, a box much wider than tall that
 moves faster than a person can crawl (``_quadruped``) is an animal or a vehicle, and scores
