@@ -88,7 +88,7 @@ STACKED_Y_FRAC = 0.3
 # ... unless both are at least this many times taller than wide (whole people, not a head).
 UPRIGHT = 1.8
 # A walker's predicted box sticking out of their merge by this share of its width is moved in.
-WITHIN_FRAC = 0.15
+WITHIN_FRAC = 0.10
 # What a cut leaves outside the remembered people's boxes is a blob of its own when shaped like
 # a person: at least this fraction of the smallest part's pixels (an arm or a stride is less),
 # upright but no sliver (width between LEFTOVER_MIN_ASPECT × its height and its height), and
