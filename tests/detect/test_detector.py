@@ -96,6 +96,31 @@ def test_auto_mode_follows_the_camera(make_scene):
     assert det.mode_now == "still"
 
 
+def test_a_frozen_camera_brings_no_new_evidence(make_scene):
+    """Frames a camera repeats exactly (its shutter closed for a flat-field correction) return
+    the last answer and do not count towards the 3 frames that confirm a detection."""
+    frames, _ = make_scene(6, pipe=False)
+    seq = [frames[0], frames[0], frames[0], frames[1], frames[2], frames[3]]
+    det = Detector(mode="still")
+    out = []
+    for f in seq:
+        d = det.update(f)
+        out.append((d.scores.max() if len(d) else 0.0, det.frozen))
+    assert [fz for _, fz in out] == [False, True, True, False, False, False]
+    assert all(s <= 0.49 for s, _ in out[:4]) and out[4][0] >= 0.5
+
+
+def test_people_confirmed_before_a_freeze_stay_confirmed_after_it(make_scene):
+    """A walker confirmed before the camera froze for 0.4 s, seen 26 px on when it resumes, is
+    the same confirmed detection (not capped again for two frames)."""
+    frames, _ = make_scene(24, pipe=False)  # walking 2 px a frame
+    seq = frames[:10] + [frames[9]] * 12 + frames[22:]
+    det = Detector(mode="still")
+    scores = [(max(det.update(f).scores, default=0.0), det.frozen) for f in seq]
+    assert scores[9][0] >= 0.5 and all(fz for _, fz in scores[10:22])
+    assert scores[22][0] >= 0.5 and not scores[22][1]
+
+
 def test_verifier_is_applied_last(make_scene):
     frames, _ = make_scene(3, pipe=False)
     seen = []

@@ -344,6 +344,17 @@ def test_a_walker_who_speeds_up_in_a_merge_is_kept_within_it() -> None:
             assert max(iou(o, far) for o in out) >= 0.9
 
 
+def test_a_walker_is_followed_across_frames_the_camera_repeated() -> None:
+    """After 11 repeated frames (an FFC) a walker is where their speed took them: the same
+    remembered person, not a new one beside a stale memory."""
+    keep = MergeKeeper(30.0)
+    for t in range(15):
+        keep.apply([_blob(20 + 2 * t, 30, 12, 40)], (120, 320))
+    keep.apply([_blob(20 + 2 * 26, 30, 12, 40)], (120, 320), gap=11)
+    (p,) = keep._people
+    assert p.age == 16 and abs(p.box[0] - 72) < 1
+
+
 def test_a_seated_person_half_behind_one_walker_and_joined_by_another_keeps_their_box() -> None:
     """A walker in front hides the left half of a seated person, and the right half joins the
     blob of someone walking behind them: the seated person is not swallowed by either blob (the

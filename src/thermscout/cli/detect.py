@@ -104,7 +104,7 @@ def run(args: argparse.Namespace) -> int:
                 if args.json:
                     frames.append({
                         "frame": num, "file": frame.meta.get("file"), "t_s": round(frame.t_s, 6),
-                        "mode": det.mode_now,
+                        "mode": det.mode_now, "frozen": det.frozen,
                         "camera_shift": None if det.camera_shift is None else [round(v, 3) for v in det.camera_shift],
                         "detections": [
                             {"box_xywh": [float(v) for v in b], "score": round(float(s), 4), "motion_frac": round(float(m), 4)}

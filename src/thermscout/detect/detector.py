@@ -186,6 +186,9 @@ class Detector:
         self.camera_shift: tuple[float, float] | None = None
         self.motion_frac = np.zeros(0)
         self.mode_now = "still" if self.mode in ("auto", "single") else self.mode
+        self._last: tuple[np.ndarray, Detections] | None = None
+        self._frozen_run = 0  # frames the camera repeated since its last new image
+        self.frozen = False
 
     def update(self, frame: Frame | np.ndarray, *, moving: bool | None = None,
                ground: GroundView | None = None) -> Detections:
@@ -193,6 +196,12 @@ class Detector:
         camera pose of this frame (default: the detector's ``ground``)."""
         frame = check_frame(_as_frame(frame))
         self._check_stream(frame)
+        self.frozen = self._repeats(frame.data)
+        if self.frozen:  # no new image: no new evidence, the last answer stands
+            self._frozen_run += 1
+            if self.mode == "auto" and moving is not None:  # (odometry is news)
+                self.mode_now = self._switch.update(None, moving)
+            return self._last[1]  # type: ignore[index]
         view = _check_ground(ground) or self.ground
         side = self._side_view(view)
         shape = frame.shape
@@ -374,7 +383,7 @@ class Detector:
         if self.split:
             blobs = split_people(blobs, heat)
         if self.keep_merges and self.mode != "single":
-            blobs = self._merges.apply(blobs, frame.shape, still=still, heights=heights)
+            blobs = self._merges.apply(blobs, frame.shape, still=still, heights=heights, gap=self._frozen_run)
             if heights is not None:
                 heights.learn(self._merges.walkers, frame.shape)
         if side:  # (from above a person beside a car lies in its box)
@@ -395,7 +404,22 @@ class Detector:
             dets = Detections(np.zeros((0, 4)), np.zeros(0), np.zeros(0, dtype=np.int64), ())
         if self.verifier is not None:
             dets = self._verified(frame, dets)
-        return dets.widened(self.box_margin, frame.shape)  # (after the verifier: it scores the blob's box)
+        dets = dets.widened(self.box_margin, frame.shape)  # (after the verifier: it scores the blob's box)
+        if self.mode != "single":
+            self._last = (frame.data.copy(), dets)
+            self._frozen_run = 0
+        return dets
+
+    def _repeats(self, data: np.ndarray) -> bool:
+        """Does a stream's frame repeat the last new one exactly (``vitals.signal.is_frozen``: a
+        camera shows its last image while its shutter is closed for a flat-field correction; a
+        live sensor never repeats every pixel's noise)?  A sparse grid first, the whole frame
+        only when it matches."""
+        if self._last is None or self.mode == "single":
+            return False
+        last = self._last[0]
+        return (last.shape == data.shape and np.array_equal(last[::7, ::5], data[::7, ::5])
+                and np.array_equal(last, data))
 
     def _verified(self, frame: Frame, dets: Detections) -> Detections:
         """``dets`` through the verifier, then those under ``min_score`` dropped (a verifier may
@@ -417,7 +441,7 @@ class Detector:
         (``confirm.py``)."""
         boxes = np.array([b.box_xywh for b in blobs], dtype=np.float64).reshape(-1, 4)
         runs = self._confirm.update(boxes, np.array([b.score for b in blobs]), self.camera_shift,
-                                   still=self.mode_now == "still")
+                                   still=self.mode_now == "still", gap_s=self._frozen_run / self.fps)
         blobs = [b if r >= self.confirm_frames or b.score <= UNCONFIRMED_CAP else replace(b, score=UNCONFIRMED_CAP)
                  for b, r in zip(blobs, runs)]
         return [b for b in blobs if b.score >= self.min_score]

@@ -124,9 +124,9 @@ class _Person:
     trail: list = field(default_factory=list)  # (frame, box) of the last clean matches
     animal: bool = False  # seen trotting past (``MergeKeeper._quadruped``)
 
-    def predicted(self) -> np.ndarray:
+    def predicted(self, frames: int = 1) -> np.ndarray:
         b = self.box.copy()
-        b[:2] += self.vel
+        b[:2] += frames * self.vel
         return b
 
 
@@ -147,15 +147,17 @@ class MergeKeeper:
         self.walkers = []
 
     def apply(self, blobs: list[Blob], shape: tuple[int, int], *, still: bool = False,
-              heights: HeightModel | None = None) -> list[Blob]:
+              heights: HeightModel | None = None, gap: int = 0) -> list[Blob]:
         """``blobs`` of a frame of ``shape`` (H, W) with merges cut back into the people they
         swallowed; updates the memory.  ``still``: the camera stands still, so a box's motion is
         its own (``_quadruped``).  ``heights``: the still camera's person heights, which cut a
         blob the memory leaves whole into a far and a near person (``heights.py``); with it,
-        ``walkers`` holds the boxes of the people seen walking alone this frame."""
+        ``walkers`` holds the boxes of the people seen walking alone this frame.  ``gap``: frames
+        the camera repeated its last image before this one (an FFC), over which everyone walked
+        on at their velocity."""
         self._shape = shape
-        self._t += 1
-        preds = [p.predicted() for p in self._people]
+        self._t += 1 + gap
+        preds = [p.predicted(1 + gap) for p in self._people]
         owner = self._owners(blobs, preds)
         members = _members(owner)
         out: list[Blob] = []
