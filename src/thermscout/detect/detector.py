@@ -193,7 +193,9 @@ class Detector:
     def update(self, frame: Frame | np.ndarray, *, moving: bool | None = None,
                ground: GroundView | None = None) -> Detections:
         """Detections in ``frame`` (uint8 arrays are AGC, float32 arrays kelvin); ``ground``: the
-        camera pose of this frame (default: the detector's ``ground``)."""
+        camera pose of this frame (default: the detector's ``ground``).  In a stream, a frame that
+        repeats the last new one exactly (a camera frozen for a flat-field correction) returns the
+        last answer unchanged and sets ``frozen``."""
         frame = check_frame(_as_frame(frame))
         self._check_stream(frame)
         self.frozen = self._repeats(frame.data)
@@ -406,7 +408,11 @@ class Detector:
             dets = self._verified(frame, dets)
         dets = dets.widened(self.box_margin, frame.shape)  # (after the verifier: it scores the blob's box)
         if self.mode != "single":
-            self._last = (frame.data.copy(), dets)
+            buf = self._last[0] if self._last is not None else None
+            if buf is None or buf.shape != frame.data.shape or buf.dtype != frame.data.dtype:
+                buf = np.empty_like(frame.data)
+            np.copyto(buf, frame.data)  # (into the same buffer: a fresh one costs page faults)
+            self._last = (buf, dets)
             self._frozen_run = 0
         return dets
 
