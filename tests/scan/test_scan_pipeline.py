@@ -391,3 +391,17 @@ def test_scale_prior_holds_on_reduced_frames(tmp_path):
         near = {name: max((s for b, s in zip(d.boxes_xywh, d.scores) if abs(b[0] + b[2] / 2 - cx) < 8), default=0.0)
                 for name, cx in (("person", 200), ("car", 420))}
         assert near["person"] >= 0.5 and 0.0 < near["car"] <= 0.3, (limit, near)
+
+
+def test_frames_a_camera_repeats_raise_no_alarm(tmp_path):
+    """A person seen once and then frozen on screen (the camera's shutter closed for a flat-field
+    correction) is not three close detections: the alarm waits for new images."""
+    frames = list(generate("vitals-closeup", seed=0, frames=6).frames())
+    seq = [frames[0]] * 5 + frames[1:4]
+    with ScanPipeline(tmp_path, fps=30.0, config={"clips": False, "report": False}) as p:
+        counts = []
+        for f in seq:
+            p.process(f)
+            counts.append(len(p.store.alarms()))
+    assert counts[:5] == [0] * 5  # one image, shown five times
+    assert counts[-1] >= 1 and counts.index(counts[-1]) >= 6  # two new images later

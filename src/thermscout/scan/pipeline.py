@@ -225,6 +225,7 @@ class ScanPipeline:
         self._bin = [0, 0, 0]  # frames, detections, victims in view
         self._next_save_s = 0.0
         self._alarm_count = 0
+        self._last_update = None  # the tracker's answer to the last new image
         self._mode_now = "still" if mode == "single" else mode
         self._summary: Summary | None = None
         self._render_memo: tuple[FrameResult, str, np.ndarray] | None = None
@@ -251,7 +252,12 @@ class ScanPipeline:
         shift = self.detector.camera_shift
         if shift is not None and self._detect_scale != 1:
             shift = (shift[0] * self._detect_scale, shift[1] * self._detect_scale)
-        upd = self.tracker.update(dets, t_s=t, camera_shift=shift)
+        if self.detector.frozen and self._last_update is not None:
+            # The camera repeated its last image (an FFC): no new evidence for any track's alarm
+            # rule; the vital signs see the frame and record it as a gap.
+            upd = replace(self._last_update, confirmed_now=[], ended=[])
+        else:
+            upd = self._last_update = self.tracker.update(dets, t_s=t, camera_shift=shift)
         for tr in upd.active:  # frame each track was first seen, for its victim's first_frame
             self._first_frame.setdefault(tr.key, frame.index)
         for tr in upd.ended:
