@@ -168,3 +168,11 @@ def _pad_mask(mask: np.ndarray, left: int, top: int, size: tuple[int, int]) -> n
     if h > 0 and w > 0:
         out[top:top + h, left:left + w] = mask[:h, :w]
     return out
+
+
+def is_frozen(prev: np.ndarray | None, cur: np.ndarray) -> bool:
+    """True when ``cur`` repeats ``prev`` exactly: a camera shows its last image while the shutter
+    is closed for a flat-field correction (a live sensor never repeats every pixel's noise).  A
+    sparse grid is compared first, the whole image only when it matches."""
+    return (prev is not None and prev.shape == cur.shape
+            and bool(np.array_equal(prev[::7, ::5], cur[::7, ::5])) and bool(np.array_equal(prev, cur)))

@@ -5,8 +5,8 @@ import numpy as np
 import pytest
 
 from thermscout.errors import UnitsError
-from thermscout.types import Frame, Units
-from thermscout.vitals.signal import PatchFollower, equalize, is_frozen, subpixel_mean, working_image
+from thermscout.types import Frame, Units, is_frozen
+from thermscout.vitals.signal import PatchFollower, equalize, subpixel_mean, working_image
 
 
 def test_equalize_uint8_follows_eq_4_5():

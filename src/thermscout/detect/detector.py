@@ -50,7 +50,7 @@ from thermscout.detect.static import (
 )
 from thermscout.detect.working import check_frame, motion_image, static_image
 from thermscout.errors import ConfigError
-from thermscout.types import Detections, Frame, Units
+from thermscout.types import Detections, Frame, Units, is_frozen
 
 MODES = ("auto", "still", "moving", "single")
 # The LK ridge follows the sensor noise, measured again every this many flow frames.
@@ -417,15 +417,8 @@ class Detector:
         return dets
 
     def _repeats(self, data: np.ndarray) -> bool:
-        """Does a stream's frame repeat the last new one exactly (``vitals.signal.is_frozen``: a
-        camera shows its last image while its shutter is closed for a flat-field correction; a
-        live sensor never repeats every pixel's noise)?  A sparse grid first, the whole frame
-        only when it matches."""
-        if self._last is None or self.mode == "single":
-            return False
-        last = self._last[0]
-        return (last.shape == data.shape and np.array_equal(last[::7, ::5], data[::7, ::5])
-                and np.array_equal(last, data))
+        """Does a stream's frame repeat the last new one exactly (``types.is_frozen``)?"""
+        return self.mode != "single" and self._last is not None and is_frozen(self._last[0], data)
 
     def _verified(self, frame: Frame, dets: Detections) -> Detections:
         """``dets`` through the verifier, then those under ``min_score`` dropped (a verifier may

@@ -14,7 +14,7 @@ from thermscout.roi.extract import (
     BAND_K, BAND_UNITS_8BIT, MAX_AREA_PX, MIN_AREA_PX, ROI_SIZES_PX, extract_rois,
 )
 from thermscout.roi.parts import BodyParts, PartLocator, locate_parts, person_mask
-from thermscout.types import Frame, Units
+from thermscout.types import Frame, Units, is_frozen
 from thermscout.vitals.breathing import (
     BREATH_BAND_PER_MIN, BREATH_MIN_DURATION_S, best_breathing_rate,
 )
@@ -25,7 +25,7 @@ from thermscout.vitals.pulsemap import (
 from thermscout.vitals.rate import (
     HR_BAND_BPM, MIN_DURATION_S, RateEstimate, heart_rate, pow2_length,
 )
-from thermscout.vitals.signal import PatchFollower, equalize, is_frozen, working_image
+from thermscout.vitals.signal import PatchFollower, equalize, working_image
 from thermscout.vitals.spectrum import snr_gate_db
 from thermscout.vitals.wavelet import cwt_bandpass
 

@@ -1,4 +1,4 @@
-"""The ROI signal (paper 000 §III-C): per-frame values, equalisation, ROI following, frozen frames."""
+"""The ROI signal (paper 000 §III-C): per-frame values, equalisation, ROI following (frozen frames: ``types.is_frozen``)."""
 
 from __future__ import annotations
 
@@ -38,12 +38,6 @@ def equalize(image: np.ndarray, *, span: tuple[float, float] | None = None) -> n
         hi = max(float(hi), float(lo) + 1e-6)
         u8 = np.clip(np.rint((img - lo) * (255.0 / (hi - lo))), 0, 255).astype(np.uint8)
     return cv2.equalizeHist(u8).astype(np.float32)
-
-
-def is_frozen(prev: np.ndarray | None, cur: np.ndarray) -> bool:
-    """True when ``cur`` repeats ``prev`` exactly: a camera shows its last image while the shutter
-    is closed for a flat-field correction (a live sensor never repeats every pixel's noise)."""
-    return prev is not None and prev.shape == cur.shape and bool(np.array_equal(prev, cur))
 
 
 def subpixel_mean(image: np.ndarray, roi_xywh, shift_xy=(0.0, 0.0)) -> float:
