@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import cv2
 import numpy as np
+import pytest
 
 from thermscout.detect import Detector
 from thermscout.detect.split import split_columns
@@ -303,3 +304,24 @@ def test_glow_test_on_blob_boxes_matches_the_full_frame_distances():
                 or (c[near].sum() / max(near.sum(), 1) >= st.GLOW_DECAY * c[~near].sum() / max((~near).sum(), 1)
                     and c[~near].sum() / max((~near).sum(), 1) < st.GLOW_BODY)))
             assert st._is_glow(labels, contrast, hot, i, stats[i], reach) == want, (trial, i)
+
+
+@pytest.mark.parametrize(("panel_k", "panel_counts"), [(1.6, False), (6.0, True)])
+def test_a_warm_panel_a_person_touches_is_cut_off_as_background(panel_k, panel_counts):
+    # A person (+10 K over a 12 C room) rests an arm on a wall panel 1.6 K warm: one blob, cut at
+    # the dip between the panel's top and the head.  Most of the panel's pixels stand under a
+    # tenth of the way to skin: warm background, not a second person.  At +6 K it could be one.
+    rng = np.random.default_rng(3)
+    img = np.full((H, W), 285.0, np.float32)
+    img[86:153, 112:134] += panel_k
+    img[108:115, 133:146] = 295.0
+    img[_ellipse(152, 124, 10, 30)] = 295.0
+    img[_ellipse(152, 92, 5, 6)] = 297.0
+    img += rng.normal(0, 0.05, img.shape).astype(np.float32)
+    dets = Detector(mode="single", min_score=0.0).update(Frame(img, 0.0, Units.KELVIN, 0))
+    boxes = [tuple(int(v) for v in b) for b in dets.boxes_xywh]
+    assert (112, 86, 23, 67) in boxes  # the split still takes the panel off the person
+    panel = dets.scores[boxes.index((112, 86, 23, 67))]
+    assert (panel >= 0.5) == panel_counts
+    (person,) = [s for b, s in zip(boxes, dets.scores) if b[0] == 135]
+    assert person >= 0.5

@@ -38,15 +38,17 @@ from thermscout.detect.static import (
     SUB_AREA_FRAC,
     Background,
     StaticResult,
-    agc_faint_blobs,
+    agc_faint_limit,
     agc_masks,
     faint_blobs,
+    faint_limit,
     masks_with_background,
     min_area_px,
     paper_threshold,
     soft_mask,
     static_blobs,
     tie_kernel,
+    warmest,
 )
 from thermscout.detect.working import check_frame, motion_image, static_image
 from thermscout.errors import ConfigError
@@ -189,6 +191,7 @@ class Detector:
         self._last: tuple[np.ndarray, Detections] | None = None
         self._frozen_run = 0  # frames the camera repeated since its last new image
         self.frozen = False
+        self._faint: tuple[np.ndarray, float] | None = None  # (contrast image, faint limit)
 
     def update(self, frame: Frame | np.ndarray, *, moving: bool | None = None,
                ground: GroundView | None = None) -> Detections:
@@ -232,10 +235,17 @@ class Detector:
             overheat = None
         st = static_blobs(mask, contrast, hot, min_area=min_area_px(shape, min_area_frac=self.min_area_frac),
                           ties=ties, soft=soft, overheat=overheat)
+        # Blobs (and, after a split, parts) holding neither skin nor clothing: their warmest
+        # pixel under the faint limit (static.faint_limit).
+        warm = warmest(st, contrast)
         if frame.units is not Units.AGC:
-            faint = faint_blobs(st, contrast, bg)
-        else:  # levels: skin at its least, from the blobs in view (agc_faint_blobs)
-            faint = agc_faint_blobs(st, contrast, bg, top) if self.agc_threshold == "contrast" else None
+            limit = faint_limit(bg)
+        elif self.agc_threshold == "contrast":  # levels: skin at its least, from the blobs in view
+            limit = agc_faint_limit(st, warm, bg, top)
+        else:
+            limit = None
+        faint = faint_blobs(st, warm, limit)
+        self._faint = None if limit is None else (contrast, limit)
         scoring = {"min_score": self.min_score, "side_view": side, "faint": faint}
         if self.mode == "single":
             self.camera_shift = None
@@ -383,7 +393,7 @@ class Detector:
         if heights is None:
             self._heights.reset()  # (a camera that moved sees another ground)
         if self.split:
-            blobs = split_people(blobs, heat)
+            blobs = split_people(blobs, heat, faint=self._faint)
         if self.keep_merges and self.mode != "single":
             blobs = self._merges.apply(blobs, frame.shape, still=still, heights=heights, gap=self._frozen_run)
             if heights is not None:

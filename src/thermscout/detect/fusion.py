@@ -54,6 +54,10 @@ SUB_CAP = 0.49
 # man-made rectangles; heat alone scores them at most RECT_CAP.
 RECT_MIN_SIDE_PX = 5
 RECT_CAP = 0.45
+# A part cut from a blob (split_people) is warm background, not a person, when most of its pixels
+# stand under this share of the faint limit (a tenth of the way to skin; people's parts at 1.5
+# and more, their clothing about half-way; a warm wall panel beside a person at 0.15-0.25).
+PART_FAINT = 0.5
 # No person is this many times longer than thick (second moments: a standing person ~4, a
 # forearm with its hand ~5): a pipe or a cable, scored at most RECT_CAP by heat alone.  A blob
 # lying along an image edge it touches over half its length is exempt (a person cut by the frame).
@@ -255,9 +259,13 @@ def fuse(
     return blobs
 
 
-def split_people(blobs: list[Blob], heat: np.ndarray | None = None) -> list[Blob]:
+def split_people(blobs: list[Blob], heat: np.ndarray | None = None,
+                 faint: tuple[np.ndarray, float] | None = None) -> list[Blob]:
     """Cut upright multi-person blobs (``split.split_columns``) into one blob per person;
-    ``heat``: the frame (kelvin or AGC levels) whose crowns also tell people apart."""
+    ``heat``: the frame (kelvin or AGC levels) whose crowns also tell people apart.  ``faint``:
+    (contrast image, faint limit of ``static.faint_limit``): a part most of whose pixels stand
+    under ``PART_FAINT`` × the limit is warm background the person's blob took in (a wall panel
+    beside them), scored as a faint blob."""
     out: list[Blob] = []
     for b in blobs:
         x, y, w, h = b.box_xywh
@@ -271,8 +279,16 @@ def split_people(blobs: list[Blob], heat: np.ndarray | None = None) -> list[Blob
             part[:, c0:c1] = b.mask[:, c0:c1]
             if part.any():
                 box, m = tight((x, y, w, h), part)
-                out.append(Blob(box, m, b.score, b.motion_frac))
+                score = b.score
+                if faint is not None and _median(faint[0], box, m) < PART_FAINT * faint[1]:
+                    score = min(score, RECT_CAP)
+                out.append(Blob(box, m, score, b.motion_frac))
     return out
+
+
+def _median(image: np.ndarray, box: tuple[int, int, int, int], m: np.ndarray) -> float:
+    x, y, w, h = box
+    return float(np.median(image[y:y + h, x:x + w][m.astype(bool)]))
 
 
 def tight(box: tuple[int, int, int, int], m: np.ndarray) -> tuple[tuple[int, int, int, int], np.ndarray]:

@@ -540,19 +540,20 @@ def static_blobs(
     return StaticResult(labels, stats, excess, keep, min_area, hot, fill, removed, warm)
 
 
-def faint_blobs(st: StaticResult, contrast: np.ndarray, bg: Background,
-                skin: float = SKIN_K, room: float = FAINT_ROOM_K,
-                warm: np.ndarray | None = None) -> np.ndarray | None:
-    """Per blob of ``st`` kept at B_min (bool; False for the others): is its warmest pixel under
-    ``FAINT_FRAC`` of the way from its local background to ``skin`` (``contrast`` and ``bg``
-    those of ``masks_with_background``; ``warm``: ``warmest`` of them if known)?  None in a room
-    within ``room`` of skin."""
+def faint_limit(bg: Background, skin: float = SKIN_K, room: float = FAINT_ROOM_K) -> float | None:
+    """``FAINT_FRAC`` of the way from the local background to ``skin``, in the units of the
+    contrast image of ``masks_with_background`` (``bg`` its background); None in a room within
+    ``room`` of skin."""
     lead = skin - bg.level
     if lead < room:
         return None
-    warm = warmest(st, contrast) if warm is None else warm
-    limit = FAINT_FRAC * lead / bg.contrast_k  # in the contrast image's units
-    return st.keep & (warm < limit)
+    return FAINT_FRAC * lead / bg.contrast_k
+
+
+def faint_blobs(st: StaticResult, warm: np.ndarray, limit: float | None) -> np.ndarray | None:
+    """Per blob of ``st`` kept at B_min (bool; False for the others): is its warmest pixel
+    (``warm``, from ``warmest``) under ``limit`` (``faint_limit``)?  None without a limit."""
+    return None if limit is None else st.keep & (warm < limit)
 
 
 def warmest(st: StaticResult, contrast: np.ndarray) -> np.ndarray:
@@ -565,20 +566,18 @@ def warmest(st: StaticResult, contrast: np.ndarray) -> np.ndarray:
     return out
 
 
-def agc_faint_blobs(st: StaticResult, contrast: np.ndarray, bg: Background,
-                    top: float | None) -> np.ndarray | None:
-    """``faint_blobs`` of an AGC frame, with skin's level taken at its least (``TOP_TO_SKIN``):
+def agc_faint_limit(st: StaticResult, warm: np.ndarray, bg: Background, top: float | None) -> float | None:
+    """``faint_limit`` of an AGC frame, with skin's level taken at its least (``TOP_TO_SKIN``):
     from the top level of a saturated body (``top``, from ``agc_masks``) and the warmest pixel
-    of the blobs that do not fill their box (a person's outline; a radiator or a window fills
-    its box).  None without either."""
-    warm = warmest(st, contrast)
+    (``warm``) of the blobs that do not fill their box (a person's outline; a radiator or a
+    window fills its box).  None without either."""
     outline = st.keep & (st.box_fill() < RECT_FILL)
     lead = float(warm[outline].max()) * bg.contrast_k if outline.any() else 0.0
     if top is not None:
         lead = max(lead, TOP_TO_SKIN * (top - bg.level))
     if lead <= 0.0:
         return None
-    return faint_blobs(st, contrast, bg, skin=bg.level + lead, room=0.0, warm=warm)
+    return faint_limit(bg, skin=bg.level + lead, room=0.0)
 
 
 @functools.lru_cache(maxsize=8)
