@@ -6,6 +6,7 @@ import cv2
 import numpy as np
 import pytest
 
+from thermscout.boxes import iou
 from thermscout.detect import Detector
 from thermscout.detect.split import split_columns
 from thermscout.types import Frame, Units
@@ -308,9 +309,10 @@ def test_glow_test_on_blob_boxes_matches_the_full_frame_distances():
 
 @pytest.mark.parametrize(("panel_k", "panel_counts"), [(1.6, False), (6.0, True)])
 def test_a_warm_panel_a_person_touches_is_cut_off_as_background(panel_k, panel_counts):
-    # A person (+10 K over a 12 C room) rests an arm on a wall panel 1.6 K warm: one blob, cut at
-    # the dip between the panel's top and the head.  Most of the panel's pixels stand under a
-    # tenth of the way to skin: warm background, not a second person.  At +6 K it could be one.
+    # A person (+10 K over a 12 C room) rests an arm on a wall panel 1.6 K warm: one blob.  Cut
+    # from the panel beside their warm core (the arm with it), then at the dip between the arm
+    # and the head: the arm's part is mostly panel, under a tenth of the way to skin: warm
+    # background, not a second person.  At +6 K the panel could be one.
     rng = np.random.default_rng(3)
     img = np.full((H, W), 285.0, np.float32)
     img[86:153, 112:134] += panel_k
@@ -318,10 +320,30 @@ def test_a_warm_panel_a_person_touches_is_cut_off_as_background(panel_k, panel_c
     img[_ellipse(152, 124, 10, 30)] = 295.0
     img[_ellipse(152, 92, 5, 6)] = 297.0
     img += rng.normal(0, 0.05, img.shape).astype(np.float32)
-    dets = Detector(mode="single", min_score=0.0).update(Frame(img, 0.0, Units.KELVIN, 0))
-    boxes = [tuple(int(v) for v in b) for b in dets.boxes_xywh]
-    assert (112, 86, 23, 67) in boxes  # the split still takes the panel off the person
-    panel = dets.scores[boxes.index((112, 86, 23, 67))]
-    assert (panel >= 0.5) == panel_counts
-    (person,) = [s for b, s in zip(boxes, dets.scores) if b[0] == 135]
-    assert person >= 0.5
+    dets = Detector(mode="single").update(Frame(img, 0.0, Units.KELVIN, 0))
+    boxes = [tuple(int(v) for v in b) for b, s in zip(dets.boxes_xywh, dets.scores) if s >= 0.5]
+    person = [b for b in boxes if iou(b, (143, 87, 19, 67)) >= 0.65]  # (with the arm or without)
+    assert len(person) == 1
+    assert (len(boxes) == 2) == panel_counts
+
+
+def test_a_person_in_front_of_a_warm_panel_is_cut_from_it():
+    # A wall panel 1.6 K over a 12 C room (under a tenth of the way to skin) with a person (+10 K)
+    # standing in front of its right end: one blob, 110 px wide.  The person's warm core is
+    # upright, the faint pixels beside and above it are the panel's: the box is the person's.
+    # A lying person whose warm torso is wider than tall keeps their cooler legs.
+    rng = np.random.default_rng(4)
+    img = np.full((H, W), 285.0, np.float32)
+    img[70:130, 60:170] += 1.6
+    img[_ellipse(160, 130, 10, 32)] = 295.0
+    img[_ellipse(160, 96, 5, 6)] = 297.0
+    img[200:212, 200:240] = 295.0  # the lying person's torso, their head beyond it
+    img[202:210, 240:250] = 297.0
+    img[201:211, 150:200] = 285.0 + 1.6  # ... and legs in cool clothing
+    img += rng.normal(0, 0.05, img.shape).astype(np.float32)
+    dets = Detector(mode="single").update(Frame(img, 0.0, Units.KELVIN, 0))
+    boxes = sorted(tuple(int(v) for v in b) for b, s in zip(dets.boxes_xywh, dets.scores) if s >= 0.5)
+    assert len(boxes) == 2
+    standing, lying = boxes
+    assert iou(standing, (151, 90, 19, 72)) >= 0.8 and standing[0] > 140
+    assert lying == (150, 200, 100, 12)

@@ -58,6 +58,12 @@ RECT_CAP = 0.45
 # stand under this share of the faint limit (a tenth of the way to skin; people's parts at 1.5
 # and more, their clothing about half-way; a warm wall panel beside a person at 0.15-0.25).
 PART_FAINT = 0.5
+# A person's blob with a warm upright core (CORE_UPRIGHT times taller than wide) is cut to the
+# core's columns (widened by CORE_MARGIN_PX: the optics' blur of its edge) when faint pixels beside
+# them are FAINT_SIDE of the blob (``trim_faint_sides``).
+FAINT_SIDE = 0.15
+CORE_UPRIGHT = 1.5
+CORE_MARGIN_PX = 3
 # No person is this many times longer than thick (second moments: a standing person ~4, a
 # forearm with its hand ~5): a pipe or a cable, scored at most RECT_CAP by heat alone.  A blob
 # lying along an image edge it touches over half its length is exempt (a person cut by the frame).
@@ -263,11 +269,14 @@ def split_people(blobs: list[Blob], heat: np.ndarray | None = None,
                  faint: tuple[np.ndarray, float] | None = None) -> list[Blob]:
     """Cut upright multi-person blobs (``split.split_columns``) into one blob per person;
     ``heat``: the frame (kelvin or AGC levels) whose crowns also tell people apart.  ``faint``:
-    (contrast image, faint limit of ``static.faint_limit``): a part most of whose pixels stand
+    (contrast image, faint limit of ``static.faint_limit``): first a person's blob is cut from
+    the faint background beside it (``trim_faint_sides``), and a part most of whose pixels stand
     under ``PART_FAINT`` × the limit is warm background the person's blob took in (a wall panel
     beside them), scored as a faint blob."""
     out: list[Blob] = []
     for b in blobs:
+        if faint is not None:
+            b = trim_faint_sides(b, *faint)
         x, y, w, h = b.box_xywh
         cuts = split_columns(b.mask, None if heat is None else heat[y:y + h, x:x + w])
         if not cuts:
@@ -284,6 +293,35 @@ def split_people(blobs: list[Blob], heat: np.ndarray | None = None,
                     score = min(score, RECT_CAP)
                 out.append(Blob(box, m, score, b.motion_frac))
     return out
+
+
+def trim_faint_sides(b: Blob, contrast: np.ndarray, limit: float) -> Blob:
+    """``b`` (scoring 0.5 or more) cut to the columns of its warm core, and the rows from its top
+    down, when the pixels beside and above them are faint background: the core is its largest
+    8-connected region past ``PART_FAINT`` × the faint ``limit``, upright (a person standing or
+    walking in front of a warm wall panel); the faint pixels outside its columns (widened by a
+    pixel) or over its top are ``FAINT_SIDE`` of the blob or more.  A lying person's warm torso
+    is wider than tall: their cooler legs stay; so do a person's cooler legs below the core."""
+    if b.score < 0.5:
+        return b
+    x, y, w, h = b.box_xywh
+    m = b.mask.view(np.uint8)
+    warm = cv2.compare(contrast[y:y + h, x:x + w], PART_FAINT * limit, cv2.CMP_GE) & m
+    n, k = cv2.countNonZero(m), cv2.countNonZero(warm)
+    if k == 0 or k == n:
+        return b
+    _, _, stats, _ = cv2.connectedComponentsWithStats(warm, connectivity=8)
+    cx, cy, cw, ch, _ = stats[1 + int(np.argmax(stats[1:, 4]))]
+    if ch < CORE_UPRIGHT * cw:
+        return b
+    c0, c1, r0 = max(0, cx - CORE_MARGIN_PX), min(w, cx + cw + CORE_MARGIN_PX), max(0, cy - 1)
+    inside = (cv2.countNonZero(m[r0:, c0:c1]) - cv2.countNonZero(warm[r0:, c0:c1]))
+    if n - k - inside < FAINT_SIDE * n:
+        return b
+    keep = np.zeros_like(b.mask)
+    keep[r0:, c0:c1] = b.mask[r0:, c0:c1]
+    box, crop = tight((x, y, w, h), keep)
+    return Blob(box, crop, b.score, b.motion_frac)
 
 
 def _median(image: np.ndarray, box: tuple[int, int, int, int], m: np.ndarray) -> float:
