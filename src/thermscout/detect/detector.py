@@ -393,7 +393,7 @@ class Detector:
         if heights is None:
             self._heights.reset()  # (a camera that moved sees another ground)
         if self.split:
-            blobs = split_people(blobs, heat, faint=self._faint)
+            blobs = split_people(blobs, heat, faint=self._faint, trim=not self.paper_fusion)
         if self.keep_merges and self.mode != "single":
             blobs = self._merges.apply(blobs, frame.shape, still=still, heights=heights, gap=self._frozen_run)
             if heights is not None:

@@ -266,16 +266,17 @@ def fuse(
 
 
 def split_people(blobs: list[Blob], heat: np.ndarray | None = None,
-                 faint: tuple[np.ndarray, float] | None = None) -> list[Blob]:
+                 faint: tuple[np.ndarray, float] | None = None, trim: bool = True) -> list[Blob]:
     """Cut upright multi-person blobs (``split.split_columns``) into one blob per person;
     ``heat``: the frame (kelvin or AGC levels) whose crowns also tell people apart.  ``faint``:
     (contrast image, faint limit of ``static.faint_limit``): first a person's blob is cut from
-    the faint background beside it (``trim_faint_sides``), and a part most of whose pixels stand
-    under ``PART_FAINT`` × the limit is warm background the person's blob took in (a wall panel
-    beside them), scored as a faint blob."""
+    the faint background beside it (``trim_faint_sides``; not with ``trim`` False: the paper's
+    fusion keeps a subtraction spot as it is, and the pixels a walker left are faint by nature),
+    and a part most of whose pixels stand under ``PART_FAINT`` × the limit is warm background the
+    person's blob took in (a wall panel beside them), scored as a faint blob."""
     out: list[Blob] = []
     for b in blobs:
-        if faint is not None:
+        if faint is not None and trim:
             b = trim_faint_sides(b, *faint)
         x, y, w, h = b.box_xywh
         cuts = split_columns(b.mask, None if heat is None else heat[y:y + h, x:x + w])
