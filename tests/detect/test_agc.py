@@ -171,3 +171,21 @@ def test_an_engine_block_with_legs_across_it_stays_incandescent(iou):
     dets = Detector(mode="single", min_score=0.0).update(frame)
     for person in people:
         assert any(iou(b, person) >= 0.8 and s >= 0.5 for b, s in zip(dets.boxes_xywh, dets.scores))  # no engine in it
+
+
+def test_a_radiator_whose_hot_fins_were_removed_still_fills_its_box():
+    # An 8-bit frame: a radiator (150–190 levels) whose fins' tops pass the hot level (2 px hot in
+    # every 6 along its top rows).  The hot pixels, their glow band and the fin gaps the seed
+    # erosion took are the radiator's: it is a filled rectangle, no person; the person beside it is.
+    rng = np.random.default_rng(5)
+    h, w = 256, 320
+    img = np.full((h, w), 10.0, np.float32)
+    yy, xx = np.mgrid[0:h, 0:w]
+    img[90:120, 180:250] = np.linspace(190, 145, 30)[:, None]
+    img[92:99, 180:250][:, (np.arange(70) % 6) < 2] = 210.0
+    img[((xx - 80) / 10.0) ** 2 + ((yy - 130) / 32.0) ** 2 < 1.0] = 60.0
+    img[((xx - 80) / 5.0) ** 2 + ((yy - 96) / 6.0) ** 2 < 1.0] = 100.0
+    img = np.clip(img + rng.normal(0, 0.7, img.shape), 0, 255).astype(np.uint8)
+    dets = Detector(mode="single", side_view=True, min_score=0.0).update(Frame(img, 0.0, Units.AGC, 0))
+    assert 0.0 < _score_at(dets, 215, 110) < 0.5
+    assert _score_at(dets, 80, 120) >= 0.5

@@ -124,6 +124,9 @@ GLOW_BAND_PX = 3
 # a row or column, 12 px at 256; in kelvin those no warmer than skin) are in front of it (a
 # person's legs crossing a car's engine): the band does not drop them.
 FRONT_GAP_FRAC = 6.0 / 256.0
+# A radiator's fins leave gaps up to 2 × this fraction of the shorter side between their hot
+# tops (4 px at 320×256; a leg crossing a hot engine is wider).
+FIN_GAP_FRAC = 2.0 / 256.0
 # (on images over FLOOR_REF_PX on the short side, in proportion: the optics blur a few pixels, but
 # a lamp's heated fitting and what it warms are an angle, more pixels on a finer sensor)
 GLOW_FAR_PX = 10
@@ -452,19 +455,18 @@ def static_blobs(
     if ties is not None:
         mask = cv2.morphologyEx(mask, cv2.MORPH_CLOSE, ties)
     any_hot = bool(hot.any())
-    removed = dropped = front = behind = None
+    removed = dropped = front = behind = near = None
     if GLOW_BAND_PX > 0 and any_hot:
         # The glow band right next to an incandescent pixel is dropped, so a person in front of a
         # hot object is not joined to it by that band.
         near = cv2.dilate(hot.view(np.uint8), _chamfer_disc(GLOW_BAND_PX))  # 1 near a hot pixel
-        removed = dropped = cv2.integral(near)
+        removed = cv2.integral(near)
         band = near
         # but not the pixels in a gap of the hot object (in kelvin, those no warmer than skin):
         # in front of it
         front = _gaps(hot.view(np.uint8), _gap_px(hot.shape))
         behind = cv2.compare(front, 0, cv2.CMP_EQ)
         band = cv2.bitwise_and(near, behind if overheat is None else cv2.bitwise_or(behind, overheat))
-        dropped = cv2.integral(band)
         outside = cv2.compare(band, 0, cv2.CMP_EQ)
         mask = cv2.bitwise_and(mask, outside)
         if soft is not None:
@@ -491,6 +493,10 @@ def static_blobs(
         mask = eroded if overheat is None else _apart(eroded, overheat, behind)
     n, labels, stats = components(mask)
     area = stats[:, cv2.CC_STAT_AREA].astype(np.float64)
+    if near is not None:  # (what the seeds lost near a hot pixel: its band, and the narrow gaps
+        # between a radiator's hot fins that the erosion took; a leg crossing a hot engine is wider)
+        fins = cv2.bitwise_and(_gaps(hot.view(np.uint8), _fin_gap_px(hot.shape)), cv2.compare(mask, 0, cv2.CMP_EQ))
+        dropped = cv2.integral(cv2.bitwise_or(band, fins))
     fill = _fill(stats, dropped)  # of the seeds, before they grow
     if soft is None or n <= 1:
         sums = np.bincount(labels.ravel(), weights=contrast.ravel(), minlength=n)
@@ -590,6 +596,11 @@ def _gap_px(shape: tuple[int, ...]) -> int:
     return max(1, int(round(FRONT_GAP_FRAC * min(shape))))
 
 
+def _fin_gap_px(shape: tuple[int, ...]) -> int:
+    """Half the widest gap between a radiator's hot fins (``FIN_GAP_FRAC``)."""
+    return max(1, int(round(FIN_GAP_FRAC * min(shape))))
+
+
 def _gaps(hot: np.ndarray, r: int) -> np.ndarray:
     """``hot`` (uint8 0/1) with its gaps up to 2r pixels wide along a row or a column filled:
     closings by a line each way (a disc would not fill a notch near the object's edge, where a
@@ -616,9 +627,10 @@ def glow_reach(shape: tuple[int, int], halo_frac: float = HALO_FRAC) -> int:
 
 
 def _fill(stats: np.ndarray, removed: np.ndarray | None) -> np.ndarray:
-    """Each blob's share of its box; pixels removed as incandescent or their glow band count as
-    filled (``removed``: their integral image) up to ``REMOVED_FILL_MAX`` of the box, so a
-    radiator whose hottest fins were removed is still a filled rectangle."""
+    """Each blob's share of its box; pixels near incandescent ones that are not the blob's (the
+    hot pixels, their glow band, the gaps between hot fins; ``removed``: their integral image)
+    count as filled up to ``REMOVED_FILL_MAX`` of the box, so a radiator whose hottest fins
+    were removed is still a filled rectangle."""
     x, y, w, h = (stats[:, i].astype(np.int64) for i in range(4))
     box = np.maximum(w * h, 1).astype(np.float64)
     area = stats[:, cv2.CC_STAT_AREA].astype(np.float64)
