@@ -605,3 +605,19 @@ def test_a_faint_warm_patch_is_no_person_unless_the_room_is_near_skin(floor_k, p
     (patch,) = _scores_at(dets, 220, 180)
     assert (patch >= 0.5) == patch_counts
     assert _scores_at(dets, 100, 120)[0] >= 0.5
+
+
+def test_motion_does_not_lift_a_large_filled_rectangle():
+    # A screen warm as clothing, its picture changing from frame to frame (a bright bar sweeping
+    # across it): motion evidence, but a filled box of many B_min is no person's outline.
+    rng = np.random.default_rng(8)
+    det = Detector(mode="still", fps=30.0, min_score=0.0)
+    for t in range(20):
+        img = np.full((256, 320), 293.0, np.float32)
+        img[60:110, 150:250] = 303.0
+        x = 150 + (7 * t) % 94
+        img[60:110, x:x + 6] = 306.0
+        dets = det.update(Frame(img + rng.normal(0, 0.05, img.shape).astype(np.float32), t / 30.0, Units.KELVIN, t))
+    (screen,) = _scores_at(dets, 200, 85)
+    assert det.motion_frac[0] > 0.0
+    assert screen < 0.5

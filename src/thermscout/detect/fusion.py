@@ -54,6 +54,8 @@ SUB_CAP = 0.49
 # man-made rectangles; heat alone scores them at most RECT_CAP.
 RECT_MIN_SIDE_PX = 5
 RECT_CAP = 0.45
+# ... and motion does not lift one of this many B_min or more.
+RECT_STILL_AREA = 20.0
 # A part cut from a blob (split_people) is warm background, not a person, when most of its pixels
 # stand under this share of the faint limit (a tenth of the way to skin; people's parts at 1.5
 # and more, their clothing about half-way; a warm wall panel beside a person at 0.15-0.25).
@@ -217,6 +219,10 @@ def fuse(
         cap[st.overheated] = s_static[st.overheated]
     if faint is not None:  # nor one holding neither skin nor clothing (moving or not)
         cap[faint] = s_static[faint]
+    # nor a large filled rectangle: a screen's changing picture, or a radiator whose 8-bit levels
+    # shift with the gain, moves; a person never fills such a box (a far one fills a small one).
+    big = rect & (area >= RECT_STILL_AREA * st.min_area)
+    cap[big] = s_static[big]
     if kind == "flow":
         # After compensation flow still holds parallax and compensation error: it lifts a
         # blob only as far as the blob's own heat evidence goes.
