@@ -191,7 +191,6 @@ class Detector:
         self._last: tuple[np.ndarray, Detections] | None = None
         self._frozen_run = 0  # frames the camera repeated since its last new image
         self.frozen = False
-        self._faint: tuple[np.ndarray, float] | None = None  # (contrast image, faint limit)
 
     def update(self, frame: Frame | np.ndarray, *, moving: bool | None = None,
                ground: GroundView | None = None) -> Detections:
@@ -245,11 +244,11 @@ class Detector:
         else:
             limit = None
         faint = faint_blobs(st, warm, limit)
-        self._faint = None if limit is None else (contrast, limit)
+        parts = None if limit is None else (contrast, limit)  # (for the parts a split cuts)
         scoring = {"min_score": self.min_score, "side_view": side, "faint": faint}
         if self.mode == "single":
             self.camera_shift = None
-            return self._finish(frame, fuse(st, None, kind="static", **scoring), view, img, side)
+            return self._finish(frame, fuse(st, None, kind="static", **scoring), view, img, side, parts)
 
         mimg = motion_image(frame, img)
         self._measure_shift(mimg, exclude, moving)
@@ -274,7 +273,7 @@ class Detector:
                 blobs = fuse(st, motion, kind="subtraction", paper=self.paper_fusion,
                              motion_labels=(dl[0], dl[1], dl[2]), **scoring)
         self._remember(mimg)
-        return self._finish(frame, blobs, view, img, side)
+        return self._finish(frame, blobs, view, img, side, parts)
 
     # -- stages -----------------------------------------------------------------------------
 
@@ -385,7 +384,8 @@ class Detector:
         self._size, self._units = size, frame.units
 
     def _finish(self, frame: Frame, blobs: list[Blob], view: GroundView | None,
-                heat: np.ndarray | None, side: bool) -> Detections:
+                heat: np.ndarray | None, side: bool,
+                faint: tuple[np.ndarray, float] | None = None) -> Detections:
         still = self.mode != "single" and self.mode_now == "still"
         # The ground's heights: from a still camera, learned from the heat blobs of walkers (the
         # paper's fusion reports motion regions, whose boxes do not follow the ground).
@@ -393,7 +393,7 @@ class Detector:
         if heights is None:
             self._heights.reset()  # (a camera that moved sees another ground)
         if self.split:
-            blobs = split_people(blobs, heat, faint=self._faint, trim=not self.paper_fusion)
+            blobs = split_people(blobs, heat, faint=faint, trim=not self.paper_fusion)
         if self.keep_merges and self.mode != "single":
             blobs = self._merges.apply(blobs, frame.shape, still=still, heights=heights, gap=self._frozen_run)
             if heights is not None:

@@ -305,9 +305,10 @@ def split_people(blobs: list[Blob], heat: np.ndarray | None = None,
 def trim_faint_sides(b: Blob, contrast: np.ndarray, limit: float) -> Blob:
     """``b`` (scoring 0.5 or more) cut to the columns of its warm core, and the rows from its top
     down, when the pixels beside and above them are faint background: the core is its largest
-    8-connected region past ``PART_FAINT`` × the faint ``limit``, upright (a person standing or
-    walking in front of a warm wall panel); the faint pixels outside its columns (widened by a
-    pixel) or over its top are ``FAINT_SIDE`` of the blob or more.  A lying person's warm torso
+    8-connected region past ``PART_FAINT`` × the faint ``limit``, ``CORE_UPRIGHT`` times taller
+    than wide (a person standing or walking in front of a warm wall panel); the faint pixels
+    outside its columns (widened by ``CORE_MARGIN_PX``) or over its top are ``FAINT_SIDE`` of the
+    blob or more.  A lying person's warm torso
     is wider than tall: their cooler legs stay; so do a person's cooler legs below the core."""
     if b.score < 0.5:
         return b
