@@ -18,7 +18,8 @@ from thermscout.detect.static import (
     static_blobs,
     tie_kernel,
 )
-from thermscout.detect.working import KELVIN_GAIN
+from thermscout.detect.working import KELVIN_GAIN, motion_image
+from thermscout.types import Frame, Units
 
 
 def _textured(seed: int = 1, shape=(256, 320)) -> np.ndarray:
@@ -124,6 +125,25 @@ def test_subtraction_ignores_flat_field_step_and_sub_pixel_shake():
     shaken = compensate(img, 0.3, -0.2) + np.float32(30.0)  # shake plus an FFC offset step
     assert np.abs(shaken - img).max() > 20  # the plain difference would fire
     assert moving_mask(img, shaken).sum() == 0
+
+
+def test_a_dark_agc_frame_whose_mean_falls_shows_no_motion_on_a_still_radiator():
+    # A lamp in view keeps an 8-bit frame dark (mean ~16).  A walker leaves the view and a far
+    # one comes in: the mean falls by 2 %, and eq. (1) stretches the whole frame by that much
+    # more.  Stretched 8 times, a radiator at 170 levels would grow warmer by 27, past θ;
+    # stretched at most MAX_AGC_GAIN times it does not.  The far walker's pixels move.
+    rng = np.random.default_rng(4)
+    prev = np.clip(rng.normal(12.0, 1.0, (256, 320)), 0, 255).astype(np.uint8)
+    prev[60:90, 150:230] = 170
+    cur = prev.copy()
+    prev[120:165, 0:15] = 60  # a walker, leaving
+    cur[170:190, 280:286] = 60  # a far one, coming in
+    frames = [Frame(a, 0.0, Units.AGC, i) for i, a in enumerate((prev, cur))]
+    p, c = (motion_image(f, f.data.astype(np.float32)) for f in frames)
+    assert prev.mean() / cur.mean() > 1.02
+    m = moving_mask(p, c)
+    assert m[60:90, 150:230].max() == 0
+    assert (m[170:190, 280:286] > 0).mean() > 0.9
 
 
 def test_lucas_kanade_recovers_a_known_shift():

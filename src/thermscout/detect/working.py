@@ -4,10 +4,11 @@ Two images per frame:
 
 * the *motion image* on the paper's 8-bit scale, used by differencing (θ = 20 grey levels) and by
   the flow.  AGC frames are normalised by eq. (1) of paper 001, ``I·γ/Ī``, which cancels the
-  camera's automatic gain.  Radiometric frames (kelvin, or counts through their Planck constants)
-  need no normalisation: they are scaled by a fixed gain of ``KELVIN_GAIN`` grey levels per kelvin,
-  the gain of an 8-bit camera spreading a 30 K span over 255 levels.  Differences and gradients do
-  not depend on an offset, so none is added; θ = 20 then means 2.35 K.
+  camera's automatic gain (stretching a dark frame at most ``MAX_AGC_GAIN`` times).  Radiometric
+  frames (kelvin, or counts through their Planck constants) need no normalisation: they are
+  scaled by a fixed gain of ``KELVIN_GAIN`` grey levels per kelvin, the gain of an 8-bit camera
+  spreading a 30 K span over 255 levels.  Differences and gradients do not depend on an offset,
+  so none is added; θ = 20 then means 2.35 K.
 * the *static image* for the hot-spot threshold (``static.py``): the AGC levels themselves, or
   kelvin for radiometric frames (the threshold there is a temperature contrast, not a ratio).
 """
@@ -23,6 +24,10 @@ from thermscout.types import Frame, Units
 # Paper 001 §3.1, eq. (1): γ is "empirically calculated" and not given; we take the middle of
 # the 8-bit scale, so a frame of mean grey 128 is left unchanged.
 GAMMA = 128.0
+# Eq. (1) stretches a dark frame (a lamp in view pulls a linear AGC's mean down to 15-20 levels)
+# at most this many times: at a mean of 14, 2 % less mean (a walker leaving the view) made a
+# radiator at 170 levels 24 warmer, past θ, and one grey level of quantisation was 9.
+MAX_AGC_GAIN = 4.0
 # 255 levels over a 30 K span: the scale of an 8-bit thermal camera on a room-to-body scene.
 KELVIN_GAIN = 255.0 / 30.0
 
@@ -71,5 +76,5 @@ def motion_image(frame: Frame, static: np.ndarray, *, gamma: float = GAMMA) -> n
     """float32 image on the paper's 8-bit scale (module docstring); ``static`` from ``static_image``."""
     if frame.units is Units.AGC:
         mean = float(static.mean())
-        return static * np.float32(gamma / max(mean, 1.0))  # eq. (1)
+        return static * np.float32(gamma / max(mean, gamma / MAX_AGC_GAIN))  # eq. (1)
     return static * np.float32(KELVIN_GAIN)
