@@ -236,14 +236,15 @@ class Detector:
                           ties=ties, soft=soft, overheat=overheat)
         # Blobs (and, after a split, parts) holding neither skin nor clothing: their warmest
         # pixel under the faint limit (static.faint_limit).
-        warm = warmest(st, contrast)
+        limit = warm = None
         if frame.units is not Units.AGC:
             limit = faint_limit(bg)
         elif self.agc_threshold == "contrast":  # levels: skin at its least, from the blobs in view
+            warm = warmest(st, contrast)
             limit = agc_faint_limit(st, warm, bg, top)
-        else:
-            limit = None
-        faint = faint_blobs(st, warm, limit)
+        faint = None
+        if limit is not None:
+            faint = faint_blobs(st, warmest(st, contrast) if warm is None else warm, limit)
         parts = None if limit is None else (contrast, limit)  # (for the parts a split cuts)
         scoring = {"min_score": self.min_score, "side_view": side, "faint": faint}
         if self.mode == "single":

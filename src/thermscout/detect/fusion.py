@@ -28,6 +28,7 @@ import cv2
 import numpy as np
 
 from thermscout.boxes import union
+from thermscout.detect.confirm import OPERATING_SCORE
 from thermscout.detect.split import split_columns
 from thermscout.detect.static import (
     RECT_FILL,
@@ -303,14 +304,14 @@ def split_people(blobs: list[Blob], heat: np.ndarray | None = None,
 
 
 def trim_faint_sides(b: Blob, contrast: np.ndarray, limit: float) -> Blob:
-    """``b`` (scoring 0.5 or more) cut to the columns of its warm core, and the rows from its top
+    """``b`` (scoring ``OPERATING_SCORE`` or more) cut to the columns of its warm core, and the rows from its top
     down, when the pixels beside and above them are faint background: the core is its largest
     8-connected region past ``PART_FAINT`` × the faint ``limit``, ``CORE_UPRIGHT`` times taller
     than wide (a person standing or walking in front of a warm wall panel); the faint pixels
     outside its columns (widened by ``CORE_MARGIN_PX``) or over its top are ``FAINT_SIDE`` of the
     blob or more.  A lying person's warm torso
     is wider than tall: their cooler legs stay; so do a person's cooler legs below the core."""
-    if b.score < 0.5:
+    if b.score < OPERATING_SCORE:
         return b
     x, y, w, h = b.box_xywh
     m = b.mask.view(np.uint8)

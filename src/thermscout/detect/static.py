@@ -556,10 +556,10 @@ def faint_limit(bg: Background, skin: float = SKIN_K, room: float = FAINT_ROOM_K
     return FAINT_FRAC * lead / bg.contrast_k
 
 
-def faint_blobs(st: StaticResult, warm: np.ndarray, limit: float | None) -> np.ndarray | None:
+def faint_blobs(st: StaticResult, warm: np.ndarray, limit: float) -> np.ndarray:
     """Per blob of ``st`` kept at B_min (bool; False for the others): is its warmest pixel
-    (``warm``, from ``warmest``) under ``limit`` (``faint_limit``)?  None without a limit."""
-    return None if limit is None else st.keep & (warm < limit)
+    (``warm``, from ``warmest``) under ``limit`` (``faint_limit``)?"""
+    return st.keep & (warm < limit)
 
 
 def warmest(st: StaticResult, contrast: np.ndarray) -> np.ndarray:
