@@ -6,6 +6,7 @@ import cv2
 import numpy as np
 import pytest
 
+from thermscout.boxes import iou as _iou
 from thermscout.detect import Detector
 from thermscout.errors import ConfigError
 from thermscout.synth import generate
@@ -189,3 +190,44 @@ def test_a_radiator_whose_hot_fins_were_removed_still_fills_its_box():
     dets = Detector(mode="single", side_view=True, min_score=0.0).update(Frame(img, 0.0, Units.AGC, 0))
     assert 0.0 < _score_at(dets, 215, 110) < 0.5
     assert _score_at(dets, 80, 120) >= 0.5
+
+
+def _walker_at_radiator(t: int, rng, radiator: float = 170.0, start: int = 40) -> np.ndarray:
+    # An 8-bit still view: a radiator (filled) and a person (body 60, head 100) who stands apart
+    # for ``start`` frames, then walks in front of the radiator's left end.
+    h, w = 256, 320
+    img = np.full((h, w), 10.0, np.float32)
+    yy, xx = np.mgrid[0:h, 0:w]
+    img[90:120, 180:250] = radiator
+    cx = 60.0 if t < start else 175.0 + (t - start)
+    img[((xx - cx) / 10.0) ** 2 + ((yy - 130) / 32.0) ** 2 < 1.0] = 60.0
+    img[((xx - cx) / 5.0) ** 2 + ((yy - 96) / 6.0) ** 2 < 1.0] = 100.0
+    return np.clip(img + rng.normal(0, 0.7, img.shape), 0, 255).astype(np.uint8)
+
+
+@pytest.mark.parametrize(("radiator", "least_iou"), [(90.0, 0.6), (170.0, 0.85)])
+def test_a_walker_in_front_of_a_remembered_radiator_is_cut_from_it(radiator, least_iou):
+    # The radiator was seen on its own for over a second; the walker who then makes one blob with
+    # it is reported with their own box, the radiator's far end in no detection.  At 90 levels
+    # it stands too little over the walker for the one-frame rule (cut_fixtures); at 170 the
+    # walker's head in front of it (100 levels, far from its remembered 170) stays theirs.
+    rng = np.random.default_rng(6)
+    det = Detector(mode="still", fps=30.0)
+    for t in range(56):
+        dets = det.update(Frame(_walker_at_radiator(t, rng, radiator), t / 30.0, Units.AGC, t))
+    walker = (180, 90, 21, 73)  # at t = 55: columns 180-200, the head from row 90
+    assert len(dets.boxes_xywh) and (dets.scores >= 0.5).all()
+    assert max(_iou(walker, b) for b in dets.boxes_xywh) >= least_iou
+    assert not any(x <= 240 < x + bw and y <= 100 < y + bh for x, y, bw, bh in dets.boxes_xywh)
+
+
+@pytest.mark.parametrize(("radiator", "cut"), [(170.0, True), (75.0, False)])
+def test_a_walker_in_front_of_a_radiator_far_warmer_than_them_is_cut_from_it(radiator, cut):
+    # One frame, nothing remembered: the blob's upper levels hold a filled rectangle, wider than
+    # tall, standing ~2.6 times as far over the background as the walker: a fixture, cut off.
+    # A panel about as warm as the walker's body is no such fixture: the blob stays whole.
+    img = _walker_at_radiator(15, np.random.default_rng(7), radiator, start=0)
+    dets = Detector(mode="single").update(Frame(img, 0.0, Units.AGC, 0))
+    walker = (180, 98, 21, 65)  # (below the head, which lies in front of the radiator)
+    assert len(dets.boxes_xywh) >= 1
+    assert (max(_iou(walker, b) for b in dets.boxes_xywh) >= 0.6) == cut

@@ -27,6 +27,7 @@ from thermscout.detect.flow import (
 from thermscout.detect.fusion import Blob, fuse, split_people
 from thermscout.detect.heights import HeightModel
 from thermscout.detect.motion import MOVING_LEAVE_PX, ModeSwitch, Reduced, ShiftEstimator, compensate, valid_mask
+from thermscout.detect.objects import StillObjects, cut_fixtures
 from thermscout.detect.occlusion import MergeKeeper
 from thermscout.detect.parts import absorb_parts
 from thermscout.detect.scale import SIZE_CAP, GroundView
@@ -160,6 +161,7 @@ class Detector:
         self.side_view = side_view
         self._confirm = Confirmer()
         self._merges = MergeKeeper(self.fps)
+        self._objects = StillObjects(self.fps)
         self._heights = HeightModel()
         # Subtract the frame one paper frame interval (1/5 s) back, so θ = 20 sees the motion
         # the paper's 5 fps camera saw, at any frame rate.
@@ -183,6 +185,7 @@ class Detector:
         self._switch.reset()
         self._shift.reset()
         self._merges.reset()
+        self._objects.reset()
         self._heights.reset()
         self._confirm.reset()
         self.camera_shift: tuple[float, float] | None = None
@@ -210,7 +213,7 @@ class Detector:
         side = self._side_view(view)
         shape = frame.shape
         img = static_image(frame)
-        top = None
+        top = bg = None
         if frame.units is Units.AGC and self.agc_threshold == "contrast":
             bf = BACKGROUND_FRAC if self.background_frac == "auto" else self.background_frac
             mask, soft, contrast, hot, bg, top = agc_masks(img, background_frac=bf, side_view=side,
@@ -246,10 +249,11 @@ class Detector:
         if limit is not None:
             faint = faint_blobs(st, warmest(st, contrast) if warm is None else warm, limit)
         parts = None if limit is None else (contrast, limit)  # (for the parts a split cuts)
+        level = None if bg is None else bg.level
         scoring = {"min_score": self.min_score, "side_view": side, "faint": faint}
         if self.mode == "single":
             self.camera_shift = None
-            return self._finish(frame, fuse(st, None, kind="static", **scoring), view, img, side, parts)
+            return self._finish(frame, fuse(st, None, kind="static", **scoring), view, img, side, parts, level)
 
         mimg = motion_image(frame, img)
         self._measure_shift(mimg, exclude, moving)
@@ -274,7 +278,7 @@ class Detector:
                 blobs = fuse(st, motion, kind="subtraction", paper=self.paper_fusion,
                              motion_labels=(dl[0], dl[1], dl[2]), **scoring)
         self._remember(mimg)
-        return self._finish(frame, blobs, view, img, side, parts)
+        return self._finish(frame, blobs, view, img, side, parts, level)
 
     # -- stages -----------------------------------------------------------------------------
 
@@ -386,8 +390,17 @@ class Detector:
 
     def _finish(self, frame: Frame, blobs: list[Blob], view: GroundView | None,
                 heat: np.ndarray | None, side: bool,
-                faint: tuple[np.ndarray, float] | None = None) -> Detections:
+                faint: tuple[np.ndarray, float] | None = None, level: float | None = None) -> Detections:
         still = self.mode != "single" and self.mode_now == "still"
+        if level is not None and heat is not None and not self.paper_fusion:
+            min_area = min_area_px(frame.shape, min_area_frac=self.min_area_frac)
+            if still:
+                blobs = self._objects.apply(blobs, heat, level, min_area)
+            if faint is not None:
+                blobs = cut_fixtures(blobs, heat, level, min_area, faint)
+        if not still:
+            self._objects.reset()  # (a camera that moved sees its fixtures elsewhere)
+        blobs = [b for b in blobs if b.score >= self.min_score]  # (fuse keeps fixtures for the memory)
         # The ground's heights: from a still camera, learned from the heat blobs of walkers (the
         # paper's fusion reports motion regions, whose boxes do not follow the ground).
         heights = self._heights if still and self.split and not self.paper_fusion else None

@@ -84,6 +84,7 @@ class Blob:
     mask: np.ndarray
     score: float
     motion_frac: float = 0.0  # fraction of the blob's pixels with motion evidence
+    fixture: bool = False  # a large filled rectangle (RECT_STILL_AREA): a radiator, a window
 
 
 def _crop(labels: np.ndarray, ids: np.ndarray | list[int], box: tuple[int, int, int, int]) -> tuple[tuple[int, int, int, int], np.ndarray]:
@@ -178,7 +179,8 @@ def fuse(
     ``motion`` (uint8 0/255) is I_θ (``kind="subtraction"``, or ``"evidence"`` to use it only
     to score the static blobs) or M_r (``kind="flow"``), or None
     (static only).  ``motion_labels`` = ``cv2.connectedComponentsWithStats`` of I_θ (n, labels,
-    stats), needed for subtraction.
+    stats), needed for subtraction.  Blobs scoring under ``min_score`` are left out, but for
+    fixtures (``Blob.fixture``: the detector remembers them, ``objects.py``).
     """
     labels, stats = st.labels, st.stats
     n = len(stats)
@@ -244,6 +246,8 @@ def fuse(
         owner[counts.max(axis=1) == 0] = 0
         owner[0] = 0
         for i in np.flatnonzero(keep):
+            if score[i] < min_score and not big[i]:
+                continue
             spots = np.flatnonzero(owner == i)
             if len(spots) == 0:
                 box, m = _crop_one(labels, int(i), stats[i])
@@ -254,8 +258,7 @@ def fuse(
                     box, m = _crop(dlab, spots.tolist(), tuple(int(v) for v in union(dstats[spots, :4])))
                 else:
                     box, m = _crop_one(labels, int(i), stats[i])
-            if score[i] >= min_score:
-                blobs.append(Blob(box, m, float(score[i]), float(frac[i])))
+            blobs.append(Blob(box, m, float(score[i]), float(frac[i]), bool(big[i])))
         min_area = st.min_area
         darea = dstats[:, 4].astype(np.float64)
         for j in np.flatnonzero((owner == 0) & (darea >= min_area)):
@@ -266,9 +269,9 @@ def fuse(
                 box, m = _crop_one(dlab, int(j), dstats[j])
                 blobs.append(Blob(box, m, float(s), 1.0))
         return blobs
-    for i in np.flatnonzero(keep & (score >= min_score)):
+    for i in np.flatnonzero(keep & ((score >= min_score) | big)):
         box, m = _crop_one(labels, int(i), stats[i])
-        blobs.append(Blob(box, m, float(score[i]), float(frac[i])))
+        blobs.append(Blob(box, m, float(score[i]), float(frac[i]), bool(big[i])))
     return blobs
 
 
