@@ -104,7 +104,7 @@ class StillObjects:
                 continue
             x, y, w, h = b.box_xywh
             ref = heat[y:y + h, x:x + w].astype(np.float32)
-            lead = float(np.median(ref[b.mask])) - level
+            lead = median(ref[b.mask]) - level
             if lead <= 0:
                 continue
             o = next((o for o in self._objects if iou(o.box, b.box_xywh) >= SAME_IOU), None)
