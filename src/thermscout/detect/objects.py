@@ -30,7 +30,7 @@ import numpy as np
 from thermscout.boxes import intersection, iou
 from thermscout.detect.confirm import OPERATING_SCORE
 from thermscout.detect.fusion import RECT_CAP, RECT_FILL, RECT_STILL_AREA, Blob, tight
-from thermscout.detect.static import REMOVED_FILL_MAX, _fin_gap_px, _gaps
+from thermscout.detect.static import REMOVED_FILL_MAX, close_gaps, fin_gap_px
 from thermscout.detect.working import median
 
 OBJECT_AGE_S = 1.0
@@ -123,22 +123,22 @@ def cut_fixtures(blobs: list[Blob], heat: np.ndarray, level: float, min_area: in
     faint limit of ``static.faint_limit``): the rest must stand past the limit (clothing does; a
     lying person's legs in cool trousers, cut from their warm torso, do not)."""
     big = RECT_STILL_AREA * min_area
-    r = _fin_gap_px(heat.shape)
+    r = fin_gap_px(heat.shape)
     out: list[Blob] = []
     for b in blobs:
         fix = None
         x, y, w, h = b.box_xywh
         # (a fixture no taller than wide, of ``big`` pixels, is at least √big wide)
         if b.score >= OPERATING_SCORE and not b.fixture and w * h >= GROWN * big and w * w >= big:
-            fix = _fixture(heat[y:y + h, x:x + w], b.mask, level, big, r)
-            if fix is not None and median(faint[0][y:y + h, x:x + w][b.mask & ~fix]) < faint[1]:
-                fix = None
+            fix = _fixture(heat[y:y + h, x:x + w], b.mask, level, big, r, faint[0][y:y + h, x:x + w], faint[1])
         out.extend([b] if fix is None else _cut(b, fix, min_area))
     return out
 
 
-def _fixture(crop: np.ndarray, mask: np.ndarray, level: float, big: float, r: int) -> np.ndarray | None:
-    """The fixture's pixels in a blob (``mask`` over ``crop``), or None if it holds none."""
+def _fixture(crop: np.ndarray, mask: np.ndarray, level: float, big: float, r: int,
+             contrast: np.ndarray, limit: float) -> np.ndarray | None:
+    """The fixture's pixels in a blob (``mask`` over ``crop``, ``contrast`` its crop of the
+    contrast image), or None if it holds none."""
     v = crop[mask]
     k = int(TOP_QUANTILE * (v.size - 1))
     t = level + 0.5 * (float(np.partition(v, k)[k]) - level)
@@ -146,8 +146,8 @@ def _fixture(crop: np.ndarray, mask: np.ndarray, level: float, big: float, r: in
     _, _, bw, bh = cv2.boundingRect(bright)
     if bw < bh or cv2.countNonZero(bright) < big:  # (a fixture's box lies in that one)
         return None
-    closed = _gaps(np.pad(bright, r), r)[r:-r, r:-r]  # (bright is 0/1: the mask is)
-    n, labels, stats, _ = cv2.connectedComponentsWithStats(closed, connectivity=8)
+    closed = close_gaps(np.pad(bright, r), r)[r:-r, r:-r]  # (bright is 0/1: the mask is)
+    _, labels, stats, _ = cv2.connectedComponentsWithStats(closed, connectivity=8)
     i = 1 + int(np.argmax(stats[1:, 4]))
     bx, by, bw, bh, area = (int(s) for s in stats[i])
     # The blob's dimmer pixels in its box are someone in front of it: they count towards its fill
@@ -157,7 +157,8 @@ def _fixture(crop: np.ndarray, mask: np.ndarray, level: float, big: float, r: in
         return None
     fix = (labels == i) & (bright > 0)
     rest = mask & ~fix
-    if not rest.any() or median(crop[fix]) - level < FIXTURE_LEAD * (median(crop[rest]) - level):
+    if (not rest.any() or median(crop[fix]) - level < FIXTURE_LEAD * (median(crop[rest]) - level)
+            or median(contrast[rest]) < limit):
         return None
     return fix
 

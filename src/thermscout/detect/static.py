@@ -416,7 +416,7 @@ def _is_body(labels: np.ndarray, hot: np.ndarray, row: np.ndarray, i: int) -> bo
     if major >= SATURATED_BODY_LONG ** 2 * minor:
         return False
     r = _gap_px(hot.shape)
-    m = _gaps(np.pad(hot[y:y + h, x:x + w] & m, r).view(np.uint8), r)[r:-r, r:-r] > 0
+    m = close_gaps(np.pad(hot[y:y + h, x:x + w] & m, r).view(np.uint8), r)[r:-r, r:-r] > 0
     rows, cols = np.flatnonzero(m.any(axis=1)), np.flatnonzero(m.any(axis=0))
     box = (rows[-1] - rows[0] + 1) * (cols[-1] - cols[0] + 1)
     return int(np.count_nonzero(m)) < SATURATED_BODY_FILL * box
@@ -464,7 +464,7 @@ def static_blobs(
         band = near
         # but not the pixels in a gap of the hot object (in kelvin, those no warmer than skin):
         # in front of it
-        front = _gaps(hot.view(np.uint8), _gap_px(hot.shape))
+        front = close_gaps(hot.view(np.uint8), _gap_px(hot.shape))
         behind = cv2.compare(front, 0, cv2.CMP_EQ)
         band = cv2.bitwise_and(near, behind if overheat is None else cv2.bitwise_or(behind, overheat))
         outside = cv2.compare(band, 0, cv2.CMP_EQ)
@@ -495,7 +495,7 @@ def static_blobs(
     area = stats[:, cv2.CC_STAT_AREA].astype(np.float64)
     if near is not None:  # (what the seeds lost near a hot pixel: its band, and the narrow gaps
         # between a radiator's hot fins that the erosion took; a leg crossing a hot engine is wider)
-        fins = cv2.bitwise_and(_gaps(hot.view(np.uint8), _fin_gap_px(hot.shape)), cv2.compare(mask, 0, cv2.CMP_EQ))
+        fins = cv2.bitwise_and(close_gaps(hot.view(np.uint8), fin_gap_px(hot.shape)), cv2.compare(mask, 0, cv2.CMP_EQ))
         dropped = cv2.integral(cv2.bitwise_or(band, fins))
     fill = _fill(stats, dropped)  # of the seeds, before they grow
     if soft is None or n <= 1:
@@ -596,12 +596,12 @@ def _gap_px(shape: tuple[int, ...]) -> int:
     return max(1, int(round(FRONT_GAP_FRAC * min(shape))))
 
 
-def _fin_gap_px(shape: tuple[int, ...]) -> int:
+def fin_gap_px(shape: tuple[int, ...]) -> int:
     """Half the widest gap between a radiator's hot fins (``FIN_GAP_FRAC``)."""
     return max(1, int(round(FIN_GAP_FRAC * min(shape))))
 
 
-def _gaps(hot: np.ndarray, r: int) -> np.ndarray:
+def close_gaps(hot: np.ndarray, r: int) -> np.ndarray:
     """``hot`` (uint8 0/1) with its gaps up to 2r pixels wide along a row or a column filled:
     closings by a line each way (a disc would not fill a notch near the object's edge, where a
     body's legs enter it)."""
