@@ -441,3 +441,72 @@ def test_a_head_and_shoulders_walking_past_is_no_animal() -> None:
         blob = _merged([(x, 110, 34, 14), (x + 11, 100, 12, 10)])  # shoulders, head between them
         out = keep.apply([blob], (256, 320), still=True)
     assert out[0].score >= 0.5
+
+
+def test_a_seated_person_losing_columns_to_a_walker_in_front_keeps_their_box() -> None:
+    """A walker comes in front of a seated person from the left and their blob takes the seated
+    person's left edge a column a frame, each step too small to be a jump in size: the seated
+    person keeps their box, the walker theirs."""
+    keep = MergeKeeper(30.0)
+    seated = (100, 40, 40, 60)
+    for t in range(20):  # the walker approaches, seen apart
+        keep.apply([_blob(*seated), _blob(40 + 2 * t, 30, 20, 72)], (160, 240))
+    for k in range(1, 13):
+        walker = (80 + 2 * k, 30, 20, 72)
+        cut = walker[0] + walker[2]  # the walker's blob reaches past the seated person's left edge
+        out = [b.box_xywh for b in keep.apply([_blob(*walker), _blob(cut, 40, 140 - cut, 60)], (160, 240))]
+        assert max(iou(b, seated) for b in out) >= 0.9  # (followed: 0.6 at the end)
+        assert max(iou(b, walker) for b in out) >= 0.9
+
+
+def test_a_blob_of_two_coming_apart_is_not_held_to_its_old_box() -> None:
+    """Two people standing side by side, seen as one blob for a while, come apart: the memory of
+    the one blob follows the half it is matched to (the other half is no one remembered)."""
+    keep = MergeKeeper(30.0)
+    for _ in range(15):
+        keep.apply([_blob(42, 85, 18, 27)], (120, 160))
+    for _ in range(4):
+        out = sorted(b.box_xywh for b in keep.apply([_blob(42, 87, 9, 25), _blob(51, 85, 9, 26)], (120, 160)))
+        assert out == [(42, 87, 9, 25), (51, 85, 9, 26)]
+
+
+def test_a_walker_fully_in_front_of_a_seated_person_is_not_taken_for_them() -> None:
+    """A walker crosses in front of a seated person; while in front, their blob is the seated
+    person's box and the walker's head above it (it fits the seated box at IoU 0.75): both are
+    reported, the walker at their predicted box."""
+    keep = MergeKeeper(15.0)
+    seated = (57, 62, 19, 31)
+    checked = 0
+    for t in range(44):  # 1 px/frame, seen apart until they reach the seated person
+        walker = (20 + t, 56, 14, 37)
+        apart = walker[0] + walker[2] < seated[0]
+        blobs = [_blob(*seated), _blob(*walker)] if apart else [_merged([seated, walker])]
+        out = [b.box_xywh for b in keep.apply(blobs, (120, 160))]
+        if walker[0] >= seated[0]:
+            assert len(out) == 2
+            assert max(iou(b, seated) for b in out) >= 0.9
+            assert max(iou(b, walker) for b in out) >= 0.8
+            checked += 1
+    assert checked >= 3
+
+
+def test_a_walker_leaving_a_seated_person_keeps_to_the_blobs_leading_edge() -> None:
+    """A walker seen at 1 px/frame quickens to 2 px/frame while merged with a seated person: once
+    past the seated person's far side, the blob's edge there is the walker's, and their box keeps
+    to it instead of lagging at the old speed."""
+    keep = MergeKeeper(15.0)
+    seated = (100, 40, 40, 60)
+    x = 50.0
+    for _ in range(30):  # seen apart at 1 px/frame
+        keep.apply([_blob(*seated), _blob(int(x), 30, 20, 72)], (160, 240))
+        x += 1.0
+    checked = 0
+    while x + 20 < 160:
+        walker = (int(x), 30, 20, 72)
+        blobs = [_merged([seated, walker])] if walker[0] < 140 else [_blob(*seated), _blob(*walker)]
+        out = [b.box_xywh for b in keep.apply(blobs, (160, 240))]
+        if len(blobs) == 1 and walker[0] + walker[2] >= 150:
+            assert max(iou(b, walker) for b in out) >= 0.8  # (lagging: under 0.5)
+            checked += 1
+        x += 2.0
+    assert checked >= 3

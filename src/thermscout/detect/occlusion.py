@@ -10,7 +10,10 @@ head) is kept as a blob of its own; so is such a person joining the blob of one 
 (``_newcomers``). A remembered person seen only in part while another
 remembered person covers the rest of their box (a walker passing in front of someone seated) is
 reported with their remembered box, and so is someone who stands still and is cut from a merge
-with only part of their box in view. This is the merge handling of classical
+with only part of their box in view, or whose edge the walker's blob takes a little more each
+frame (``_held``). A blob that fits the seated person's box but shows the walker's head above it
+is still the two of them (``_passing``), and the walker in it keeps to the side of the blob they
+walk towards (``_leading``). This is the merge handling of classical
 blob trackers (e.g. W4, Haritaoglu et al. 2000) in its simplest form: constant velocity for at
 most ``MAX_MERGED_S`` (a walker's box kept within the blob's sides, ``_within``), after which a
 merge that has not ended is taken as it is.
@@ -55,6 +58,8 @@ PART_SPEED = 0.5
 SAME_IOU = 0.7
 # ... unless this fraction of another's box lies in the blob outside that person's box.
 SHOWS_FRAC = 0.25
+# ... or the blob reaches this fraction of a walker's box beyond someone who stands still.
+PASS_SHOWS = 0.1
 # A remembered person is matched to this frame's detection of IoU at least this.
 MATCH_IOU = 0.3
 # Velocity: the box edges' displacement over at most this many frames of clean matches (a
@@ -82,6 +87,9 @@ COVER_FRAC = 0.5
 WHOLE_IOU = 0.5
 # ... when the person was matched at about their remembered size this many of the last frames.
 SETTLED_FRAMES = 8
+# Someone who stands still, matched to a box this much inside theirs, keeps their box while a
+# remembered walker's detection covers COVER_FRAC of what the new box lost (``_held``).
+HOLD_INSIDE = 0.9
 # Two boxes sharing this much of their columns and under this much of their rows are stacked.
 STACKED_X_FRAC = 0.5
 STACKED_Y_FRAC = 0.3
@@ -89,6 +97,9 @@ STACKED_Y_FRAC = 0.3
 UPRIGHT = 1.8
 # A walker's predicted box sticking out of their merge by this share of its width is moved in.
 WITHIN_FRAC = 0.10
+# ... and on to the side of a merge they walk towards, when it reaches this share of their
+# width beyond the people standing still in it (``_leading``).
+LEAD_FRAC = 0.25
 # What a cut leaves outside the remembered people's boxes is a blob of its own when shaped like
 # a person: at least this fraction of the smallest part's pixels (an arm or a stride is less),
 # upright but no sliver (width between LEFTOVER_MIN_ASPECT × its height and its height), and
@@ -182,6 +193,9 @@ class MergeKeeper:
             for i in inside:  # (a walker in a merge lies within its blob)
                 if not _stood_still(self._people[i]):
                     preds[i] = _within(preds[i], b.box_xywh)
+                    others = [j for j in inside if j != i]
+                    preds[i] = _leading(preds[i], self._people[i].vel, b.box_xywh, [preds[j] for j in others],
+                                        [_stood_still(self._people[j]) for j in others])
             parts = [(i, clip(b, preds[i])) for i in inside]
             parts = [(i, p) for i, p in parts if p is not None]
             if len(parts) < 2:
@@ -288,10 +302,25 @@ class MergeKeeper:
                     owner[i] = None
             # a blob that is one of them is that person, not a merge (unless another of them
             # shows beside that person: a head above the shoulders of someone walking past)
-            if len(kept) < 2 or self._is_one(bb, [preds[i] for i in kept]):
+            if len(kept) < 2 or (self._is_one(bb, [preds[i] for i in kept]) and not self._passing(kept, bb, preds)):
                 for i in kept:
                     owner[i] = None
         return owner
+
+    def _passing(self, ids: list[int], blob: np.ndarray, preds: list[np.ndarray]) -> bool:
+        """Is one of remembered people ``ids`` standing still and another walking (over a trail
+        of SETTLED_FRAMES), with the blob's box reaching PASS_SHOWS of the walker's box beyond the
+        still one's: a walker passing in front of someone seated, their head above the seated
+        head, in a blob that can fit the seated person's box alone?"""
+        still = [i for i in ids if _stood_still(self._people[i])]
+        area = blob[2] * blob[3]
+        for i in ids:
+            p = self._people[i]
+            if i in still or len(p.trail) < SETTLED_FRAMES or float(np.hypot(*p.vel)) < self._walking(p):
+                continue
+            if any(area - intersection(blob, preds[k]) >= PASS_SHOWS * preds[i][2] * preds[i][3] for k in still):
+                return True
+        return False
 
     def _newcomers(self, blob: Blob, i: int, q: np.ndarray,
                    heights: HeightModel | None = None) -> tuple[Blob, list[Blob]] | None:
@@ -400,6 +429,35 @@ class MergeKeeper:
         return len(p.trail) >= SETTLED_FRAMES and all(
             SIZE_JUMP * area < b[2] * b[3] < area / SIZE_JUMP for _, b in p.trail)
 
+    def _held(self, i: int, k: int, boxes: list[np.ndarray], out: list[Blob], cut_from: list[int | None],
+              preds: list[np.ndarray]) -> bool:
+        """Does person ``i``, who stood still, keep their box against the smaller ``boxes[k]``
+        matched to them: a box HOLD_INSIDE inside theirs, the part of theirs it lost covered by
+        COVER_FRAC by a remembered walker's detection (someone walking in front, whose blob takes
+        the edge a little more each frame: followed, the box would shrink under the walker for
+        good).  Not for a piece beside them no one remembered (a blob of two split in two).  For
+        at most MAX_MERGED_S, as a merge."""
+        p = self._people[i]
+        nb = boxes[k]
+        if not _stood_still(p) or p.merged >= self.max_merged:
+            return False
+        seen = intersection(nb, p.box)
+        lost = p.box[2] * p.box[3] - seen
+        if lost <= 0.0 or seen < HOLD_INSIDE * nb[2] * nb[3]:
+            return False
+        part = overlap_box(nb, p.box)
+        return any(j != k and out[j].score >= OPERATING_SCORE
+                   and intersection(b, p.box) - intersection(b, part) >= COVER_FRAC * lost
+                   and self._passer_by(j, i, b, cut_from, preds) for j, b in enumerate(boxes))
+
+    def _passer_by(self, j: int, i: int, box: np.ndarray, cut_from: list[int | None], preds: list[np.ndarray]) -> bool:
+        """Is detection ``j`` a remembered person other than ``i``, seen for MIN_AGE frames, who
+        does not stand still?"""
+        if cut_from[j] is not None:
+            return cut_from[j] != i and not _stood_still(self._people[cut_from[j]])
+        return any(r != i and q.age >= MIN_AGE and not _stood_still(q) and iou(preds[r], box) >= MATCH_IOU
+                   for r, q in enumerate(self._people))
+
     def _took_in_neighbour(self, i: int, old: np.ndarray, new: np.ndarray, preds: list[np.ndarray]) -> bool:
         """Did a box that jumped in size grow into another remembered person's box?"""
         return any(intersection(new, q) > intersection(old, q) + 1.0
@@ -448,6 +506,9 @@ class MergeKeeper:
                 continue
             if cut_from[k] == i:  # inside a merge: carried on at its velocity
                 p.box, p.merged = preds[i], p.merged + 1
+            elif self._held(i, k, boxes, out, cut_from, preds):  # partly hidden by someone in front
+                out[k] = _widen(out[k], p.box, self._shape[1], self._shape[0])
+                p.merged += 1
             else:
                 nb = boxes[k]
                 step = _step(p.box, nb)
@@ -604,6 +665,28 @@ def _within(q: np.ndarray, box: tuple[int, int, int, int]) -> np.ndarray:
     out = q.copy()
     out[0] = nx
     return out
+
+
+def _leading(q: np.ndarray, vel: np.ndarray, box: tuple[int, int, int, int], others: list[np.ndarray],
+             still: list[bool]) -> np.ndarray:
+    """Predicted box ``q`` of a walker in a merge with people who stand still (``others``;
+    ``still``: who of them does) moved on to the blob's side they walk towards, when the blob
+    reaches LEAD_FRAC of their width beyond every other's box there, and WITHIN_FRAC beyond
+    theirs: that side of the blob is theirs, and a speed that fell short (learnt while they
+    closed in on the others) would leave them behind it."""
+    if vel[0] == 0.0 or not all(still):
+        return q
+    sign = 1.0 if vel[0] > 0 else -1.0
+
+    def edge(b) -> float:  # the side walked towards, larger the further along it
+        return b[0] + b[2] if sign > 0 else -b[0]
+
+    far = edge(box)
+    if far - edge(q) < WITHIN_FRAC * q[2] or any(far - edge(o) < LEAD_FRAC * q[2] for o in others):
+        return q
+    moved = q.copy()
+    moved[0] += sign * (far - edge(q))
+    return moved
 
 
 def _widen(blob: Blob, box: np.ndarray, w: int, h: int) -> Blob:
