@@ -401,11 +401,13 @@ class MergeKeeper:
                 out[k] = (0.5 * (lo + hi) if small >= EDGES_AGREE * big else np.sign(lo) * small) / (t1 - t0)
         return out
 
-    def _known(self, j: int, i: int, box: np.ndarray, cut_from: list[int | None], preds: list[np.ndarray]) -> bool:
-        """Is detection ``j`` a remembered person other than ``i``, seen for MIN_AGE frames?"""
+    def _known(self, j: int, i: int, box: np.ndarray, cut_from: list[int | None], preds: list[np.ndarray],
+               *, moving: bool = False) -> bool:
+        """Is detection ``j`` a remembered person other than ``i``, seen for MIN_AGE frames (and,
+        ``moving``, not standing still)?"""
         if cut_from[j] is not None:
-            return cut_from[j] != i
-        return any(r != i and p.age >= MIN_AGE and iou(preds[r], box) >= MATCH_IOU
+            return cut_from[j] != i and not (moving and _stood_still(self._people[cut_from[j]]))
+        return any(r != i and p.age >= MIN_AGE and not (moving and _stood_still(p)) and iou(preds[r], box) >= MATCH_IOU
                    for r, p in enumerate(self._people))
 
     @staticmethod
@@ -448,15 +450,7 @@ class MergeKeeper:
         part = overlap_box(nb, p.box)
         return any(j != k and out[j].score >= OPERATING_SCORE
                    and intersection(b, p.box) - intersection(b, part) >= COVER_FRAC * lost
-                   and self._passer_by(j, i, b, cut_from, preds) for j, b in enumerate(boxes))
-
-    def _passer_by(self, j: int, i: int, box: np.ndarray, cut_from: list[int | None], preds: list[np.ndarray]) -> bool:
-        """Is detection ``j`` a remembered person other than ``i``, seen for MIN_AGE frames, who
-        does not stand still?"""
-        if cut_from[j] is not None:
-            return cut_from[j] != i and not _stood_still(self._people[cut_from[j]])
-        return any(r != i and q.age >= MIN_AGE and not _stood_still(q) and iou(preds[r], box) >= MATCH_IOU
-                   for r, q in enumerate(self._people))
+                   and self._known(j, i, b, cut_from, preds, moving=True) for j, b in enumerate(boxes))
 
     def _took_in_neighbour(self, i: int, old: np.ndarray, new: np.ndarray, preds: list[np.ndarray]) -> bool:
         """Did a box that jumped in size grow into another remembered person's box?"""
