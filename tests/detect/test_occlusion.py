@@ -213,14 +213,23 @@ def test_a_person_hidden_bit_by_bit_has_not_moved() -> None:
     assert abs(p.vel[0]) < 0.2
 
 
+SEATED = (100, 40, 40, 60)
+
+
+def _approached(fps: float, frames: int, x0: float, speed: float, width: int) -> MergeKeeper:
+    """A memory that saw a seated person (``SEATED``) and a walker (``width`` × 72 px, from column
+    ``x0`` at ``speed`` px/frame) apart for ``frames`` frames of a 160 × 240 view."""
+    keep = MergeKeeper(fps)
+    for t in range(frames):
+        keep.apply([_blob(*SEATED), _blob(int(x0 + speed * t), 30, width, 72)], (160, 240))
+    return keep
+
+
 def test_a_seated_person_half_hidden_by_a_passer_by_keeps_their_box() -> None:
     """A walker reaches a seated person and their blob takes in the seated person's left half
     (legs and lap): the right half still in view is reported with the seated person's whole box,
     and the walker's box stays near the walker's."""
-    keep = MergeKeeper(30.0)
-    seated = (100, 40, 40, 60)
-    for t in range(28):  # the walker approaches, seen apart
-        keep.apply([_blob(*seated), _blob(20 + 2 * t, 30, 24, 72)], (160, 240))
+    keep, seated = _approached(30.0, 28, 20, 2, 24), SEATED
     for t in range(28, 34):
         walker = (20 + 2 * t, 30, 24, 72)
         joined = (walker[0], 30, 120 - walker[0], 72)  # the walker and the seated person's left half
@@ -447,10 +456,7 @@ def test_a_seated_person_losing_columns_to_a_walker_in_front_keeps_their_box() -
     """A walker comes in front of a seated person from the left and their blob takes the seated
     person's left edge a column a frame, each step too small to be a jump in size: the seated
     person keeps their box, the walker theirs."""
-    keep = MergeKeeper(30.0)
-    seated = (100, 40, 40, 60)
-    for t in range(20):  # the walker approaches, seen apart
-        keep.apply([_blob(*seated), _blob(40 + 2 * t, 30, 20, 72)], (160, 240))
+    keep, seated = _approached(30.0, 20, 40, 2, 20), SEATED
     for k in range(1, 13):
         walker = (80 + 2 * k, 30, 20, 72)
         cut = walker[0] + walker[2]  # the walker's blob reaches past the seated person's left edge
@@ -494,12 +500,8 @@ def test_a_walker_leaving_a_seated_person_keeps_to_the_blobs_leading_edge() -> N
     """A walker seen at 1 px/frame quickens to 2 px/frame while merged with a seated person: once
     past the seated person's far side, the blob's edge there is the walker's, and their box keeps
     to it instead of lagging at the old speed."""
-    keep = MergeKeeper(15.0)
-    seated = (100, 40, 40, 60)
-    x = 50.0
-    for _ in range(30):  # seen apart at 1 px/frame
-        keep.apply([_blob(*seated), _blob(int(x), 30, 20, 72)], (160, 240))
-        x += 1.0
+    keep, seated = _approached(15.0, 30, 50, 1, 20), SEATED  # seen apart at 1 px/frame
+    x = 80.0
     checked = 0
     while x + 20 < 160:
         walker = (int(x), 30, 20, 72)
