@@ -80,7 +80,7 @@ class ShiftEstimator:
         # here, once.
         gx = cv2.Scharr(small, cv2.CV_32F, 1, 0, scale=1.0 / 32.0)
         gy = cv2.Scharr(small, cv2.CV_32F, 0, 1, scale=1.0 / 32.0)
-        return Reduced(small, keep, gx, gy)
+        return Reduced(small, keep, gx, gy, None if keep is None else keep.astype(np.float32))
 
     def shift(self, prev: Reduced, cur: Reduced) -> tuple[float, float, float]:
         """(dx, dy, response) in full-resolution pixels between two ``prepare`` results
@@ -175,19 +175,22 @@ def _background(prev: Reduced, cur: Reduced, dx: float, dy: float) -> np.ndarray
     """Pixels of the current image that are background in both frames (prev moved by the shift)."""
     keep = cur.background
     if prev.background is not None:
-        moved = compensate(prev.background.astype(np.float32), dx, dy) > 0.99
+        weight = prev.weight if prev.weight is not None else prev.background.astype(np.float32)
+        moved = compensate(weight, dx, dy) > 0.99
         keep = moved if keep is None else keep & moved
     return keep
 
 
 class Reduced(NamedTuple):
     """A frame reduced for global-shift estimation; ``background`` is False on warm candidates,
-    (``gx``, ``gy``) the image's gradients."""
+    (``gx``, ``gy``) the image's gradients, ``weight`` the background as float32 (each frame's
+    is warped by several trial shifts: converted once)."""
 
     img: np.ndarray
     background: np.ndarray | None
     gx: np.ndarray
     gy: np.ndarray
+    weight: np.ndarray | None = None
 
 
 def refine_shift(prev: np.ndarray, cur: np.ndarray, dx: float, dy: float, *, steps: int = 1,

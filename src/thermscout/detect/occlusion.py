@@ -134,6 +134,7 @@ class _Person:
     merged: int = 0  # consecutive frames spent inside a merge
     trail: list = field(default_factory=list)  # (frame, box) of the last clean matches
     animal: bool = False  # seen trotting past (``MergeKeeper._quadruped``)
+    still: bool | None = None  # ``_stood_still`` over the trail as it is (None: not yet asked)
 
     def predicted(self, frames: int = 1) -> np.ndarray:
         b = self.box.copy()
@@ -390,6 +391,7 @@ class MergeKeeper:
         moved.  The edges' shared ``step`` until the trail spans two frames."""
         p.trail.append((self._t, box))
         del p.trail[:-VELOCITY_FRAMES]
+        p.still = None
         (t0, b0), (t1, b1) = p.trail[0], p.trail[-1]
         if t1 - t0 < 2:
             return step
@@ -532,13 +534,18 @@ class MergeKeeper:
 
 
 def _stood_still(p: _Person) -> bool:
-    """Did the person's box centre move under STILL_FRAC of its width over a full trail?"""
-    if len(p.trail) < VELOCITY_FRAMES:
-        return False
+    """Did the person's box centre move under STILL_FRAC of its width over a full trail?  (Asked
+    a dozen times a frame per person: kept until the trail changes.)"""
+    if p.still is None:
+        p.still = len(p.trail) >= VELOCITY_FRAMES and _trail_still(p.trail)
+    return p.still
+
+
+def _trail_still(trail: list) -> bool:
     # (plain floats: a dozen boxes, where NumPy's per-call cost is most of the work)
-    cx = [b[0] + 0.5 * b[2] for _, b in p.trail]
-    cy = [b[1] + 0.5 * b[3] for _, b in p.trail]
-    return max(max(cx) - min(cx), max(cy) - min(cy)) <= STILL_FRAC * median([b[2] for _, b in p.trail])
+    cx = [b[0] + 0.5 * b[2] for _, b in trail]
+    cy = [b[1] + 0.5 * b[3] for _, b in trail]
+    return max(max(cx) - min(cx), max(cy) - min(cy)) <= STILL_FRAC * median([b[2] for _, b in trail])
 
 
 def _members(owner: list[int | None]) -> dict[int, list[int]]:

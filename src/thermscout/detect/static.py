@@ -808,21 +808,23 @@ def _claim_edge(markers: np.ndarray, unknown: np.ndarray, contrast: np.ndarray, 
     at least half-way from the 3x3 neighbourhood's lowest contrast to its highest (at least half
     covered by the body); a line between two seeds stays the border.  (OpenCV has no option for
     this.  The line is a few thousand pixels: their neighbourhoods are gathered directly, cheaper
-    than filtering the box.  ``markers`` changes in place, background label ``n``.)"""
-    ys, xs = np.nonzero(unknown & (markers == -1))
-    if ys.size == 0:
+    than filtering the box.  ``markers`` (C-contiguous) changes in place, background label
+    ``n``; ``unknown`` is False on the box's border, so every neighbourhood lies in the box.)"""
+    line = cv2.findNonZero(cv2.bitwise_and(cv2.compare(markers, -1, cv2.CMP_EQ), unknown.view(np.uint8)))
+    if line is None:
         return
-    h, w = markers.shape
-    rows = np.clip(ys[None, :] + _NEIGHBOUR_DY, 0, h - 1)  # (9, N): the 3x3 round each, centre 4th
-    cols = np.clip(xs[None, :] + _NEIGHBOUR_DX, 0, w - 1)
-    c = contrast[rows, cols]
-    lab = markers[rows, cols]
+    xs, ys = line.reshape(-1, 2).T
+    w = markers.shape[1]
+    at = ys * w + xs
+    flat = markers.reshape(-1)  # (a view)
+    lab = flat[at[None, :] + (_NEIGHBOUR_DY * w + _NEIGHBOUR_DX)]  # (9, N): the 3x3 round each, centre 4th
+    c = contrast[ys[None, :] + _NEIGHBOUR_DY, xs[None, :] + _NEIGHBOUR_DX]
     seed = (lab > 0) & (lab < n)
     hi = np.where(seed, lab, 0).max(axis=0)
     # hi == lo: exactly one seed among the neighbours, and none left unflooded (0)
     lo = np.where(seed | (lab == 0), lab, n).min(axis=0)
     take = (hi == lo) & (2.0 * c[4] >= c.max(axis=0) + c.min(axis=0))
-    markers[ys[take], xs[take]] = hi[take]
+    flat[at[take]] = hi[take]
 
 
 def grow(
