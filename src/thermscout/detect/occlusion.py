@@ -132,7 +132,7 @@ class _Person:
     age: int = 1
     misses: int = 0
     merged: int = 0  # consecutive frames spent inside a merge
-    trail: list = field(default_factory=list)  # (frame, box) of the last clean matches
+    trail: list = field(default_factory=list)  # (frame, box as plain floats) of the last clean matches
     animal: bool = False  # seen trotting past (``MergeKeeper._quadruped``)
     still: bool | None = None  # ``_stood_still`` over the trail as it is (None: not yet asked)
 
@@ -389,7 +389,7 @@ class MergeKeeper:
         moved alike (within EDGES_AGREE of each other), else the smaller shift when they moved
         the same way, else 0 — a box that shrinks on one side as someone passes in front has not
         moved.  The edges' shared ``step`` until the trail spans two frames."""
-        p.trail.append((self._t, box))
+        p.trail.append((self._t, box.tolist()))  # (read value by value: plain floats are cheaper)
         del p.trail[:-VELOCITY_FRAMES]
         p.still = None
         (t0, b0), (t1, b1) = p.trail[0], p.trail[-1]
@@ -542,7 +542,6 @@ def _stood_still(p: _Person) -> bool:
 
 
 def _trail_still(trail: list) -> bool:
-    # (plain floats: a dozen boxes, where NumPy's per-call cost is most of the work)
     cx = [b[0] + 0.5 * b[2] for _, b in trail]
     cy = [b[1] + 0.5 * b[3] for _, b in trail]
     return max(max(cx) - min(cx), max(cy) - min(cy)) <= STILL_FRAC * median([b[2] for _, b in trail])
