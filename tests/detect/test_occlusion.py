@@ -512,3 +512,27 @@ def test_a_walker_leaving_a_seated_person_keeps_to_the_blobs_leading_edge() -> N
             checked += 1
         x += 2.0
     assert checked >= 3
+
+
+def test_a_standing_person_does_not_reach_lower_at_once() -> None:
+    """Someone nearer passing in front of a person standing still makes their blob reach half
+    their height below their feet: the person is reported down to their feet, for at most
+    MAX_MERGED_S. A walker's blob, or a standing person's that falls sideways, is left whole."""
+    keep = MergeKeeper(30.0)
+    for _ in range(15):
+        keep.apply([_blob(100, 40, 20, 60)], (200, 240))
+    out = keep.apply([_blob(95, 40, 30, 90)], (200, 240))  # a nearer passer-by's head at their knees
+    assert [b.box_xywh for b in out] == [(95, 40, 30, 60)]
+    for _ in range(keep.max_merged):
+        out = keep.apply([_blob(95, 40, 30, 90)], (200, 240))
+    assert [b.box_xywh for b in out] == [(95, 40, 30, 90)]  # a merge that lasts is taken as it is
+    keep = MergeKeeper(30.0)
+    for _ in range(15):
+        keep.apply([_blob(100, 40, 20, 60)], (200, 240))
+    out = keep.apply([_blob(70, 80, 62, 22)], (200, 240))  # fallen: wide, feet about where they were
+    assert [b.box_xywh for b in out] == [(70, 80, 62, 22)]
+    keep = MergeKeeper(30.0)
+    for t in range(15):
+        keep.apply([_blob(20 + 2 * t, 40, 20, 60)], (200, 240))
+    out = keep.apply([_blob(47, 40, 30, 90)], (200, 240))
+    assert [b.box_xywh for b in out] == [(47, 40, 30, 90)]

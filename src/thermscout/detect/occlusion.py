@@ -13,7 +13,9 @@ reported with their remembered box, and so is someone who stands still and is cu
 with only part of their box in view, or whose edge the walker's blob takes a little more each
 frame (``_held``). A blob that fits the seated person's box but shows the walker's head above it
 is still the two of them (``_passing``), and the walker in it keeps to the side of the blob they
-walk towards (``_leading``). This is the merge handling of classical
+walk towards (``_leading``). A blob that reaches well below the feet of someone who stood still
+holds someone nearer passing in front: it is reported down to those feet (``_standing``). This
+is the merge handling of classical
 blob trackers (e.g. W4, Haritaoglu et al. 2000) in its simplest form: constant velocity for at
 most ``MAX_MERGED_S`` (a walker's box kept within the blob's sides, ``_within``), after which a
 merge that has not ended is taken as it is.
@@ -95,6 +97,9 @@ STACKED_X_FRAC = 0.5
 STACKED_Y_FRAC = 0.3
 # ... unless both are at least this many times taller than wide (whole people, not a head).
 UPRIGHT = 1.8
+# A blob reaching this share of the height of someone who stood still below their feet holds
+# someone nearer in front of them (``_standing``).
+BELOW_FRAC = 0.2
 # A walker's predicted box sticking out of their merge by this share of its width is moved in.
 WITHIN_FRAC = 0.10
 # ... and on to the side of a merge they walk towards, when it reaches this share of their
@@ -185,6 +190,11 @@ class MergeKeeper:
                     left.add(len(out))
                     out.append(e)
                     cut_from.append(None)
+                continue
+            kept = self._standing(b, inside[0], preds[inside[0]], shape[0]) if len(inside) == 1 else None
+            if kept is not None:  # (what it leaves below is a passer-by's part: not reported)
+                out.append(kept)
+                cut_from.append(inside[0])
                 continue
             if len(inside) < 2:
                 pieces = (heights.cut(b, shape) if heights is not None else None) or [b]
@@ -340,6 +350,19 @@ class MergeKeeper:
         extra = [_stood_up(blob, e, part.box_xywh, heights) for e in _leftover(blob, [part])
                  if _apart(e.box_xywh, part.box_xywh) and e.box_xywh[3] >= UPRIGHT * e.box_xywh[2]]
         return (part, extra) if extra else None
+
+    def _standing(self, blob: Blob, i: int, q: np.ndarray, height: int) -> Blob | None:
+        """The part of ``blob`` down to the feet of person ``i`` (predicted box ``q``), who stood
+        still at their size, when the blob reaches ``BELOW_FRAC`` of their height below their
+        feet; else None.  Someone standing still does not reach lower all at once (their feet
+        stay on the ground; they stand up, raise an arm or fall sideways): what does is someone
+        nearer passing in front."""
+        p = self._people[i]
+        x, y, w, h = blob.box_xywh
+        feet = q[1] + q[3]
+        if y + h - feet < BELOW_FRAC * q[3] or feet >= height - 1 or not _stood_still(p) or not self._settled(p):
+            return None
+        return clip(blob, (x, y, w, feet - y))
 
     def _quadruped(self, p: _Person) -> bool:
         """Is ``p`` ANIMAL_ASPECT times wider than tall over its trail (of ANIMAL_FRAMES at least)
