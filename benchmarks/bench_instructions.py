@@ -7,9 +7,10 @@ shared), so two versions of the code a few per cent apart cannot be told apart b
 instruction count is deterministic: each figure is the count of a run over ``1 + frames`` frames
 minus that of a run over 1 frame (imports, clip loading and the first frame cancel out), divided
 by ``frames``.  Compare two versions of the code with ``PYTHONPATH`` on each.  It is no rate:
-MOG2 does few instructions per pixel but waits on memory for its per-pixel mixtures, so
-``bench_detect.py``'s ratio stays the measure of speed; this one is for telling code changes
-apart.  Needs ``valgrind`` (Debian package); clips as in ``bench_detect.py`` at 320×256.
+MOG2 does more instructions a frame than the detector's still mode and runs faster (one tight
+loop over the pixels against some 1,000 NumPy / OpenCV calls), so ``bench_detect.py``'s ratio
+stays the measure of speed; this one is for telling code changes apart.  Needs ``valgrind``
+(Debian package); clips as in ``bench_detect.py`` at 320×256.
 """
 
 from __future__ import annotations
@@ -26,7 +27,7 @@ import cv2
 
 import bench_detect as bench
 
-MODES = {"plain": ("still", "moving", "single"), "scene": ("still", "moving", "single")}
+MODES = ("still", "moving", "single")
 
 
 def child(path: Path, mode: str, n: int) -> None:
@@ -71,7 +72,7 @@ def main() -> None:
     print(f"{'clip':>6} {'mode':>7} {'M instr/frame':>14}")
     with tempfile.TemporaryDirectory() as tmp:
         for clip in args.clips.split(","):
-            for mode in MODES[clip]:
+            for mode in MODES:
                 path = Path(tmp) / f"{clip}_{mode}.npy"
                 n = 2 + args.frames
                 if clip == "plain":
