@@ -536,3 +536,17 @@ def test_a_standing_person_does_not_reach_lower_at_once() -> None:
         keep.apply([_blob(20 + 2 * t, 40, 20, 60)], (200, 240))
     out = keep.apply([_blob(47, 40, 30, 90)], (200, 240))
     assert [b.box_xywh for b in out] == [(47, 40, 30, 90)]
+
+
+def test_a_person_who_stood_still_stays_put_while_hidden() -> None:
+    """A seated person whose box drifted a pixel or two over the trail (under STILL_FRAC: they
+    stand still) is remembered where they were last seen, not carried on at that drift."""
+    keep = MergeKeeper(30.0)
+    for t in range(15):
+        keep.apply([_blob(100 + t // 5, 60, 20, 50)], (200, 240))
+    (p,) = keep._people
+    assert p.vel[0] > 0.1  # the drift, learnt as a velocity
+    for _ in range(25):
+        keep.apply([], (200, 240))
+    (p,) = keep._people
+    assert p.box[0] == 102

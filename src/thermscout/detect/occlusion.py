@@ -174,7 +174,9 @@ class MergeKeeper:
         on at their velocity."""
         self._shape = shape
         self._t += 1 + gap
-        preds = [p.predicted(1 + gap) for p in self._people]
+        # (someone who stood still stays where they are while hidden: the drift of their box's
+        # edges over the trail is no walk, and over a merge of seconds it would carry them off)
+        preds = [p.box.copy() if _stood_still(p) else p.predicted(1 + gap) for p in self._people]
         owner = self._owners(blobs, preds)
         members = _members(owner)
         out: list[Blob] = []
