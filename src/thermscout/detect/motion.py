@@ -175,8 +175,7 @@ def _background(prev: Reduced, cur: Reduced, dx: float, dy: float) -> np.ndarray
     """Pixels of the current image that are background in both frames (prev moved by the shift)."""
     keep = cur.background
     if prev.background is not None:
-        weight = prev.weight if prev.weight is not None else prev.background.astype(np.float32)
-        moved = compensate(weight, dx, dy) > 0.99
+        moved = compensate(prev.weight, dx, dy) > 0.99
         keep = moved if keep is None else keep & moved
     return keep
 
@@ -190,7 +189,7 @@ class Reduced(NamedTuple):
     background: np.ndarray | None
     gx: np.ndarray
     gy: np.ndarray
-    weight: np.ndarray | None = None
+    weight: np.ndarray | None
 
 
 def refine_shift(prev: np.ndarray, cur: np.ndarray, dx: float, dy: float, *, steps: int = 1,

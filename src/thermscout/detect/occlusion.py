@@ -142,7 +142,12 @@ class _Person:
     still: bool | None = None  # ``_stood_still`` over the trail as it is (None: not yet asked)
 
     def predicted(self, frames: int = 1) -> np.ndarray:
+        """The box ``frames`` on at the velocity; where it is for someone who stood still (the
+        drift of their box's edges over the trail is no walk, and over a merge of seconds it
+        would carry them off)."""
         b = self.box.copy()
+        if _stood_still(self):
+            return b
         b[:2] += frames * self.vel
         return b
 
@@ -171,12 +176,10 @@ class MergeKeeper:
         blob the memory leaves whole into a far and a near person (``heights.py``); with it,
         ``walkers`` holds the boxes of the people seen walking alone this frame.  ``gap``: frames
         the camera repeated its last image before this one (an FFC), over which everyone walked
-        on at their velocity."""
+        on at their velocity (``_Person.predicted``)."""
         self._shape = shape
         self._t += 1 + gap
-        # (someone who stood still stays where they are while hidden: the drift of their box's
-        # edges over the trail is no walk, and over a merge of seconds it would carry them off)
-        preds = [p.box.copy() if _stood_still(p) else p.predicted(1 + gap) for p in self._people]
+        preds = [p.predicted(1 + gap) for p in self._people]
         owner = self._owners(blobs, preds)
         members = _members(owner)
         out: list[Blob] = []
@@ -207,8 +210,8 @@ class MergeKeeper:
                 if not _stood_still(self._people[i]):
                     preds[i] = _within(preds[i], b.box_xywh)
                     others = [j for j in inside if j != i]
-                    preds[i] = _leading(preds[i], self._people[i].vel, b.box_xywh, [preds[j] for j in others],
-                                        [_stood_still(self._people[j]) for j in others])
+                    if all(_stood_still(self._people[j]) for j in others):
+                        preds[i] = _leading(preds[i], self._people[i].vel, b.box_xywh, [preds[j] for j in others])
             parts = [(i, clip(b, preds[i])) for i in inside]
             parts = [(i, p) for i, p in parts if p is not None]
             if len(parts) < 2:
@@ -525,7 +528,7 @@ class MergeKeeper:
                 if p.misses <= (self.max_hidden if _stood_still(p) else MAX_MISSES):
                     people.append(p)
                 continue
-            if cut_from[k] == i:  # inside a merge: carried on at its velocity
+            if cut_from[k] == i:  # inside a merge: carried on as predicted
                 p.box, p.merged = preds[i], p.merged + 1
             elif self._held(i, k, boxes, out, cut_from, preds):  # partly hidden by someone in front
                 out[k] = _widen(out[k], p.box, self._shape[1], self._shape[0])
@@ -692,14 +695,13 @@ def _within(q: np.ndarray, box: tuple[int, int, int, int]) -> np.ndarray:
     return out
 
 
-def _leading(q: np.ndarray, vel: np.ndarray, box: tuple[int, int, int, int], others: list[np.ndarray],
-             still: list[bool]) -> np.ndarray:
-    """Predicted box ``q`` of a walker in a merge with people who stand still (``others``;
-    ``still``: who of them does) moved on to the blob's side they walk towards, when the blob
+def _leading(q: np.ndarray, vel: np.ndarray, box: tuple[int, int, int, int], others: list[np.ndarray]) -> np.ndarray:
+    """Predicted box ``q`` of a walker in a merge with people who stand still (their boxes
+    ``others``) moved on to the blob's side they walk towards, when the blob
     reaches LEAD_FRAC of their width beyond every other's box there, and WITHIN_FRAC beyond
     theirs: that side of the blob is theirs, and a speed that fell short (learnt while they
     closed in on the others) would leave them behind it."""
-    if vel[0] == 0.0 or not all(still):
+    if vel[0] == 0.0:
         return q
     sign = 1.0 if vel[0] > 0 else -1.0
 
