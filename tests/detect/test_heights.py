@@ -184,3 +184,61 @@ def test_a_near_person_under_a_far_walker_comes_out_whole_not_as_legs(learned: b
     assert max(iou(b, far) for b in boxes) >= 0.8, boxes
     best = max(iou(b, near) for b in boxes)
     assert (best >= 0.8) if learned else (best < 0.7), boxes
+
+
+@pytest.mark.parametrize("case", ["whole", "no fit", "feet hidden"])
+def test_a_walker_seen_whole_does_not_reach_lower_at_once(case: str) -> None:
+    """A walker whose trail shows them whole (as tall as the ground says at their feet' row)
+    meets the head of someone nearer at their knees: they are reported down to their feet.
+    Without the ground's heights, or for a walker seen short for their row (feet hidden: the
+    legs may come into view), the blob is left whole."""
+    model = None if case == "no fit" else _taught()
+    tall = 43 if case != "feet hidden" else 26  # feet at row 195: 43 px whole
+    keep = MergeKeeper(30.0)
+    for t in range(14):
+        keep.apply([_rects([(60 + 2 * t, 195 - tall, 14, tall)])], SHAPE, still=True, heights=model)
+    walker = (88, 195 - tall, 14, tall)
+    out = keep.apply([_rects([walker, (90, 195, 10, 12)])], SHAPE, still=True, heights=model)
+    boxes = [o.box_xywh for o in out]
+    if case == "whole":
+        assert boxes == [walker]
+    else:
+        assert boxes == [(88, 195 - tall, 14, tall + 12)]
+
+
+@pytest.mark.parametrize("foot", [60, 150])
+def test_a_still_warm_patch_above_the_horizon_is_no_one(foot: int) -> None:
+    """Once the walkers have taught the ground (horizon at row 100), a motionless warm figure of
+    a person's size that ends above the horizon (a lit window on a facade) scores under the
+    operating point; the same figure standing on the ground (feet at row 150) is a person."""
+    frames, _ = _stream(160, 10_000)
+    x, _, w, h = _box(300, 150)
+    patch = (x, foot - h, w, h)
+    yy, xx = np.mgrid[0:SHAPE[0], 0:SHAPE[1]]
+    body = ((xx - x - (w - 1) / 2) / (w / 2)) ** 2 + ((yy - patch[1] - (h - 1) / 2) / (h / 2)) ** 2 <= 1.0
+    det = Detector(mode="still", fps=30.0)
+    scores = []
+    for f in frames:
+        data = f.data.copy()
+        data[body] = 304.0
+        out = det.update(Frame(data, f.t_s, f.units, f.index))
+        scores.append(max([s for b, s in zip(out.boxes_xywh, out.scores) if iou(tuple(b), patch) >= 0.5] + [0.0]))
+    assert det._heights.fit is not None
+    if foot < 100:
+        assert max(scores[-20:]) < 0.5
+    else:
+        assert min(scores[-20:]) >= 0.5
+
+
+def test_a_walker_over_someone_coming_in_at_the_edge_keeps_them() -> None:
+    """The part below a walker's feet is someone remembered whom the memory does not keep apart
+    yet (at the frame's edge): the blob is not cut at the walker's feet, and both are found."""
+    model = _taught()
+    keep = MergeKeeper(30.0)
+    edge = (0, 186, 16, 54)
+    for t in range(14):
+        keep.apply([_rects([(22 - t, 152, 14, 43)]), _rects([edge])], SHAPE, still=True, heights=model)
+    walker = (8, 152, 14, 43)
+    out = keep.apply([_rects([walker, edge])], SHAPE, still=True, heights=model)
+    boxes = [o.box_xywh for o in out]
+    assert max(iou(b, walker) for b in boxes) >= 0.8 and max(iou(b, edge) for b in boxes) >= 0.5, boxes

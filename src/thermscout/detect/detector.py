@@ -412,6 +412,10 @@ class Detector:
             blobs = self._merges.apply(blobs, frame.shape, still=still, heights=heights, gap=self._frozen_run)
             if heights is not None:
                 heights.learn(self._merges.walkers, frame.shape)
+                blobs = [replace(b, score=min(b.score, SIZE_CAP))
+                         if b.motion_frac == 0.0 and heights.groundless(b.box_xywh, frame.shape[0]) else b
+                         for b in blobs]
+                blobs = [b for b in blobs if b.score >= self.min_score]
         if side:  # (from above a person beside a car lies in its box)
             blobs = absorb_parts(blobs)
         if view is not None and blobs:

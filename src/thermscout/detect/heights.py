@@ -6,7 +6,9 @@ camera's (the synthetic scenes' truth fits this within 2-4 %, a real crowd's spr
 within some 10 %).  The fit comes from people who walk alone in view (``MergeKeeper.walkers``):
 they cover many rows, and a seated person or a warm fixture is no sample.
 
-From a camera above head height (k < 1) a farther person's head shows above a nearer one's,
+From a camera above head height (k < 1) all of a person lies below the horizon: a blob that
+ends above it (a lit window on a facade) is no one on that ground, unless it moves.
+A farther person's head shows above a nearer one's,
 and the two make one blob too tall for its bottom row: ``cut`` parts it into the near person
 (the expected height up from the bottom row) and the far one (from the top row down by the
 height that a person whose head is there has, k (t - v0) / (1 - k); at least as wide as the
@@ -44,6 +46,9 @@ MIN_HEIGHT_PX = 12
 STACK_RATIO = 1.3
 MAX_RATIO = 2.5
 REST_FRAC = 0.25
+# A blob whose bottom row lies this share of the image height above the horizon has no ground
+# under it (``groundless``).
+HORIZON_MARGIN = 0.05
 
 
 class HeightModel:
@@ -101,6 +106,19 @@ class HeightModel:
         e = k * (foot - v0)
         lo, hi = self._rows
         return e if e > 0 and lo - e <= foot <= hi + e else None
+
+    def whole(self, foot: float, tall: float) -> bool:
+        """Is a box ``tall`` pixels high with its bottom at row ``foot`` within FIT_TOL of the
+        height of a person standing there (seen whole, feet included)?  False without a fit."""
+        e = self.height(foot)
+        return e is not None and abs(tall - e) <= FIT_TOL * e
+
+    def groundless(self, box: tuple[int, int, int, int], h_img: int) -> bool:
+        """Does ``box`` (x, y, w, h) end above the horizon (by HORIZON_MARGIN of ``h_img``)?
+        From a camera above head height every part of a person on the ground lies below it, the
+        head included: such a blob stands on nothing the walkers walked on (a lit window, a
+        lamp).  False without a fit."""
+        return self.fit is not None and box[1] + box[3] < self.fit[1] - HORIZON_MARGIN * h_img
 
     def height_below(self, top: float) -> float | None:
         """Expected height of a person whose head is at row ``top`` (None without a fit)."""

@@ -14,7 +14,8 @@ with only part of their box in view, or whose edge the walker's blob takes a lit
 frame (``_held``). A blob that fits the seated person's box but shows the walker's head above it
 is still the two of them (``_passing``), and the walker in it keeps to the side of the blob they
 walk towards (``_leading``). A blob that reaches well below the feet of someone who stood still
-holds someone nearer passing in front: it is reported down to those feet (``_standing``). This
+holds someone nearer passing in front: it is reported down to those feet (``_standing``), and so
+is a walker's whose trail shows them whole (the still camera's ground heights). This
 is the merge handling of classical
 blob trackers (e.g. W4, Haritaoglu et al. 2000) in its simplest form: constant velocity for at
 most ``MAX_MERGED_S`` (a walker's box kept within the blob's sides, ``_within``), after which a
@@ -196,7 +197,7 @@ class MergeKeeper:
                     out.append(e)
                     cut_from.append(None)
                 continue
-            kept = self._standing(b, inside[0], preds[inside[0]], shape[0]) if len(inside) == 1 else None
+            kept = self._standing(b, inside[0], preds, shape[0], heights) if len(inside) == 1 else None
             if kept is not None:  # (what it leaves below is a passer-by's part: not reported)
                 out.append(kept)
                 cut_from.append(inside[0])
@@ -253,7 +254,7 @@ class MergeKeeper:
         boxes = [np.asarray(b.box_xywh, dtype=np.float64) for b in out]
         done = {i for i in cut_from if i is not None}
         for i, p in enumerate(self._people):
-            if i in done or p.age < MIN_AGE or p.merged >= self.max_merged or self._at_edge(p.box):
+            if i in done or not self._ready(p):
                 continue
             q = preds[i]
             area = q[2] * q[3]
@@ -279,8 +280,7 @@ class MergeKeeper:
     def _owners(self, blobs: list[Blob], preds: list[np.ndarray]) -> list[int | None]:
         """For each remembered person: the blob that swallowed them (None: not in a merge)."""
         owner: list[int | None] = [None] * len(preds)
-        ready = [i for i, p in enumerate(self._people)
-                 if not (p.age < MIN_AGE or p.merged >= self.max_merged or self._at_edge(p.box))]
+        ready = [i for i, p in enumerate(self._people) if self._ready(p)]
         if not ready or not blobs:
             return owner
         boxes = np.array([b.box_xywh for b in blobs], dtype=np.float64)
@@ -323,6 +323,11 @@ class MergeKeeper:
                     owner[i] = None
         return owner
 
+    def _ready(self, p: _Person) -> bool:
+        """Can ``p`` be cut from a merge: seen for MIN_AGE frames, not merged for longer than
+        MAX_MERGED_S, clear of the frame's edges?"""
+        return not (p.age < MIN_AGE or p.merged >= self.max_merged or self._at_edge(p.box))
+
     def _passing(self, ids: list[int], blob: np.ndarray, preds: list[np.ndarray]) -> bool:
         """Is one of remembered people ``ids`` standing still and another walking (over a trail
         of SETTLED_FRAMES), with the blob's box reaching PASS_SHOWS of the walker's box beyond the
@@ -356,17 +361,38 @@ class MergeKeeper:
                  if _apart(e.box_xywh, part.box_xywh) and e.box_xywh[3] >= UPRIGHT * e.box_xywh[2]]
         return (part, extra) if extra else None
 
-    def _standing(self, blob: Blob, i: int, q: np.ndarray, height: int) -> Blob | None:
-        """The part of ``blob`` down to the feet of person ``i`` (predicted box ``q``), who stood
-        still at their size, when the blob reaches ``BELOW_FRAC`` of their height below their
-        feet; else None.  Someone standing still does not reach lower all at once (their feet
-        stay on the ground; they stand up, raise an arm or fall sideways): what does is someone
-        nearer passing in front."""
-        p = self._people[i]
+    def _standing(self, blob: Blob, i: int, preds: list[np.ndarray], height: int,
+                  heights: HeightModel | None = None) -> Blob | None:
+        """The part of ``blob`` down to the feet of person ``i`` (predicted boxes ``preds``), who
+        stood still at their size, when the blob reaches ``BELOW_FRAC`` of their height below
+        their feet; else None.  Someone standing still does not reach lower all at once (their
+        feet stay on the ground; they stand up, raise an arm or fall sideways): what does is
+        someone nearer passing in front.  Nor does a walker whose trail shows them whole (as tall
+        as a person standing at their feet' row, ``heights``): over flat ground their feet keep
+        to the trail's row, drifting at the box's velocity as they come nearer; unless the box of
+        someone remembered but not kept apart (``_ready``: just come in at the frame's edge, say)
+        covers COVER_FRAC of what lies below: the blob holds them too."""
+        p, q = self._people[i], preds[i]
         x, y, w, h = blob.box_xywh
-        feet = q[1] + q[3]
-        if y + h - feet < BELOW_FRAC * q[3] or feet >= height - 1 or not _stood_still(p) or not self._settled(p):
+        if _stood_still(p):
+            if not self._settled(p):
+                return None
+            feet, tall = q[1] + q[3], q[3]
+        else:
+            if heights is None or len(p.trail) < SETTLED_FRAMES:
+                return None
+            tall = median([b[3] for _, b in p.trail])
+            bottom = median([b[1] + b[3] for _, b in p.trail])
+            if not heights.whole(bottom, tall):
+                return None
+            feet = bottom + p.vel[1] * (self._t - median([f for f, _ in p.trail]))
+        if y + h - feet < BELOW_FRAC * tall or feet >= height - 1:
             return None
+        if not _stood_still(p):
+            below = (x, feet, w, y + h - feet)
+            if any(k != i and not self._ready(o) and intersection(preds[k], below) >= COVER_FRAC * below[2] * below[3]
+                   for k, o in enumerate(self._people)):
+                return None
         return clip(blob, (x, y, w, feet - y))
 
     def _quadruped(self, p: _Person) -> bool:
