@@ -242,3 +242,16 @@ def test_a_walker_over_someone_coming_in_at_the_edge_keeps_them() -> None:
     out = keep.apply([_rects([walker, edge])], SHAPE, still=True, heights=model)
     boxes = [o.box_xywh for o in out]
     assert max(iou(b, walker) for b in boxes) >= 0.8 and max(iou(b, edge) for b in boxes) >= 0.5, boxes
+
+
+def test_a_walker_over_a_near_person_the_ground_shows_whole_keeps_them() -> None:
+    """A far walker seen whole (feet at row 194) and a near person below them (feet at 230) make
+    one blob too tall for its bottom row, too small for a walker's newcomer: the ground's heights
+    cut it into the two, and the walker's feet do not cut the near one off."""
+    model = _taught()
+    keep = MergeKeeper(30.0)
+    for t in range(14):
+        keep.apply([_blob([(58 + 2 * t, 152, 20, 42)])], SHAPE, still=True, heights=model)
+    far, near = (86, 152, 20, 42), _box(87, 230)
+    boxes = [o.box_xywh for o in keep.apply([_blob([far, near])], SHAPE, still=True, heights=model)]
+    assert max(iou(b, far) for b in boxes) >= 0.8 and max(iou(b, near) for b in boxes) >= 0.8, boxes

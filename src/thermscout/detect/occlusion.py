@@ -197,7 +197,7 @@ class MergeKeeper:
                     out.append(e)
                     cut_from.append(None)
                 continue
-            kept = self._standing(b, inside[0], preds, shape[0], heights) if len(inside) == 1 else None
+            kept = self._standing(b, inside[0], preds, shape, heights) if len(inside) == 1 else None
             if kept is not None:  # (what it leaves below is a passer-by's part: not reported)
                 out.append(kept)
                 cut_from.append(inside[0])
@@ -361,7 +361,7 @@ class MergeKeeper:
                  if _apart(e.box_xywh, part.box_xywh) and e.box_xywh[3] >= UPRIGHT * e.box_xywh[2]]
         return (part, extra) if extra else None
 
-    def _standing(self, blob: Blob, i: int, preds: list[np.ndarray], height: int,
+    def _standing(self, blob: Blob, i: int, preds: list[np.ndarray], shape: tuple[int, int],
                   heights: HeightModel | None = None) -> Blob | None:
         """The part of ``blob`` down to the feet of person ``i`` (predicted boxes ``preds``), who
         stood still at their size, when the blob reaches ``BELOW_FRAC`` of their height below
@@ -371,7 +371,8 @@ class MergeKeeper:
         as a person standing at their feet' row, ``heights``): over flat ground their feet keep
         to the trail's row, drifting at the box's velocity as they come nearer; unless the box of
         someone remembered but not kept apart (``_ready``: just come in at the frame's edge, say)
-        covers COVER_FRAC of what lies below: the blob holds them too."""
+        covers COVER_FRAC of what lies below: the blob holds them too; nor when the blob is a far
+        and a near person by the ground's heights (``HeightModel.cut``: the near one whole below)."""
         p, q = self._people[i], preds[i]
         x, y, w, h = blob.box_xywh
         if _stood_still(p):
@@ -386,9 +387,11 @@ class MergeKeeper:
             if not heights.whole(bottom, tall):
                 return None
             feet = bottom + p.vel[1] * (self._t - median([f for f, _ in p.trail]))
-        if y + h - feet < BELOW_FRAC * tall or feet >= height - 1:
+        if y + h - feet < BELOW_FRAC * tall or feet >= shape[0] - 1:
             return None
         if not _stood_still(p):
+            if heights is not None and heights.cut(blob, shape) is not None:
+                return None
             below = (x, feet, w, y + h - feet)
             if any(k != i and not self._ready(o) and intersection(preds[k], below) >= COVER_FRAC * below[2] * below[3]
                    for k, o in enumerate(self._people)):
