@@ -363,19 +363,21 @@ class MergeKeeper:
 
     def _standing(self, blob: Blob, i: int, preds: list[np.ndarray], shape: tuple[int, int],
                   heights: HeightModel | None = None) -> Blob | None:
-        """The part of ``blob`` down to the feet of person ``i`` (predicted boxes ``preds``), who
-        stood still at their size, when the blob reaches ``BELOW_FRAC`` of their height below
-        their feet; else None.  Someone standing still does not reach lower all at once (their
-        feet stay on the ground; they stand up, raise an arm or fall sideways): what does is
-        someone nearer passing in front.  Nor does a walker whose trail shows them whole (as tall
-        as a person standing at their feet' row, ``heights``): over flat ground their feet keep
-        to the trail's row, drifting at the box's velocity as they come nearer; unless the box of
-        someone remembered but not kept apart (``_ready``: just come in at the frame's edge, say)
-        covers COVER_FRAC of what lies below: the blob holds them too; nor when the blob is a far
-        and a near person by the ground's heights (``HeightModel.cut``: the near one whole below)."""
+        """The part of ``blob`` down to the feet of person ``i`` (predicted boxes ``preds``) when
+        the blob reaches ``BELOW_FRAC`` of their height below those feet; else None.
+
+        Someone who stood still at their size does not reach lower all at once (their feet stay
+        on the ground; they stand up, raise an arm or fall sideways): what does is someone nearer
+        passing in front.  Nor does a walker whose trail shows them whole (as tall as a person
+        standing at the trail's feet row, ``heights``): over flat ground their feet keep that
+        row, drifting at the box's velocity as they come nearer.  For a walker the blob is left
+        whole when ``heights.cut`` finds a far and a near person in it (the near one whole
+        below), or when the box of someone remembered but not kept apart (``_ready``: just come
+        in at the frame's edge, say) covers COVER_FRAC of what lies below: the blob holds them."""
         p, q = self._people[i], preds[i]
         x, y, w, h = blob.box_xywh
-        if _stood_still(p):
+        walker = not _stood_still(p)
+        if not walker:
             if not self._settled(p):
                 return None
             feet, tall = q[1] + q[3], q[3]
@@ -389,12 +391,11 @@ class MergeKeeper:
             feet = bottom + p.vel[1] * (self._t - median([f for f, _ in p.trail]))
         if y + h - feet < BELOW_FRAC * tall or feet >= shape[0] - 1:
             return None
-        if not _stood_still(p):
-            if heights is not None and heights.cut(blob, shape) is not None:
-                return None
+        if walker:
             below = (x, feet, w, y + h - feet)
-            if any(k != i and not self._ready(o) and intersection(preds[k], below) >= COVER_FRAC * below[2] * below[3]
-                   for k, o in enumerate(self._people)):
+            if heights.cut(blob, shape) is not None or any(
+                    k != i and not self._ready(o) and intersection(preds[k], below) >= COVER_FRAC * w * below[3]
+                    for k, o in enumerate(self._people)):
                 return None
         return clip(blob, (x, y, w, feet - y))
 
