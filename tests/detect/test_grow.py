@@ -150,6 +150,28 @@ def test_a_head_level_with_a_neighbours_shoulders_is_split_by_the_faces():
     assert split_columns(walker.astype(np.uint8), heat) == []
 
 
+def test_a_cut_goes_to_the_cool_gap_not_to_the_edge_of_a_face():
+    """Two people standing side by side, the nearer one's head level with the farther one's
+    shoulder: the outline's lowest point lies right at the edge of the nearer face, the
+    clothing-cool gap between the faces a column or two on.  The cut is made in that gap."""
+    # Column heights of such a blob's outline (60 px tall, from a rendered street scene): the
+    # nearer face at columns 7-11, the outline's lowest at 12-13, the farther face at 20-24.
+    top = [31, 39, 41, 41, 41, 42, 47, 49, 49, 50, 49, 49, 48, 48, 49, 50, 51, 51, 52, 57, 59,
+           59, 60, 59, 59, 58, 52, 51, 51, 50, 49, 45, 33]
+    m = np.arange(60)[:, None] >= 60 - np.array(top)[None, :]
+    heat = np.where(m, 302.0, 293.0).astype(np.float32)  # clothing
+    first = 60 - np.array(top)
+    for c in [*range(7, 12), *range(20, 25)]:  # faces
+        heat[first[c]:first[c] + 8, c] = 305.0
+    assert split_columns(m.astype(np.uint8)) == []
+    cuts = split_columns(m.astype(np.uint8), heat)
+    assert len(cuts) == 1 and 13 <= cuts[0] <= 19
+    neck = heat.copy()
+    for c in range(12, 20):  # skin all the way between the faces: one person's warm shoulders
+        neck[first[c]:first[c] + 8, c] = 305.0
+    assert split_columns(m.astype(np.uint8), neck) == []
+
+
 def test_people_at_different_depths_are_split_where_both_fill_the_column():
     """A near person's crown just above a farther one's shoulders, beside them: the columns
     where the two overlap hold the far one's shoulder and the near one's legs, a pixel more

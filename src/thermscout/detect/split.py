@@ -15,7 +15,9 @@ of the blob on each side, the crown at the cut only clothing's (under half-way f
 median to the cooler face).  Two people of different height standing close leave little or no
 dip (the nearer one's head level with the farther one's shoulders), but a shoulder is never as
 warm as the two faces beside it.  The outline must still fall at the cut, however little: a
-hand held out at shoulder height leaves it flat between the face and the hand.
+hand held out at shoulder height leaves it flat between the face and the hand.  Where it falls
+over several columns, the cut goes to the one whose crown is coolest: the outline's lowest may
+lie at the very edge of a face, level with the neighbour's shoulder beside it.
 """
 
 from __future__ import annotations
@@ -74,6 +76,9 @@ def split_columns(mask: np.ndarray, heat: np.ndarray | None = None) -> list[int]
         if not deep and heat is not None and dip > 0:  # (an outline falling at c: a plateau is no gap)
             if crown is None:
                 crown = _crowns(mask, heat, first, filled)
+            c = _coolest_gap(crown[0], top, seg, c, min(left.max(), right.max()))
+            if not (high[start:c].any() and high[c:].any()):
+                break
             deep = _cool_between(crown, high, start, c)
             valley = count[c] < VALLEY_HEAT * min(count[start:c].max(), count[c:].max())
         if not deep or not valley:
@@ -108,11 +113,28 @@ def _crowns(mask: np.ndarray, heat: np.ndarray, first: np.ndarray, filled: np.nd
     return vals, float(np.median(heat[on]))
 
 
+def _coolest_gap(vals: np.ndarray, top: np.ndarray, seg: slice, c: int, peak: float) -> int:
+    """The column, where the outline lies under the lower ``peak``, whose crown and its
+    neighbours' are coolest (``c``, the outline's lowest, unless another is cooler): the
+    outline's lowest may lie at a face's edge (a head level with a neighbour's shoulder); the gap
+    between two faces is cool."""
+    cols = np.flatnonzero(top[seg] < peak) + seg.start
+    k = _reach(vals)
+    near = [vals[max(0, j - k):j + k + 1].max() for j in (c, *cols)]
+    best = int(np.argmin(near))
+    return c if best == 0 or near[best] >= near[0] else int(cols[best - 1])
+
+
+def _reach(vals: np.ndarray) -> int:
+    """Columns each side of a cut whose crowns count as the cut's."""
+    return max(1, int(round(0.02 * len(vals))))
+
+
 def _cool_between(crown: tuple[np.ndarray, float], high: np.ndarray, start: int, c: int) -> bool:
     """Is the crown at column ``c`` clothing-cool between two face-warm crowns, each at the top of
     the blob (``high`` columns: a hand held out is as warm as a face)?"""
     vals, med = crown
-    k = max(1, int(round(0.02 * len(vals))))
+    k = _reach(vals)
     at = vals[max(start, c - k):c + k + 1].max()
     face = min(vals[start:c][high[start:c]].max(), vals[c:][high[c:]].max())
     return bool(face > med and at < med + CROWN_COOL * (face - med))
