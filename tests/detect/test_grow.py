@@ -349,6 +349,28 @@ def test_a_warm_panel_a_person_touches_is_cut_off_as_background(panel_k, panel_c
     assert (len(boxes) == 2) == panel_counts
 
 
+def test_a_faint_strip_at_a_walkers_feet_is_cut_off():
+    # The street under a parked car, 1.5 K warmer than the rest for 4 rows, runs 30 px from the
+    # feet of someone (+10 K) walking past: one blob, a tenth of whose pixels are the strip.  The
+    # box is the person's, not 50 px wide.
+    rng = np.random.default_rng(5)
+    img = np.full((H, W), 285.0, np.float32)
+    img[_ellipse(160, 130, 10, 32)] = 295.0
+    img[_ellipse(160, 96, 5, 6)] = 297.0
+    img[156:160, 120:158] += 1.5
+    img += rng.normal(0, 0.05, img.shape).astype(np.float32)
+    dets = Detector(mode="single").update(Frame(img, 0.0, Units.KELVIN, 0))
+    boxes = [tuple(int(v) for v in b) for b, s in zip(dets.boxes_xywh, dets.scores) if s >= 0.5]
+    assert len(boxes) == 1
+    assert iou(boxes[0], (151, 90, 19, 72)) >= 0.8 and boxes[0][0] > 140, boxes
+    # Someone standing at the strip's far end, joined through it: warm, no background to cut.
+    img[_ellipse(120, 132, 8, 26)] = 294.0
+    img[_ellipse(120, 102, 4, 5)] = 296.0
+    dets = Detector(mode="single").update(Frame(img, 0.0, Units.KELVIN, 0))
+    boxes = [tuple(int(v) for v in b) for b, s in zip(dets.boxes_xywh, dets.scores) if s >= 0.5]
+    assert any(iou(b, (112, 97, 17, 61)) >= 0.7 for b in boxes), boxes
+
+
 def test_a_person_in_front_of_a_warm_panel_is_cut_from_it():
     # A wall panel 1.6 K over a 12 C room (under a tenth of the way to skin) with a person (+10 K)
     # standing in front of its right end: one blob, 110 px wide.  The person's warm core is

@@ -65,6 +65,12 @@ PART_FAINT = 0.5
 # core's columns (widened by CORE_MARGIN_PX: the optics' blur of its edge) when faint pixels beside
 # them are FAINT_SIDE of the blob (``trim_faint_sides``).
 FAINT_SIDE = 0.15
+# ... or when, fewer, they make the box this share of the core's columns wider (a warm strip of
+# street under a car, joined to the feet of someone walking past it).
+FAINT_WIDEN = 0.5
+# ... and nothing warm lies outside the core's columns but this share of the warm pixels (another
+# person beside the core, joined to it through faint pixels, is no background).
+WARM_OUTSIDE = 0.02
 CORE_UPRIGHT = 1.5
 CORE_MARGIN_PX = 3
 # No person is this many times longer than thick (second moments: a standing person ~4, a
@@ -312,7 +318,8 @@ def trim_faint_sides(b: Blob, contrast: np.ndarray, limit: float) -> Blob:
     8-connected region past ``PART_FAINT`` × the faint ``limit``, ``CORE_UPRIGHT`` times taller
     than wide (a person standing or walking in front of a warm wall panel); the faint pixels
     outside its columns (widened by ``CORE_MARGIN_PX``) or over its top are ``FAINT_SIDE`` of the
-    blob or more.  A lying person's warm torso
+    blob or more, or widen its box by ``FAINT_WIDEN`` of the core's columns with almost nothing
+    warm outside them (``WARM_OUTSIDE``).  A lying person's warm torso
     is wider than tall: their cooler legs stay; so do a person's cooler legs below the core."""
     if b.score < OPERATING_SCORE:
         return b
@@ -327,8 +334,10 @@ def trim_faint_sides(b: Blob, contrast: np.ndarray, limit: float) -> Blob:
     if ch < CORE_UPRIGHT * cw:
         return b
     c0, c1, r0 = max(0, cx - CORE_MARGIN_PX), min(w, cx + cw + CORE_MARGIN_PX), max(0, cy - 1)
-    inside = (cv2.countNonZero(m[r0:, c0:c1]) - cv2.countNonZero(warm[r0:, c0:c1]))
-    if n - k - inside < FAINT_SIDE * n:
+    kept_warm = cv2.countNonZero(warm[r0:, c0:c1])
+    faint_out = n - k - (cv2.countNonZero(m[r0:, c0:c1]) - kept_warm)
+    widens = w - (c1 - c0) >= FAINT_WIDEN * (c1 - c0) and k - kept_warm <= WARM_OUTSIDE * k
+    if faint_out < FAINT_SIDE * n and not widens:
         return b
     keep = np.zeros_like(b.mask)
     keep[r0:, c0:c1] = b.mask[r0:, c0:c1]
