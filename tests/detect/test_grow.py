@@ -122,6 +122,18 @@ def test_people_of_different_height_are_split_by_their_warm_faces():
     assert split_columns(m.astype(np.uint8), warm_shoulder) == []
 
 
+def _outline_blob(top: list[int], faces, face_k: float) -> tuple[np.ndarray, np.ndarray]:
+    """(mask, heat) of a blob whose outline stands ``top[c]`` px high on column c: clothing at
+    302 K, the top 8 px of the ``faces`` columns at ``face_k``."""
+    h = max(top)
+    first = h - np.array(top)
+    m = np.arange(h)[:, None] >= first[None, :]
+    heat = np.where(m, 302.0, 293.0).astype(np.float32)
+    for c in faces:
+        heat[first[c]:first[c] + 8, c] = face_k
+    return m, heat
+
+
 def test_a_head_level_with_a_neighbours_shoulders_is_split_by_the_faces():
     """The nearer person's crown is level with the farther one's shoulders: no dip in the outline
     at all, but two faces with clothing between.  A hand held out is as warm as a face, but not
@@ -130,11 +142,7 @@ def test_a_head_level_with_a_neighbours_shoulders_is_split_by_the_faces():
     # farther one's shoulders at 11-18 as high, their head at 19-25.
     top = [32, 38, 42, 43, 43, 42, 48, 50, 51, 51, 51, 50, 50, 50, 51, 52, 52, 52, 53, 59, 60,
            61, 61, 61, 61, 59, 53, 52, 52, 51, 51, 47, 34]
-    m = np.arange(61)[:, None] >= 61 - np.array(top)[None, :]
-    heat = np.where(m, 302.0, 293.0).astype(np.float32)  # clothing
-    first = 61 - np.array(top)
-    for c in [*range(6, 11), *range(19, 26)]:  # faces
-        heat[first[c]:first[c] + 8, c] = 306.0
+    m, heat = _outline_blob(top, [*range(6, 11), *range(19, 26)], 306.0)
     assert split_columns(m.astype(np.uint8)) == []
     cuts = split_columns(m.astype(np.uint8), heat)
     assert len(cuts) == 1 and 11 <= cuts[0] <= 18
@@ -158,17 +166,12 @@ def test_a_cut_goes_to_the_cool_gap_not_to_the_edge_of_a_face():
     # nearer face at columns 7-11, the outline's lowest at 12-13, the farther face at 20-24.
     top = [31, 39, 41, 41, 41, 42, 47, 49, 49, 50, 49, 49, 48, 48, 49, 50, 51, 51, 52, 57, 59,
            59, 60, 59, 59, 58, 52, 51, 51, 50, 49, 45, 33]
-    m = np.arange(60)[:, None] >= 60 - np.array(top)[None, :]
-    heat = np.where(m, 302.0, 293.0).astype(np.float32)  # clothing
-    first = 60 - np.array(top)
-    for c in [*range(7, 12), *range(20, 25)]:  # faces
-        heat[first[c]:first[c] + 8, c] = 305.0
+    m, heat = _outline_blob(top, [*range(7, 12), *range(20, 25)], 305.0)
     assert split_columns(m.astype(np.uint8)) == []
     cuts = split_columns(m.astype(np.uint8), heat)
     assert len(cuts) == 1 and 13 <= cuts[0] <= 19
-    neck = heat.copy()
-    for c in range(12, 20):  # skin all the way between the faces: one person's warm shoulders
-        neck[first[c]:first[c] + 8, c] = 305.0
+    # skin all the way between the faces: one person's warm shoulders
+    _, neck = _outline_blob(top, range(7, 25), 305.0)
     assert split_columns(m.astype(np.uint8), neck) == []
 
 

@@ -76,9 +76,7 @@ def split_columns(mask: np.ndarray, heat: np.ndarray | None = None) -> list[int]
         if not deep and heat is not None and dip > 0:  # (an outline falling at c: a plateau is no gap)
             if crown is None:
                 crown = _crowns(mask, heat, first, filled)
-            c = _coolest_gap(crown[0], top, seg, c, min(left.max(), right.max()))
-            if not (high[start:c].any() and high[c:].any()):
-                break
+            c = _coolest_gap(crown[0], top, high, start, seg, c, min(left.max(), right.max()))
             deep = _cool_between(crown, high, start, c)
             valley = count[c] < VALLEY_HEAT * min(count[start:c].max(), count[c:].max())
         if not deep or not valley:
@@ -113,12 +111,15 @@ def _crowns(mask: np.ndarray, heat: np.ndarray, first: np.ndarray, filled: np.nd
     return vals, float(np.median(heat[on]))
 
 
-def _coolest_gap(vals: np.ndarray, top: np.ndarray, seg: slice, c: int, peak: float) -> int:
-    """The column, where the outline lies under the lower ``peak``, whose crown and its
-    neighbours' are coolest (``c``, the outline's lowest, unless another is cooler): the
-    outline's lowest may lie at a face's edge (a head level with a neighbour's shoulder); the gap
-    between two faces is cool."""
+def _coolest_gap(vals: np.ndarray, top: np.ndarray, high: np.ndarray, start: int, seg: slice,
+                 c: int, peak: float) -> int:
+    """The column of ``seg`` with ``high`` ones on both sides (from ``start``), where the outline
+    lies under the lower ``peak``, whose crown and its neighbours' are coolest (``c``, the
+    outline's lowest, unless another is cooler): the outline's lowest may lie at a face's edge (a
+    head level with a neighbour's shoulder); the gap between two faces is cool."""
+    on = np.flatnonzero(high[start:]) + start  # (c has some on both sides)
     cols = np.flatnonzero(top[seg] < peak) + seg.start
+    cols = cols[(cols > on[0]) & (cols <= on[-1])]
     k = _reach(vals)
     near = [vals[max(0, j - k):j + k + 1].max() for j in (c, *cols)]
     best = int(np.argmin(near))
