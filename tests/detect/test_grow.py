@@ -134,6 +134,13 @@ def _outline_blob(top: list[int], faces, face_k: float) -> tuple[np.ndarray, np.
     return m, heat
 
 
+def _cuts_by_faces(top: list[int], faces, face_k: float) -> list[int]:
+    """``split_columns`` of such a blob with its heat (checked to cut nothing without it)."""
+    m, heat = _outline_blob(top, faces, face_k)
+    assert split_columns(m.astype(np.uint8)) == []
+    return split_columns(m.astype(np.uint8), heat)
+
+
 def test_a_head_level_with_a_neighbours_shoulders_is_split_by_the_faces():
     """The nearer person's crown is level with the farther one's shoulders: no dip in the outline
     at all, but two faces with clothing between.  A hand held out is as warm as a face, but not
@@ -142,9 +149,7 @@ def test_a_head_level_with_a_neighbours_shoulders_is_split_by_the_faces():
     # farther one's shoulders at 11-18 as high, their head at 19-25.
     top = [32, 38, 42, 43, 43, 42, 48, 50, 51, 51, 51, 50, 50, 50, 51, 52, 52, 52, 53, 59, 60,
            61, 61, 61, 61, 59, 53, 52, 52, 51, 51, 47, 34]
-    m, heat = _outline_blob(top, [*range(6, 11), *range(19, 26)], 306.0)
-    assert split_columns(m.astype(np.uint8)) == []
-    cuts = split_columns(m.astype(np.uint8), heat)
+    cuts = _cuts_by_faces(top, [*range(6, 11), *range(19, 26)], 306.0)
     assert len(cuts) == 1 and 11 <= cuts[0] <= 18
     walker = np.zeros((34, 21), bool)  # a far walker, the front hand held out at the chest
     walker[0:7, 7:11] = True    # head
@@ -166,13 +171,10 @@ def test_a_cut_goes_to_the_cool_gap_not_to_the_edge_of_a_face():
     # nearer face at columns 7-11, the outline's lowest at 12-13, the farther face at 20-24.
     top = [31, 39, 41, 41, 41, 42, 47, 49, 49, 50, 49, 49, 48, 48, 49, 50, 51, 51, 52, 57, 59,
            59, 60, 59, 59, 58, 52, 51, 51, 50, 49, 45, 33]
-    m, heat = _outline_blob(top, [*range(7, 12), *range(20, 25)], 305.0)
-    assert split_columns(m.astype(np.uint8)) == []
-    cuts = split_columns(m.astype(np.uint8), heat)
+    cuts = _cuts_by_faces(top, [*range(7, 12), *range(20, 25)], 305.0)
     assert len(cuts) == 1 and 13 <= cuts[0] <= 19
     # skin all the way between the faces: one person's warm shoulders
-    _, neck = _outline_blob(top, range(7, 25), 305.0)
-    assert split_columns(m.astype(np.uint8), neck) == []
+    assert _cuts_by_faces(top, range(7, 25), 305.0) == []
 
 
 def test_people_at_different_depths_are_split_where_both_fill_the_column():

@@ -120,22 +120,21 @@ def _coolest_gap(vals: np.ndarray, top: np.ndarray, high: np.ndarray, start: int
     on = np.flatnonzero(high[start:]) + start  # (c has some on both sides)
     cols = np.flatnonzero(top[seg] < peak) + seg.start
     cols = cols[(cols > on[0]) & (cols <= on[-1])]
-    k = _reach(vals)
-    near = [vals[max(0, j - k):j + k + 1].max() for j in (c, *cols)]
-    best = int(np.argmin(near))
-    return c if best == 0 or near[best] >= near[0] else int(cols[best - 1])
+    near = [_crown_at(vals, start, j) for j in (c, *cols)]
+    best = int(np.argmin(near))  # (the first of equals: c unless another is cooler)
+    return c if best == 0 else int(cols[best - 1])
 
 
-def _reach(vals: np.ndarray) -> int:
-    """Columns each side of a cut whose crowns count as the cut's."""
-    return max(1, int(round(0.02 * len(vals))))
+def _crown_at(vals: np.ndarray, start: int, c: int) -> float:
+    """The warmest crown at column ``c`` and 2 % of the columns each side (not before ``start``)."""
+    k = max(1, int(round(0.02 * len(vals))))
+    return float(vals[max(start, c - k):c + k + 1].max())
 
 
 def _cool_between(crown: tuple[np.ndarray, float], high: np.ndarray, start: int, c: int) -> bool:
     """Is the crown at column ``c`` clothing-cool between two face-warm crowns, each at the top of
     the blob (``high`` columns: a hand held out is as warm as a face)?"""
     vals, med = crown
-    k = _reach(vals)
-    at = vals[max(start, c - k):c + k + 1].max()
+    at = _crown_at(vals, start, c)
     face = min(vals[start:c][high[start:c]].max(), vals[c:][high[c:]].max())
     return bool(face > med and at < med + CROWN_COOL * (face - med))
