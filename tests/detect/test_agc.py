@@ -174,6 +174,30 @@ def test_an_engine_block_with_legs_across_it_stays_incandescent(iou):
         assert any(iou(b, person) >= 0.8 and s >= 0.5 for b, s in zip(dets.boxes_xywh, dets.scores))  # no engine in it
 
 
+@pytest.mark.parametrize("pocket", [245.0, 225.0])
+def test_the_unsaturated_pockets_of_a_hot_block_are_no_person(pocket, iou):
+    """An engine block clipped at the top of an 8-bit gain, seen from the side, with pockets of
+    its texture under the clip (oval dips to ``pocket`` levels, 10 × 24 px and 8 × 20 px): they
+    are the block, not warm people in it; a walker (150 levels) beside the block is still found."""
+    rng = np.random.default_rng(3)
+    img = 70.0 + cv2.GaussianBlur(rng.normal(0, 6, (256, 320)), (0, 0), 2.0)
+    img[120:124, 120:128] = 150.0                   # the walker: head,
+    img[124:150, 116:132] = 150.0                   # trunk and legs
+    img[150:182, 117:122] = 150.0
+    img[150:182, 126:131] = 150.0
+    img = np.clip(img + rng.normal(0, 1.0, img.shape), 0, 255)
+    block = np.zeros(img.shape, np.uint8)
+    block[160:190, 180:260] = 1
+    for centre, axes in (((190, 175), (5, 12)), ((234, 174), (4, 10))):
+        cv2.ellipse(block, centre, axes, 0, 0, 360, 2, -1)
+    img[block == 1] = 255.0
+    img[block == 2] = np.clip(pocket + rng.normal(0, 2.0, int((block == 2).sum())), 0, 254)
+    frame = Frame(img.astype(np.uint8), 0.0, Units.AGC, 0)
+    dets = Detector(mode="single", side_view=True).update(frame)
+    assert any(iou(b, (116, 120, 16, 62)) >= 0.8 for b in dets.boxes_xywh)
+    assert [b for b in dets.boxes_xywh if b[0] >= 176 and b[1] >= 156] == []
+
+
 def test_a_radiator_whose_hot_fins_were_removed_still_fills_its_box():
     # An 8-bit frame: a radiator (150–190 levels) whose fins' tops pass the hot level (2 px hot in
     # every 6 along its top rows).  The hot pixels, their glow band and the fin gaps the seed

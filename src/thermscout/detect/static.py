@@ -385,9 +385,28 @@ def agc_masks(levels: np.ndarray, *, gamma: float = GAMMA, min_contrast: float =
         if body is not None:
             top = float(levels[body].max())
             hot = hot & ~body
+        hot = _with_pockets(levels, hot, body)
     out = masks_with_background(levels, known, max_person_k=theta_i, min_person_k=np.inf,
                                 min_contrast_k=min_contrast, background_frac=background_frac, hot=hot)
     return (*out, top)
+
+
+def _with_pockets(levels: np.ndarray, hot: np.ndarray, body: np.ndarray | None) -> np.ndarray:
+    """``hot`` with the pixels of at least ``AGC_HOT_FLOOR`` levels joined to it (8-connected),
+    saturated bodies' pixels apart: a hot block clipped by the gain leaves pockets just under
+    θ_i where its texture dips (an engine at 240-250 among its 255s), which are the block, not a
+    warm person in front of it (no person is that bright where something saturates beside them)."""
+    bright = cv2.compare(levels, AGC_HOT_FLOOR, cv2.CMP_GE)
+    if body is not None:
+        bright[body] = 0
+    x, y, w, h = cv2.boundingRect(bright)  # (hot pixels are bright)
+    n, labels = cv2.connectedComponents(bright[y:y + h, x:x + w], connectivity=8)
+    held = np.zeros(n, bool)
+    held[labels[hot[y:y + h, x:x + w]]] = True
+    held[0] = False
+    out = hot.copy()
+    out[y:y + h, x:x + w] |= held[labels]
+    return out
 
 
 def _saturated_bodies(hot: np.ndarray, bright: np.ndarray) -> np.ndarray | None:
