@@ -50,11 +50,12 @@ def test_agc_threshold_must_be_known():
         Detector(agc_threshold="ratio")
 
 
-def _near_person_saturated(with_person: bool = True, person: float = 255.0, stone: float = 0.3 * 215.0):
+def _near_person_saturated(with_person: bool = True, person: float = 255.0, stone: float = 0.3 * 215.0,
+                           hot_objects: bool = True):
     """An 8-bit frame whose linear AGC clips below a near person's clothing: the person (a body
     outline 50 x 90 px) at full scale but for a cooler belt (legs and trunk saturate apart),
     beside a lamp and an engine block also at full scale and a sun-warmed stone a third of the
-    way up the scale."""
+    way up the scale (``hot_objects=False``: no lamp and no engine)."""
     rng = np.random.default_rng(3)
     img = 40.0 + cv2.GaussianBlur(rng.normal(0, 6, (256, 320)), (0, 0), 2.0)
     body = np.zeros((256, 320), np.uint8)
@@ -68,8 +69,9 @@ def _near_person_saturated(with_person: bool = True, person: float = 255.0, ston
     if with_person:
         img = np.where(cv2.GaussianBlur(body.astype(np.float32), (0, 0), 1.0) > 0.5, person, img)
         img[124:129, 60:100] = np.where(img[124:129, 60:100] > 0.98 * person, 170.0, img[124:129, 60:100])  # a belt
-    cv2.circle(img, (250, 30), 3, 255.0, -1)                  # lamp
-    cv2.rectangle(img, (200, 150), (244, 176), 255.0, -1)    # engine block
+    if hot_objects:
+        cv2.circle(img, (250, 30), 3, 255.0, -1)              # lamp
+        cv2.rectangle(img, (200, 150), (244, 176), 255.0, -1)  # engine block
     yy, xx = np.mgrid[0:256, 0:320]
     img[((xx - 160) / 9.0) ** 2 + ((yy - 210) / 6.0) ** 2 < 1.0] = 40.0 + stone
     frame = Frame(np.clip(img + rng.normal(0, 1.0, img.shape), 0, 255).astype(np.uint8), 0.0, Units.AGC, 0)
@@ -88,6 +90,14 @@ def test_a_near_person_saturating_the_agc_is_a_person_not_an_incandescent_spot(i
     assert found and max(s for _, s in found) >= 0.5
     assert _score_at(dets, 250, 30) < 0.5   # the lamp stays incandescent
     assert _score_at(dets, 222, 163) < 0.5  # the engine block too (it fills its box)
+
+
+def test_a_near_person_saturating_the_agc_with_nothing_else_at_the_top_is_found(iou):
+    """The same person, and no lamp or engine: every pixel at the top of the scale is theirs."""
+    frame, person = _near_person_saturated(hot_objects=False)
+    for mode, side in (("single", None), ("single", True)):
+        dets = Detector(mode=mode, side_view=side).update(frame)
+        assert any(iou(b, person) >= 0.8 for b in dets.boxes_xywh)
 
 
 @pytest.mark.parametrize("with_person", [True, False])

@@ -396,6 +396,8 @@ def _with_pockets(levels: np.ndarray, hot: np.ndarray, body: np.ndarray | None) 
     saturated bodies' pixels apart: a hot block clipped by the gain leaves pockets just under
     θ_i where its texture dips (an engine at 240-250 among its 255s), which are the block, not a
     warm person in front of it (no person is that bright where something saturates beside them)."""
+    if not hot.any():  # (all of it a saturated body)
+        return hot
     bright = cv2.compare(levels, AGC_HOT_FLOOR, cv2.CMP_GE)
     if body is not None:
         bright[body] = 0
