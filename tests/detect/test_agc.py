@@ -95,8 +95,8 @@ def test_a_near_person_saturating_the_agc_is_a_person_not_an_incandescent_spot(i
 def test_a_near_person_saturating_the_agc_with_nothing_else_at_the_top_is_found(iou):
     """The same person, and no lamp or engine: every pixel at the top of the scale is theirs."""
     frame, person = _near_person_saturated(hot_objects=False)
-    for mode, side in (("single", None), ("single", True)):
-        dets = Detector(mode=mode, side_view=side).update(frame)
+    for side in (None, True):
+        dets = Detector(mode="single", side_view=side).update(frame)
         assert any(iou(b, person) >= 0.8 for b in dets.boxes_xywh)
 
 

@@ -16,6 +16,8 @@ AGC frames can also take the kelvin variant's rule in grey levels (``agc_masks``
 default): contrast to the local background in units of its spread, floor ``AGC_MIN_CONTRAST``
 levels.  Incandescent there is the paper's θ_i but never below ``AGC_HOT_FLOOR`` levels: with a
 lamp in view a linear AGC leaves the frame mean so low that θ_i = 3.75 × mean falls on skin.
+Pixels of ``AGC_HOT_FLOOR`` levels and more joined to incandescent ones are incandescent too:
+the pockets a clipped hot block's texture leaves just under θ_i.
 
 Blobs then grow by hysteresis (``grow``): seeds past the threshold take the neighbouring pixels
 past half of it that the background does not reach first, so a blob covers its body's blurred
@@ -395,7 +397,7 @@ def _with_pockets(levels: np.ndarray, hot: np.ndarray, body: np.ndarray | None) 
     """``hot`` with the pixels of at least ``AGC_HOT_FLOOR`` levels joined to it (8-connected),
     saturated bodies' pixels apart: a hot block clipped by the gain leaves pockets just under
     θ_i where its texture dips (an engine at 240-250 among its 255s), which are the block, not a
-    warm person in front of it (no person is that bright where something saturates beside them)."""
+    warm person in front of it (people under a gain that clips such a block stay far darker)."""
     if not hot.any():  # (all of it a saturated body)
         return hot
     bright = cv2.compare(levels, AGC_HOT_FLOOR, cv2.CMP_GE)
