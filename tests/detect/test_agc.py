@@ -226,16 +226,19 @@ def test_a_radiator_whose_hot_fins_were_removed_still_fills_its_box():
     assert _score_at(dets, 80, 120) >= 0.5
 
 
-def _walker_at_radiator(t: int, rng, radiator: float = 170.0, start: int = 40) -> np.ndarray:
+def _walker_at_radiator(t: int, rng, radiator: float = 170.0, start: int = 40, body: float = 60.0,
+                        other: bool = False) -> np.ndarray:
     # An 8-bit still view: a radiator (filled) and a person (body 60, head 100) who stands apart
-    # for ``start`` frames, then walks in front of the radiator's left end.
+    # for ``start`` frames, then walks in front of the radiator's left end; ``other``: a second
+    # person, alike, standing at the left.
     h, w = 256, 320
     img = np.full((h, w), 10.0, np.float32)
     yy, xx = np.mgrid[0:h, 0:w]
     img[90:120, 180:250] = radiator
     cx = 60.0 if t < start else 175.0 + (t - start)
-    img[((xx - cx) / 10.0) ** 2 + ((yy - 130) / 32.0) ** 2 < 1.0] = 60.0
-    img[((xx - cx) / 5.0) ** 2 + ((yy - 96) / 6.0) ** 2 < 1.0] = 100.0
+    for x in (cx, 40.0) if other else (cx,):
+        img[((xx - x) / 10.0) ** 2 + ((yy - 130) / 32.0) ** 2 < 1.0] = body
+        img[((xx - x) / 5.0) ** 2 + ((yy - 96) / 6.0) ** 2 < 1.0] = 100.0
     return np.clip(img + rng.normal(0, 0.7, img.shape), 0, 255).astype(np.uint8)
 
 
@@ -265,3 +268,16 @@ def test_a_walker_in_front_of_a_radiator_far_warmer_than_them_is_cut_from_it(rad
     walker = (180, 98, 21, 65)  # (below the head, which lies in front of the radiator)
     assert len(dets.boxes_xywh) >= 1
     assert (max(_iou(walker, b) for b in dets.boxes_xywh) >= 0.6) == cut
+
+
+@pytest.mark.parametrize("other", [True, False])
+def test_a_radiator_in_a_walkers_blob_sets_no_skin_level(other):
+    """A radiator at 180 levels behind a walker whose clothing (40) stands under a fifth of the
+    radiator's lead over the background (10): taking the radiator's warmth for skin made that
+    clothing faint, and the radiator stayed in the walker's box.  Skin's level comes from the
+    walker's own face (100) and from anyone standing apart (``other``): the radiator is cut off."""
+    img = _walker_at_radiator(15, np.random.default_rng(7), 180.0, start=0, body=40.0, other=other)
+    dets = Detector(mode="single").update(Frame(img, 0.0, Units.AGC, 0))
+    walker = (180, 98, 21, 65)  # (below the head, which lies in front of the radiator)
+    assert max(_iou(walker, b) for b in dets.boxes_xywh) >= 0.6
+    assert any(_iou((30, 90, 21, 73), b) >= 0.6 for b in dets.boxes_xywh) == other  # standing apart

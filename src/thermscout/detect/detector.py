@@ -27,7 +27,7 @@ from thermscout.detect.flow import (
 from thermscout.detect.fusion import Blob, fuse, split_people
 from thermscout.detect.heights import HeightModel
 from thermscout.detect.motion import MOVING_LEAVE_PX, ModeSwitch, Reduced, ShiftEstimator, compensate, valid_mask
-from thermscout.detect.objects import StillObjects, cut_fixtures
+from thermscout.detect.objects import StillObjects, cut_fixtures, without_fixtures
 from thermscout.detect.occlusion import MergeKeeper
 from thermscout.detect.parts import absorb_parts
 from thermscout.detect.scale import SIZE_CAP, GroundView
@@ -243,8 +243,8 @@ class Detector:
         if frame.units is not Units.AGC:
             limit = faint_limit(bg)
         elif self.agc_threshold == "contrast":  # levels: skin at its least, from the blobs in view
-            warm = warmest(st, contrast)
-            limit = agc_faint_limit(st, warm, bg, top)
+            warm = warmest(st, contrast)  # (a fixture in a walker's blob is no skin)
+            limit = agc_faint_limit(st, without_fixtures(st, img, bg.level, contrast, warm), bg, top)
         faint = None
         if limit is not None:
             faint = faint_blobs(st, warmest(st, contrast) if warm is None else warm, limit)

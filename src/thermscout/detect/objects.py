@@ -30,7 +30,7 @@ import numpy as np
 from thermscout.boxes import intersection, iou
 from thermscout.detect.confirm import OPERATING_SCORE
 from thermscout.detect.fusion import RECT_CAP, RECT_FILL, RECT_STILL_AREA, Blob, tight
-from thermscout.detect.static import REMOVED_FILL_MAX, close_gaps, fin_gap_px
+from thermscout.detect.static import REMOVED_FILL_MAX, StaticResult, close_gaps, fin_gap_px
 from thermscout.detect.working import median
 
 OBJECT_AGE_S = 1.0
@@ -135,10 +135,38 @@ def cut_fixtures(blobs: list[Blob], heat: np.ndarray, level: float, min_area: in
     return out
 
 
+def without_fixtures(st: StaticResult, heat: np.ndarray, level: float, contrast: np.ndarray,
+                     warm: np.ndarray) -> np.ndarray:
+    """``warm`` (``static.warmest`` of ``st`` over ``contrast``) with each blob that holds a
+    fixture at the top of its levels (``_fixture`` but for the faint test) read without it: a
+    walker touching a radiator makes one blob whose warmest pixel is the radiator's, no person's
+    skin (``static.agc_faint_limit``)."""
+    out = warm.copy()
+    big = RECT_STILL_AREA * st.min_area
+    r = fin_gap_px(heat.shape)
+    for i in np.flatnonzero(st.keep & (st.stats[:, 4] >= big)):
+        x, y, w, h = (int(v) for v in st.stats[i, :4])
+        if w * h < GROWN * big or w * w < big:  # (as in cut_fixtures)
+            continue
+        mask = st.labels[y:y + h, x:x + w] == i
+        fix = _fixture_part(heat[y:y + h, x:x + w], mask, level, big, r)
+        if fix is not None:
+            out[i] = float(contrast[y:y + h, x:x + w][mask & ~fix].max())
+    return out
+
+
 def _fixture(crop: np.ndarray, mask: np.ndarray, level: float, big: float, r: int,
              contrast: np.ndarray, limit: float) -> np.ndarray | None:
     """The fixture's pixels in a blob (``mask`` over ``crop``, ``contrast`` its crop of the
     contrast image), or None if it holds none."""
+    fix = _fixture_part(crop, mask, level, big, r)
+    if fix is None or median(contrast[mask & ~fix]) < limit:
+        return None
+    return fix
+
+
+def _fixture_part(crop: np.ndarray, mask: np.ndarray, level: float, big: float, r: int) -> np.ndarray | None:
+    """``_fixture`` without the faint test."""
     v = crop[mask]
     k = int(TOP_QUANTILE * (v.size - 1))
     t = level + 0.5 * (float(np.partition(v, k)[k]) - level)
@@ -157,8 +185,7 @@ def _fixture(crop: np.ndarray, mask: np.ndarray, level: float, big: float, r: in
         return None
     fix = (labels == i) & (bright > 0)
     rest = mask & ~fix
-    if (not rest.any() or median(crop[fix]) - level < FIXTURE_LEAD * (median(crop[rest]) - level)
-            or median(contrast[rest]) < limit):
+    if not rest.any() or median(crop[fix]) - level < FIXTURE_LEAD * (median(crop[rest]) - level):
         return None
     return fix
 
