@@ -128,8 +128,7 @@ def cut_fixtures(blobs: list[Blob], heat: np.ndarray, level: float, min_area: in
     for b in blobs:
         fix = None
         x, y, w, h = b.box_xywh
-        # (a fixture no taller than wide, of ``big`` pixels, is at least √big wide)
-        if b.score >= OPERATING_SCORE and not b.fixture and w * h >= GROWN * big and w * w >= big:
+        if b.score >= OPERATING_SCORE and not b.fixture and _room_for_fixture(w, h, big):
             fix = _fixture(heat[y:y + h, x:x + w], b.mask, level, big, r, faint[0][y:y + h, x:x + w], faint[1])
         out.extend([b] if fix is None else _cut(b, fix, min_area))
     return out
@@ -146,13 +145,19 @@ def without_fixtures(st: StaticResult, heat: np.ndarray, level: float, contrast:
     r = fin_gap_px(heat.shape)
     for i in np.flatnonzero(st.keep & (st.stats[:, 4] >= big)):
         x, y, w, h = (int(v) for v in st.stats[i, :4])
-        if w * h < GROWN * big or w * w < big:  # (as in cut_fixtures)
+        if not _room_for_fixture(w, h, big):
             continue
         mask = st.labels[y:y + h, x:x + w] == i
         fix = _fixture_part(heat[y:y + h, x:x + w], mask, level, big, r)
         if fix is not None:
             out[i] = float(contrast[y:y + h, x:x + w][mask & ~fix].max())
     return out
+
+
+def _room_for_fixture(w: int, h: int, big: float) -> bool:
+    """Can a blob's ``w`` × ``h`` box hold a fixture of ``big`` pixels and more besides it?  (One
+    no taller than wide is at least √big wide.)"""
+    return w * h >= GROWN * big and w * w >= big
 
 
 def _fixture(crop: np.ndarray, mask: np.ndarray, level: float, big: float, r: int,
