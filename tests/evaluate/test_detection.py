@@ -54,6 +54,44 @@ def test_ignore_regions_do_not_count(tmp_path):
     assert (r.tp, r.fp, r.fn) == (0, 1, 1)
 
 
+def test_min_visibility_reads_mot17s_visibility_column(tmp_path):
+    # MOT17 rows: ...,conf,class,visibility; person 2 is a tenth in view
+    gt = _write(tmp_path / "gt.txt", "1,1,0,0,10,20,1,1,1.0\n1,2,40,40,30,30,1,1,0.1\n")
+    pred = {1: FramePred(np.array([[0, 0, 10, 20], [45, 45, 10, 10]], float), np.array([0.9, 0.9]))}
+    r = evaluate(load_truth(gt), pred, iou=0.5)
+    assert (r.tp, r.fp, r.fn) == (1, 1, 1)
+    r = evaluate(load_truth(gt, min_visibility=0.25), pred, iou=0.5)
+    assert (r.tp, r.fp, r.fn) == (1, 0, 0)  # the box inside the ignored person is not counted
+    assert (evaluate(load_truth(gt, min_visibility=0.05), pred).fn) == 1
+
+
+def test_min_visibility_reads_the_synthetic_truth_beside_gt(tmp_path, capsys):
+    out = tmp_path / "scene"
+    assert main(["synth", "patrol-moving", "--seed", "0", "--frames", "40", "--size", "160x128",
+                 "--out", str(out)]) == 0
+    truth = json.loads((out / "truth.json").read_text())
+    people = [(fr["index"] + 1, p) for fr in truth["frames"] for p in fr["people"]]
+    low = [p["visible"] < 0.85 for _, p in people]
+    assert 0 < sum(low) < len(low)  # (the scene has people partly out of view)
+    pred = _write(tmp_path / "pred.txt", "".join(
+        f"{f},-1,{p['box_xywh'][0]},{p['box_xywh'][1]},{p['box_xywh'][2]},{p['box_xywh'][3]},0.9,-1,-1,-1\n"
+        for f, p in people if p["visible"] >= 0.85))
+    capsys.readouterr()
+    for v, fn in ((0.0, sum(low)), (0.85, 0)):
+        assert main(["evaluate", "detection", "--truth", str(out / "gt.txt"), "--pred", str(pred),
+                     "--min-visibility", str(v), "--json"]) == 0
+        row = json.loads(capsys.readouterr().out)[0]
+        assert (row["tp"], row["fp"], row["fn"]) == (len(low) - sum(low), 0, fn)
+    # without a visibility column or a truth.json beside it: a clear error
+    alone = _write(tmp_path / "gt.txt", (out / "gt.txt").read_text())
+    with pytest.raises(ConfigError, match="no visibility"):
+        load_truth(alone, min_visibility=0.5)
+    assert main(["evaluate", "detection", "--truth", str(alone), "--pred", str(pred), "--min-visibility", "0.5"]) == 2
+    assert "no visibility" in capsys.readouterr().err
+    with pytest.raises(ConfigError, match="in \\[0, 1\\]"):
+        load_truth(alone, min_visibility=1.5)
+
+
 def test_coco_truth_by_file_name(tmp_path):
     doc = {
         "images": [{"id": 7, "filename": "a.jpg"}, {"id": 8, "filename": "b.jpg"}],
@@ -79,6 +117,8 @@ def test_coco_truth_by_file_name(tmp_path):
     with pytest.raises(ConfigError, match="no prediction frame matches a truth file name"):
         evaluate(truth, load_pred(mot))
     assert len(load_truth(gt, category="car").frames["a.jpg"].boxes_xywh) == 1
+    with pytest.raises(ConfigError, match="needs MOT truth"):
+        load_truth(gt, min_visibility=0.5)
 
 
 @pytest.mark.parametrize(

@@ -16,6 +16,9 @@ def register(sub: argparse._SubParsersAction) -> None:
                    help="MOT PRED.txt or thermscout detect --json output, paired with --truth in order")
     p.add_argument("--iou", type=float, default=0.5, help="IoU a match needs (default 0.5)")
     p.add_argument("--score", type=float, default=0.5, help="score cut for the table row (default 0.5)")
+    p.add_argument("--min-visibility", type=float, default=0.0, metavar="V",
+                   help="count only people at least this fraction in view (MOT17 column 9, or the "
+                        "synthetic truth.json beside gt.txt); the others are ignore regions (default 0: all)")
     p.add_argument("--category", default=None, help="COCO category id or name of a person (default: 'person')")
     p.add_argument("--frames", nargs="+", default=None, metavar="DIR",
                    help="image folder of each MOT prediction, to match COCO truth by file name")
@@ -42,12 +45,13 @@ def run(args: argparse.Namespace) -> int:
             if not folder.is_dir():
                 raise ConfigError(f"--frames {folder}: not a folder")
             files = sorted((q.name for q in folder.iterdir() if q.suffix.lower() in IMAGE_SUFFIXES), key=natural_key)
-        truth = load_truth(t, category=args.category)
+        truth = load_truth(t, category=args.category, min_visibility=args.min_visibility)
         results.append(evaluate(truth, load_pred(p, frame_files=files), iou=args.iou, score_min=args.score))
     if args.json:
         print(json.dumps([r.row() for r in results], indent=1))
     else:
-        print(f"IoU {args.iou:g}, score >= {args.score:g}")
+        seen = f", people >= {args.min_visibility:g} visible" if args.min_visibility > 0 else ""
+        print(f"IoU {args.iou:g}, score >= {args.score:g}{seen}")
         print(format_table(results))
     if args.roc:
         plot_roc(results, args.roc)

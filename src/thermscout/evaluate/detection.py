@@ -1,8 +1,10 @@
 """Detection accuracy as in paper 001's tables: TP, FP, FN, sensitivity, precision, F, ROC/AUC.
 
 Truth: MOTChallenge text (``frame,id,x,y,w,h,conf,...``, 1-based frames; conf 0 rows are
-ignore regions) or COCO-style JSON (``annotations`` or HIT-UAV's ``annotation`` key; frames keyed
-by file name; ``DontCare`` boxes are ignore regions).  Predictions: MOT text (``frame,id,x,y,w,h,
+ignore regions; with ``min_visibility``, so are people seen less than that fraction, from MOT17's
+visibility column or the synthetic ``truth.json`` beside ``gt.txt``) or COCO-style JSON
+(``annotations`` or HIT-UAV's ``annotation`` key; frames keyed by file name; ``DontCare`` boxes
+are ignore regions).  Predictions: MOT text (``frame,id,x,y,w,h,
 score,...``) or the JSON written by ``thermscout detect --json`` (which also names each frame's
 file, so it matches COCO truth by file name).
 
@@ -91,33 +93,41 @@ def _mot_rows(path: Path) -> np.ndarray:
             continue
         parts = re.split(r"[,\s]+", line)
         try:
-            vals = [float(p) for p in parts[:7]]
+            vals = [float(p) for p in parts[:9]]
         except ValueError:
             raise SourceError(f"{path}:{n}: not a MOT row (frame,id,x,y,w,h,score,...): {line[:60]!r}") from None
         if len(vals) < 6:
             raise SourceError(f"{path}:{n}: a MOT row needs at least 6 fields, got {len(vals)}")
         if len(vals) == 6:
             vals.append(1.0)
-        rows.append(vals)
-    return np.array(rows, dtype=np.float64).reshape(-1, 7)
+        rows.append(vals + [-1.0] * (9 - len(vals)))  # (MOT17: class, visibility)
+    return np.array(rows, dtype=np.float64).reshape(-1, 9)
 
 
-def load_truth(path: str | Path, *, category: int | str | None = None) -> Truth:
+def load_truth(path: str | Path, *, category: int | str | None = None, min_visibility: float = 0.0) -> Truth:
     """Truth of one sequence or image collection (see module docstring).
 
     ``category``: for COCO JSON, the category id or name counted as a person (default: the
-    category named person, case-insensitive).
+    category named person, case-insensitive).  ``min_visibility`` (MOT truth): people seen less
+    than this fraction (out of the frame or hidden) become ignore regions, as pedestrian benchmarks
+    leave out heavily truncated people; the fraction is MOT17's column 9, or, where that is -1,
+    the ``visible`` of the synthetic ``truth.json`` beside the file.
     """
+    if not 0.0 <= min_visibility <= 1.0:
+        raise ConfigError(f"min_visibility must be in [0, 1], got {min_visibility}")
     path = Path(path)
     if not path.exists():
         raise SourceError(f"{path}: no such truth file")
     if path.suffix.lower() == ".json":
+        if min_visibility > 0:
+            raise ConfigError(f"{path}: min_visibility needs MOT truth (gt.txt), not COCO JSON")
         return _coco_truth(path, category)
     rows = _mot_rows(path)
+    seen = _visibility(path, rows) if min_visibility > 0 else np.ones(len(rows))
     frames: dict[Key, list[np.ndarray]] = {}
     ignores: dict[Key, list[np.ndarray]] = {}
-    for r in rows:
-        target = ignores if r[6] == 0 else frames
+    for r, v in zip(rows, seen):
+        target = ignores if r[6] == 0 or v < min_visibility else frames
         target.setdefault(int(r[0]), []).append(r[2:6])
         frames.setdefault(int(r[0]), [])
     out = {
@@ -125,6 +135,31 @@ def load_truth(path: str | Path, *, category: int | str | None = None) -> Truth:
         for k, v in frames.items()
     }
     return Truth(out, "frame", _seq_name(path))
+
+
+def _visibility(path: Path, rows: np.ndarray) -> np.ndarray:
+    """Per MOT row: the visible fraction (column 9, else the synthetic truth beside the file)."""
+    vis = rows[:, 8].copy()
+    missing = vis < 0
+    if not missing.any():
+        return vis
+    side = path.parent / "truth.json"
+    if not side.is_file():
+        raise ConfigError(f"{path}: no visibility (MOT17 column 9) and no truth.json beside it")
+    from thermscout.synth.errors import SynthError
+    from thermscout.synth.truth import load_truth as load_synth
+
+    try:
+        synth = load_synth(side)
+        known = {(fr["index"] + 1, p["id"]): float(p["visible"]) for fr in synth["frames"] for p in fr["people"]}
+    except (SynthError, KeyError, TypeError) as err:
+        raise ConfigError(f"{side}: no visibility to read ({err})") from err
+    for i in np.flatnonzero(missing):
+        key = (int(rows[i, 0]), int(rows[i, 1]))
+        if key not in known:
+            raise ConfigError(f"{side}: no person {key[1]} in frame {key[0]} of {path.name}")
+        vis[i] = known[key]
+    return vis
 
 
 def _seq_name(path: Path) -> str:
