@@ -121,6 +121,38 @@ def test_scorer_ranks_the_target_over_the_pipe_whatever_their_heat_score(tiny_ta
         PersonScorer(cascade, half_share=0.0)
 
 
+def test_scorer_parts_a_group_where_the_cascade_prefers_the_parts(tiny_task):
+    cascade = tiny_task[0].cascade
+    img = np.clip(np.random.default_rng(5).normal(60, 12, (80, 120)), 0, 255).astype(np.int32)
+    img[30:38, 40:48] += 130  # two targets joined by a cooler bridge: one blob, not square
+    img[30:38, 52:60] += 130
+    img[32:36, 48:52] += 90
+    img[30:38, 80:88] += 130  # one target with a cooler column through it
+    img[30:38, 83:85] -= 50
+    img = np.clip(img, 0, 255).astype(np.uint8)
+    pair = np.zeros((8, 20), bool)
+    pair[:, :8] = pair[:, 12:] = pair[2:6, 8:12] = True
+    cand = Detections.from_lists([[40, 30, 20, 8], [80, 30, 8, 8]], [0.6, 0.6], ids=[0, 1],
+                                 masks=(pair, np.ones((8, 8), bool)))
+    out = PersonScorer(cascade, half_share=0.05)(Frame(img, 0.0, Units.AGC), cand)
+    assert out.ids.tolist() == [0, 0, 1]
+    (a, b, whole) = out.boxes_xywh.tolist()
+    assert a[0] == 40 and 48 <= a[0] + a[2] <= 51 and 50 <= b[0] <= 52 and b[0] + b[2] == 60
+    assert whole == [80, 30, 8, 8]  # its two thin parts are less like a target than it is
+    assert min(out.scores[:2]) > 0.5 and [m.shape for m in out.masks[:2]] == [(a[3], a[2]), (b[3], b[2])]
+    kept = PersonScorer(cascade, half_share=0.05, split_depth=None)(Frame(img, 0.0, Units.AGC), cand)
+    assert kept.boxes_xywh.tolist() == cand.boxes_xywh.tolist() and kept.scores[0] < min(out.scores[:2])
+    # the detector sees the pair as one blob and takes the parts, each with its motion share
+    from thermscout.detect import Detector
+
+    assert [40, 30, 20, 8] in Detector(mode="single").update(img).boxes_xywh.tolist()
+    det = Detector(mode="single", box_margin=1, verifier=PersonScorer(cascade, half_share=0.05))
+    got = det.update(img).boxes_xywh.tolist()
+    assert [39, 29, 12, 10] in got and [50, 29, 11, 10] in got and len(det.motion_frac) == len(got)
+    with pytest.raises(ConfigError, match="split_depth"):
+        PersonScorer(cascade, split_depth=0.0)
+
+
 def test_detector_drops_what_a_verifier_scores_under_min_score():
     from thermscout.detect import Detector
 

@@ -307,3 +307,13 @@ def test_from_above_keeps_compact_specks_as_people(tmp_path):
         assert main(["detect", str(tmp_path / "k.npy"), "--units", "kelvin", "--mode", "still", "--mot", str(pred), *flag]) == 0
         found[bool(flag)] = sum(float(r.split(",")[6]) >= 0.5 for r in pred.read_text().splitlines())
     assert found == {False: 0, True: 4}  # (the first two frames unconfirmed)
+
+
+def test_split_depth_needs_the_cascade_scorer(tmp_path, capsys):
+    np.save(tmp_path / "k.npy", np.full((2, 64, 80), 290.0, np.float32))
+    pred = tmp_path / "p.txt"
+    assert main(["detect", str(tmp_path / "k.npy"), "--units", "kelvin", "--mot", str(pred), "--split-depth", "5"]) == 2
+    assert "--split-depth needs --cascade-score" in capsys.readouterr().err
+    assert main(["detect", str(tmp_path / "k.npy"), "--units", "kelvin", "--mode", "single", "--mot", str(pred),
+                 "--cascade-score", "--split-depth", "-1"]) == 2
+    assert "split_depth must be > 0" in capsys.readouterr().err

@@ -14,6 +14,7 @@ from thermscout.boxes import iou_matrix
 from thermscout.cascade.data import crop_window, to_gray8, window_box
 from thermscout.cascade.errors import CascadeError, ConfigError
 from thermscout.cascade.features import integral
+from thermscout.cascade.groups import PEAK_DEPTH, peak_parts
 from thermscout.cascade.model import Cascade
 from thermscout.types import Detections, Frame
 
@@ -253,27 +254,57 @@ class PersonScorer(PersonVerifier):
     ``weight · min(1, f / (2 · half_share)) + (1 − weight) · s``, so a candidate the cascade
     accepts at ``half_share`` of its windows scores about 0.5 whatever its heat said.  Among warm
     blobs of a person's size (aerial views: cars, roofs, road edges) that share tells people
-    apart better than contrast and size do (docs/cascade.md).  Boxes, ids and masks pass
-    through; ``Detector(verifier=PersonScorer())`` then drops what falls under its
-    ``min_score``."""
+    apart better than contrast and size do (docs/cascade.md).
+
+    A candidate with two or more heat peaks ``split_depth`` grey levels deep (a group seen as
+    one blob, ``groups.peak_parts``; None: never) gives way to its parts when the cascade accepts
+    a larger share of their windows, on average, than of its own; each part keeps the
+    candidate's id and detector score.  Otherwise boxes, ids and masks pass through;
+    ``Detector(verifier=PersonScorer())`` then drops what falls under its ``min_score``."""
 
     def __init__(self, model: str | Path | Cascade = "person", *, half_share: float = HALF_SHARE,
-                 weight: float = SCORE_WEIGHT, **options):
+                 weight: float = SCORE_WEIGHT, split_depth: float | None = PEAK_DEPTH, **options):
         super().__init__(model, **options)
         if not 0.0 < half_share <= 0.5:
             raise ConfigError(f"half_share must be in (0, 0.5], got {half_share}")
         if not 0.0 <= weight <= 1.0:
             raise ConfigError(f"weight must be in [0, 1], got {weight}")
-        self.half_share, self.weight = half_share, weight
+        if split_depth is not None and not split_depth > 0:
+            raise ConfigError(f"split_depth must be > 0 or None, got {split_depth}")
+        self.half_share, self.weight, self.split_depth = half_share, weight, split_depth
 
     def __call__(self, frame: Frame | np.ndarray, detections: Detections) -> Detections:
-        if len(detections) == 0:
+        n = len(detections)
+        if n == 0:
             return detections
-        accepted, scanned = self.hit_counts(to_gray8(frame, span_k=self.span_k), detections.boxes_xywh)
+        img8 = to_gray8(frame, span_k=self.span_k)
+        groups: list[list] = [[] for _ in range(n)]
+        if self.split_depth is not None and detections.masks is not None:
+            groups = [peak_parts(img8, b, m, depth=self.split_depth)
+                      for b, m in zip(detections.boxes_xywh, detections.masks)]
+        boxes = [*detections.boxes_xywh, *(box for g in groups for box, _ in g)]
+        accepted, scanned = self.hit_counts(img8, boxes)
         share = accepted / np.maximum(scanned, 1)
         cascade = np.minimum(share / (2.0 * self.half_share), 1.0)
-        scores = self.weight * cascade + (1.0 - self.weight) * detections.scores
-        return Detections(detections.boxes_xywh, scores, detections.ids, detections.masks)
+        scores = self.weight * cascade[:n] + (1.0 - self.weight) * detections.scores
+        if not any(groups):
+            return Detections(detections.boxes_xywh, scores, detections.ids, detections.masks)
+        out_boxes, out_scores, out_ids, out_masks = [], [], [], []
+        at = n  # the first part's row in ``share``
+        for i, parts in enumerate(groups):
+            mine = slice(at, at + len(parts))
+            at += len(parts)
+            if parts and share[mine].mean() > share[i]:
+                out_boxes += [box for box, _ in parts]
+                out_masks += [mask for _, mask in parts]
+                out_scores += list(self.weight * cascade[mine] + (1.0 - self.weight) * detections.scores[i])
+                out_ids += [detections.ids[i]] * len(parts)
+            else:
+                out_boxes.append(detections.boxes_xywh[i])
+                out_masks.append(detections.masks[i])
+                out_scores.append(scores[i])
+                out_ids.append(detections.ids[i])
+        return Detections.from_lists(out_boxes, out_scores, out_ids, tuple(out_masks))
 
 
 def verify_people(frame: Frame | np.ndarray, detections: Detections, **options) -> Detections:

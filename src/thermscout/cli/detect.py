@@ -39,6 +39,10 @@ def register(sub: argparse._SubParsersAction, parent: argparse.ArgumentParser) -
                    help="score each candidate by the shipped person cascade (Haar, trained on thermal "
                         "images) blended with its heat score; for image collections such as HIT-UAV "
                         "(costs some 7 ms per candidate)")
+    p.add_argument("--split-depth", type=float, default=None, metavar="LEVELS",
+                   help="with --cascade-score: part a candidate at heat peaks this many grey levels "
+                        "over the saddle between them (a group seen as one blob) where the cascade "
+                        "prefers the parts (default 30; 0: never)")
     p.add_argument("--box-margin", type=int, default=0, metavar="PX",
                    help="grow every reported box by PX pixels per side (clipped to the frame), for truth "
                         "drawn round the whole person: HIT-UAV's boxes hold the mixed pixels at a person's "
@@ -78,7 +82,10 @@ def run(args: argparse.Namespace) -> int:
         if args.cascade_score:
             from thermscout.cascade import PersonScorer
 
-            extra["verifier"] = PersonScorer()
+            depth = args.split_depth
+            extra["verifier"] = PersonScorer() if depth is None else PersonScorer(split_depth=depth or None)
+        elif args.split_depth is not None:
+            raise ConfigError("--split-depth needs --cascade-score")
         det = Detector(mode=args.mode, fps=src.fps, min_score=args.min_score,
                        paper_fusion=args.paper_fusion,
                        background_frac="auto" if args.background_frac is None else args.background_frac,

@@ -450,14 +450,14 @@ class Detector:
 
     def _verified(self, frame: Frame, dets: Detections) -> Detections:
         """``dets`` through the verifier, then those under ``min_score`` dropped (a verifier may
-        score them anew); ``motion_frac`` follows the detections kept, which the verifier's
-        ids (it passes them through) name."""
+        score them anew, or part one into several, each with its id); ``motion_frac`` follows
+        the detections kept, which the verifier's ids (it passes them through) name."""
         n = len(dets)
         out = self.verifier(frame, replace(dets, ids=np.arange(n)))
         if not isinstance(out, Detections):
             raise ConfigError(f"verifier returned {type(out).__name__}, not Detections")
         kept = out.ids
-        if len(kept) and (kept.min() < 0 or kept.max() >= n or len(np.unique(kept)) != len(kept)):
+        if len(kept) and (kept.min() < 0 or kept.max() >= n):
             raise ConfigError("verifier must pass each detection's id through")
         keep = out.scores >= self.min_score
         self.motion_frac = self.motion_frac[kept[keep]]
