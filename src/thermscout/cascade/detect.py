@@ -256,10 +256,10 @@ class PersonScorer(PersonVerifier):
     blobs of a person's size (aerial views: cars, roofs, road edges) that share tells people
     apart better than contrast and size do (docs/cascade.md).
 
-    A candidate with two or more heat peaks ``split_depth`` grey levels deep (a group seen as
-    one blob, ``groups.peak_parts``; None: never) gives way to its parts when the cascade accepts
-    a larger share of their windows, on average, than of its own; each part keeps the
-    candidate's id and detector score.  Otherwise boxes, ids and masks pass through;
+    A candidate with two or more heat peaks ``split_depth`` levels deep in the cascade's 8-bit
+    image (a group seen as one blob, ``groups.peak_parts``; None: never) gives way to its parts
+    when the cascade accepts a larger share of their windows, on average, than of its own; each
+    part keeps the candidate's id and detector score.  Otherwise boxes, ids and masks pass through;
     ``Detector(verifier=PersonScorer())`` then drops what falls under its ``min_score``."""
 
     def __init__(self, model: str | Path | Cascade = "person", *, half_share: float = HALF_SHARE,
