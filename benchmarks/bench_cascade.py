@@ -5,11 +5,13 @@
           extrapolation to a 15-stage cascade; evaluation speed against cv2.CascadeClassifier.
   sweep   PersonVerifier min_hits against sensitivity/precision/F.
   parts   head/hand location inside person boxes of synthetic scenes, ms per person.
+  scoring ms per HIT-UAV image: the detector alone, with the person scorer, and with the
+          scorer parting groups at their heat peaks.
   verify  person sensitivity / precision / F with and without verification (shipped person
           cascade; HOG + linear SVM baseline trained on the same data) on HIT-UAV test frames
           and synthetic scenes, with ms per frame; window ROC of both classifiers.
 
-Run: .venv/bin/python benchmarks/bench_cascade.py speed|verify [--frames N]
+Run: .venv/bin/python benchmarks/bench_cascade.py speed|verify|sweep|parts|scoring [--frames N]
 """
 
 from __future__ import annotations
@@ -340,6 +342,33 @@ def sweep(args) -> None:
         run(scen, pairs, det.update)
 
 
+def scoring(args) -> None:
+    """ms per HIT-UAV test image: the heat detector alone (the baseline), with the person scorer
+    keeping candidates whole, and with it parting groups at their heat peaks; interleaved runs,
+    each setting's best of ``--repeats``."""
+    from thermscout.cascade import PersonScorer
+    from thermscout.detect import Detector
+    from thermscout.io import open_source
+
+    frames = [f for _, f in zip(range(args.frames), open_source(str(HIT_UAV / "test")))]
+    settings = {"detector alone": None, "scorer, whole": PersonScorer(split_depth=None),
+                "scorer, parting groups": PersonScorer()}
+    best = {k: np.inf for k in settings}
+    found = {}
+    for _ in range(args.repeats):
+        for name, scorer in settings.items():
+            det = Detector(mode="single", min_score=0.1, box_margin=2, verifier=scorer)
+            t0, n = time.perf_counter(), 0
+            for f in frames:
+                n += len(det.update(f))
+            best[name] = min(best[name], (time.perf_counter() - t0) / len(frames))
+            found[name] = n
+    base = best["detector alone"]
+    for name, t in best.items():
+        print(f"{name:24s} {1000 * t:6.1f} ms/image  {t / base:4.2f}x the detector alone  "
+              f"({found[name]} candidates from score 0.1 in {len(frames)} images)")
+
+
 def main() -> int:
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawTextHelpFormatter)
     sub = p.add_subparsers(dest="what", required=True)
@@ -356,8 +385,11 @@ def main() -> int:
     sw.add_argument("--synth-frames", type=int, default=100)
     pa = sub.add_parser("parts")
     pa.add_argument("--frames", type=int, default=60)
+    sc = sub.add_parser("scoring")
+    sc.add_argument("--frames", type=int, default=150, help="HIT-UAV test images")
+    sc.add_argument("--repeats", type=int, default=3)
     args = p.parse_args()
-    {"speed": speed, "verify": verify, "parts": parts, "sweep": sweep}[args.what](args)
+    {"speed": speed, "verify": verify, "parts": parts, "sweep": sweep, "scoring": scoring}[args.what](args)
     return 0
 
 
