@@ -20,8 +20,8 @@ import numpy as np
 PEAK_DEPTH = 30.0
 # A peak's region at the saddle's level needs this many pixels (a head is 10-40 px there).
 PEAK_MIN_PX = 10
-# Grey levels between the levels tried (a saddle is found to within this; one level costs twice
-# the time for the same parts on HIT-UAV's test split).
+# Grey levels between the levels tried (a saddle is found to within this; a 1-level step took
+# 1.65 times as long per candidate on HIT-UAV's test split, for F within 0.001).
 LEVEL_STEP = 2.0
 
 
@@ -49,7 +49,7 @@ def peak_parts(
     seeds = None
     for level in np.arange(float(vals.max()) - depth, float(vals.min()), -LEVEL_STEP):
         n, lab, stats, _ = cv2.connectedComponentsWithStats(((heat >= level) & mask).view(np.uint8), connectivity=8)
-        tall = np.bincount(lab[heat >= level + depth], minlength=n) > 0  # (regions reaching depth over it)
+        tall = np.bincount(lab[heat >= level + depth], minlength=n) > 0  # (regions reaching depth over the level)
         deep = np.flatnonzero(tall[1:] & (stats[1:, cv2.CC_STAT_AREA] >= min_px)) + 1
         if len(deep) >= 2:
             seeds = (lab, deep)
