@@ -409,7 +409,8 @@ class Detector:
         if self.split:
             blobs = split_people(blobs, heat, faint=faint, trim=not self.paper_fusion)
         if self.keep_merges and self.mode != "single":
-            blobs = self._merges.apply(blobs, frame.shape, still=still, heights=heights, gap=self._frozen_run)
+            blobs = self._merges.apply(blobs, frame.shape, still=still, heights=heights, gap=self._frozen_run,
+                                        shift=self.camera_shift)
             if heights is not None:
                 heights.learn(self._merges.walkers, frame.shape)
                 blobs = [replace(b, score=min(b.score, SIZE_CAP))

@@ -15,7 +15,10 @@ frame (``_held``). A blob that fits the seated person's box but shows the walker
 is still the two of them (``_passing``), and the walker in it keeps to the side of the blob they
 walk towards (``_leading``). A blob that reaches well below the feet of someone who stood still
 holds someone nearer passing in front: it is reported down to those feet (``_standing``), and so
-is a walker's whose trail shows them whole (the still camera's ground heights). This
+is a walker's whose trail shows them whole (the still camera's ground heights). Someone half
+in view at the frame's left or right edge (a victim lying there) into whose blob another person
+comes in at that edge is cut from the newcomer (``_entered``): their last clean box is held,
+carried by the camera's motion, and the newcomer reaches down behind them. This
 is the merge handling of classical
 blob trackers (e.g. W4, Haritaoglu et al. 2000) in its simplest form: constant velocity for at
 most ``MAX_MERGED_S`` (a walker's box kept within the blob's sides, ``_within``), after which a
@@ -129,6 +132,13 @@ NEWCOMER_TALL = 0.75
 # A blob this many times one remembered walker's box, with such a leftover beside, above or below
 # them, is the walker and someone no one remembered.
 JOIN_AREA = 2.0
+# Someone coming in at the frame's edge into the blob of a person held there is at least this
+# share of that person's box height tall (``_entered``).
+ENTER_TALL = 0.5
+# ... and is only told while the view turns towards that edge under this many px a frame.
+REVEAL_PX = 0.2
+# ... and lies within this share of their width of the edge when first told.
+ENTER_GAP = 0.5
 
 
 @dataclass
@@ -141,6 +151,7 @@ class _Person:
     trail: list = field(default_factory=list)  # (frame, box as plain floats) of the last clean matches
     animal: bool = False  # seen trotting past (``MergeKeeper._quadruped``)
     still: bool | None = None  # ``_stood_still`` over the trail as it is (None: not yet asked)
+    edge: np.ndarray | None = None  # the box held at the frame's edge (``MergeKeeper._entered``)
 
     def predicted(self, frames: int = 1) -> np.ndarray:
         """The box ``frames`` on at the velocity; where it is for someone who stood still (the
@@ -164,30 +175,53 @@ class MergeKeeper:
         self._shape = (0, 0)
         self._t = 0
         self.walkers: list[np.ndarray] = []
+        self._pan: dict[int, tuple[float, float]] = {}  # frame -> the camera's summed shift
 
     def reset(self) -> None:
         self._people = []
         self.walkers = []
+        self._pan = {}
 
     def apply(self, blobs: list[Blob], shape: tuple[int, int], *, still: bool = False,
-              heights: HeightModel | None = None, gap: int = 0) -> list[Blob]:
+              heights: HeightModel | None = None, gap: int = 0,
+              shift: tuple[float, float] | None = None) -> list[Blob]:
         """``blobs`` of a frame of ``shape`` (H, W) with merges cut back into the people they
         swallowed; updates the memory.  ``still``: the camera stands still, so a box's motion is
         its own (``_quadruped``).  ``heights``: the still camera's person heights, which cut a
         blob the memory leaves whole into a far and a near person (``heights.py``); with it,
         ``walkers`` holds the boxes of the people seen walking alone this frame.  ``gap``: frames
         the camera repeated its last image before this one (an FFC), over which everyone walked
-        on at their velocity (``_Person.predicted``)."""
+        on at their velocity (``_Person.predicted``).  ``shift``: the camera's motion since the
+        last frame (px; a scene point at p is now at p + shift), which carries a box held at the
+        frame's edge (``_entered``)."""
         self._shape = shape
+        last = self._pan.get(self._t, (0.0, 0.0))
         self._t += 1 + gap
+        sx, sy = shift if shift is not None else (0.0, 0.0)
+        self._pan[self._t] = (last[0] + sx, last[1] + sy)
+        while len(self._pan) > self.max_merged + 2:
+            del self._pan[next(iter(self._pan))]
         preds = [p.predicted(1 + gap) for p in self._people]
         owner = self._owners(blobs, preds)
         members = _members(owner)
         out: list[Blob] = []
         cut_from: list[int | None] = []  # person index behind each output blob, when cut
         left: set[int] = set()  # output blobs a cut left over
+        held: set[int] = set()
         for j, b in enumerate(blobs):
             inside = members.get(j, [])
+            entered = self._entered(b, shift, held, held_only=bool(inside))
+            if entered is not None:
+                i, part, extra = entered
+                preds[i] = self._people[i].edge  # (kept as the memory's box while held)
+                held.add(i)
+                out.append(part)
+                cut_from.append(i)
+                for e in extra:
+                    left.add(len(out))
+                    out.append(e)
+                    cut_from.append(None)
+                continue
             joined = self._newcomers(b, inside[0], preds[inside[0]], heights) if len(inside) == 1 else None
             if joined:
                 out.append(joined[0])
@@ -229,6 +263,9 @@ class MergeKeeper:
                 left.add(len(out))
                 out.append(p)
                 cut_from.append(None)
+        for i, p in enumerate(self._people):
+            if i not in held:
+                p.edge = None
         self._complete(out, cut_from, preds)
         seen = self._remember(out, cut_from, preds, left)
         # People walking on their own this frame (``walkers``, what ``heights`` learns from): no
@@ -360,6 +397,61 @@ class MergeKeeper:
         extra = [_stood_up(blob, e, part.box_xywh, heights) for e in _leftover(blob, [part])
                  if _apart(e.box_xywh, part.box_xywh) and e.box_xywh[3] >= UPRIGHT * e.box_xywh[2]]
         return (part, extra) if extra else None
+
+    def _entered(self, blob: Blob, shift: tuple[float, float] | None, held: set[int], *,
+                 held_only: bool = False) -> tuple[int, Blob, list[Blob]] | None:
+        """(person, their part, the newcomers) when ``blob`` touches the frame's left or right
+        edge and holds the last clean box of someone remembered at that edge (SETTLED_FRAMES
+        clean matches, the last under MAX_MERGED_S ago, and matched the frame before) and,
+        outside it, someone shaped like a person who came in at the same edge (within ENTER_GAP
+        of it when first cut) and lies apart from them, above or beside (a rescuer walking in
+        over a victim lying half in view).  Else None.
+
+        People at the edge take no part in the other cuts (``_ready``: half in view, they are
+        often seen in pieces), and a newcomer entering there was never seen on their own.  The
+        box is held (``_Person.edge``) while the newcomer stays in the blob, carried by the
+        camera's ``shift`` and kept against the edge it touches (the rest of the person lies
+        beyond it).  ``held_only``: the blob holds people the other cuts take, so only a box
+        held already (whose newcomer may have come clear of the edge and be one of them)."""
+        x, y, w, h = blob.box_xywh
+        fw = self._shape[1]
+        side = -1 if x <= 1 else 1 if x + w >= fw - 1 else 0
+        if not side:
+            return None
+        # A view turning towards that edge shows more of whoever is there: no one is told to
+        # come in then.
+        revealing = shift is not None and -side * shift[0] > REVEAL_PX
+        for i, p in enumerate(self._people):
+            first = p.edge is None
+            if i in held or p.age < MIN_AGE or p.merged >= self.max_merged or not p.trail:
+                continue
+            # The trail's last box, not the memory's (a blob growing at the edge drags that one);
+            # matched the frame before (a stale box may be a fragment of whoever is there now).
+            t_last, last = p.trail[-1]
+            if first and (held_only or revealing or p.misses or len(p.trail) < SETTLED_FRAMES
+                          or self._t - t_last > self.max_merged):
+                continue
+            if not first:
+                r = _carried(p.edge, shift, fw)
+            else:  # (the camera's motion since that box was seen)
+                now, then = self._pan[self._t], self._pan.get(t_last, self._pan[self._t])
+                r = _carried(_rows_kept(p.trail), (now[0] - then[0], now[1] - then[1]), fw)
+            if (-1 if r[0] <= 1 else 1 if r[0] + r[2] >= fw - 1 else 0) != side:
+                continue
+            if intersection(r, blob.box_xywh) < INSIDE_FRAC * r[2] * r[3]:
+                continue
+            part = clip(blob, r)
+            if part is None:
+                continue
+            # Only part of the newcomer is in view: no share of the part's pixels asked; shaped
+            # like a person and at the edge when first cut, later as tall, in any pose.
+            extra = [e for e in _leftover(blob, [part], min_px=0, shaped=first)
+                     if _apart(e.box_xywh, part.box_xywh) and e.box_xywh[3] >= ENTER_TALL * r[3]
+                     and (not first or _near_edge(e.box_xywh, side, fw))]
+            if extra:
+                p.edge = r
+                return i, part, [_behind(blob, e, part.box_xywh) for e in extra]
+        return None
 
     def _standing(self, blob: Blob, i: int, preds: list[np.ndarray], shape: tuple[int, int],
                   heights: HeightModel | None = None) -> Blob | None:
@@ -688,9 +780,12 @@ def _apart(a, b) -> bool:
     return oy < STACKED_Y_FRAC * min(a[3], b[3]) or ox < STACKED_Y_FRAC * min(a[2], b[2])
 
 
-def _leftover(blob: Blob, parts: list[Blob]) -> list[Blob]:
+def _leftover(blob: Blob, parts: list[Blob], *, min_px: float | None = None,
+              shaped: bool = True) -> list[Blob]:
     """The pieces of a cut ``blob`` outside every part's box shaped like someone else (a newcomer
-    who walked into the merge, a farther person standing above another's head), as blobs."""
+    who walked into the merge, a farther person standing above another's head), as blobs; of at
+    least ``min_px`` pixels (default LEFTOVER_FRAC of the smallest part's).  ``shaped=False``:
+    every piece of at least ``min_px`` pixels, whatever its shape."""
     x, y, w, h = blob.box_xywh
     m = blob.mask.astype(np.uint8)
     for p in parts:
@@ -698,15 +793,64 @@ def _leftover(blob: Blob, parts: list[Blob]) -> list[Blob]:
         m[py - y:py - y + ph, px - x:px - x + pw] = 0
     if not m.any():
         return []
-    least = min(int(np.count_nonzero(p.mask)) for p in parts)
+    if min_px is None:
+        min_px = LEFTOVER_FRAC * min(int(np.count_nonzero(p.mask)) for p in parts)
     n, lab, stats, _ = cv2.connectedComponentsWithStats(m, connectivity=8)
     out = []
     for k in range(1, n):
         bx, by, bw, bh = (int(v) for v in stats[k, :4])
         area = int(stats[k, cv2.CC_STAT_AREA])
-        if area >= LEFTOVER_FRAC * least and LEFTOVER_MIN_ASPECT * bh <= bw <= bh and area >= LEFTOVER_FILL * bw * bh:
+        person = LEFTOVER_MIN_ASPECT * bh <= bw <= bh and area >= LEFTOVER_FILL * bw * bh
+        if area >= min_px and (person or not shaped):
             out.append(Blob((x + bx, y + by, bw, bh), lab[by:by + bh, bx:bx + bw] == k, blob.score, blob.motion_frac))
     return out
+
+
+def _behind(blob: Blob, e: Blob, part: tuple[int, int, int, int]) -> Blob:
+    """Piece ``e`` of ``blob``, above ``part``: someone standing behind the person of the part,
+    whose lower body that person hides; it reaches down, in its own columns, to the blob's
+    lowest pixel within the part's rows."""
+    x, y, w, h = e.box_xywh
+    if y + h > part[1] + 1:
+        return e
+    bx, by = blob.box_xywh[:2]
+    cols = blob.mask[:, x - bx:x - bx + w]
+    rows = np.flatnonzero(cols.any(axis=1))
+    bottom = min(by + int(rows[-1]) + 1, part[1] + part[3]) if rows.size else y + h
+    if bottom <= y + h:
+        return e
+    return clip(blob, (x, y, w, bottom - y)) or e
+
+
+def _rows_kept(trail: list) -> np.ndarray:
+    """The trail's last box with its top and bottom rows the trail's medians: the first pixels
+    of someone coming in can join the last clean views of a person lying at the edge, whose rows
+    keep (its columns change as the camera pans)."""
+    x, _, w, _ = trail[-1][1]
+    top = median([b[1] for _, b in trail])
+    bottom = median([b[1] + b[3] for _, b in trail])
+    return np.array([x, top, w, max(bottom - top, 1.0)])
+
+
+def _near_edge(box, side: int, fw: int) -> bool:
+    """Does ``box`` lie within ENTER_GAP of its width of the frame's left (``side`` -1) or right
+    (1) edge: someone just come in there (their head and shoulders often clear of it first)?"""
+    gap = box[0] if side < 0 else fw - (box[0] + box[2])
+    return gap <= ENTER_GAP * box[2] + 1
+
+
+def _carried(box: np.ndarray, shift: tuple[float, float] | None, fw: int) -> np.ndarray:
+    """``box`` moved by the camera's ``shift``, kept against the left or right frame edge it
+    touched (the person goes on beyond it) and clipped to the frame."""
+    b = np.asarray(box, dtype=np.float64).copy()
+    if shift is None:
+        return b
+    x0, x1 = b[0], b[0] + b[2]
+    dx, dy = shift
+    nx0, nx1 = (0.0 if x0 <= 1 else x0 + dx), (float(fw) if x1 >= fw - 1 else x1 + dx)
+    nx0, nx1 = max(nx0, 0.0), min(nx1, float(fw))
+    b[0], b[2], b[1] = nx0, max(nx1 - nx0, 1.0), b[1] + dy
+    return b
 
 
 def _within(q: np.ndarray, box: tuple[int, int, int, int]) -> np.ndarray:
