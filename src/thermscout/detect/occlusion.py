@@ -197,6 +197,8 @@ class MergeKeeper:
         self._shape = shape
         last = self._pan.get(self._t, (0.0, 0.0))
         self._t += 1 + gap
+        if shift is not None and not np.isfinite(shift).all():
+            shift = None
         sx, sy = shift if shift is not None else (0.0, 0.0)
         self._pan[self._t] = (last[0] + sx, last[1] + sy)
         while len(self._pan) > self.max_merged + 2:
