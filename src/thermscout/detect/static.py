@@ -32,6 +32,7 @@ from dataclasses import dataclass
 import cv2
 import numpy as np
 
+from thermscout.detect.labels import components_with_stats
 from thermscout.detect.working import GAMMA, median
 
 # Paper 001 eq. (2): θ_i = 3 × (5/4) γ; eq. (4): θ_h = (5/4)(γ + σ).
@@ -671,8 +672,7 @@ def _components_box(mask: np.ndarray, rect: tuple[int, int, int, int] | None = N
     if w == 0:
         return 1, np.zeros((0, 0), np.int32), np.zeros((1, 5), np.int32), 0, 0
     x0, y0 = x & ~1, y & ~1  # even corner: BBDT's 2×2 blocks, so labels come in the same order
-    n, lab, stats, _ = cv2.connectedComponentsWithStatsWithAlgorithm(
-        mask[y0:y + h, x0:x + w], 8, cv2.CV_32S, cv2.CCL_BBDT)
+    n, lab, stats = components_with_stats(mask[y0:y + h, x0:x + w])
     return n, lab, stats, x0, y0
 
 
