@@ -415,9 +415,8 @@ class MergeKeeper:
         camera's ``shift`` and kept against the edge it touches (the rest of the person lies
         beyond it).  ``held_only``: the blob holds people the other cuts take, so only a box
         held already (whose newcomer may have come clear of the edge and be one of them)."""
-        x, y, w, h = blob.box_xywh
         fw = self._shape[1]
-        side = -1 if x <= 1 else 1 if x + w >= fw - 1 else 0
+        side = _side(blob.box_xywh, fw)
         if not side:
             return None
         # A view turning towards that edge shows more of whoever is there: no one is told to
@@ -438,7 +437,7 @@ class MergeKeeper:
             else:  # (the camera's motion since that box was seen)
                 now, then = self._pan[self._t], self._pan.get(t_last, self._pan[self._t])
                 r = _carried(_rows_kept(p.trail), (now[0] - then[0], now[1] - then[1]), fw)
-            if (-1 if r[0] <= 1 else 1 if r[0] + r[2] >= fw - 1 else 0) != side:
+            if _side(r, fw) != side:
                 continue
             if intersection(r, blob.box_xywh) < INSIDE_FRAC * r[2] * r[3]:
                 continue
@@ -615,8 +614,7 @@ class MergeKeeper:
         """Touches the frame's left or right edge: someone walking in or out, half in view, is
         often seen in pieces.  (Someone near whose feet the bottom edge cuts off is seen whole
         above it.)"""
-        w = self._shape[1]
-        return box[0] <= 1 or box[0] + box[2] >= w - 1
+        return _side(box, self._shape[1]) != 0
 
     def _remember(self, out: list[Blob], cut_from: list[int | None], preds: list[np.ndarray],
                   left: set[int]) -> dict[int, _Person]:
@@ -832,6 +830,12 @@ def _rows_kept(trail: list) -> np.ndarray:
     top = median([b[1] for _, b in trail])
     bottom = median([b[1] + b[3] for _, b in trail])
     return np.array([x, top, w, max(bottom - top, 1.0)])
+
+
+def _side(box, fw: int) -> int:
+    """-1 if ``box`` touches the frame's left edge, 1 its right edge (of a frame ``fw`` wide),
+    else 0."""
+    return -1 if box[0] <= 1 else 1 if box[0] + box[2] >= fw - 1 else 0
 
 
 def _near_edge(box, side: int, fw: int) -> bool:
