@@ -555,11 +555,11 @@ def test_a_person_who_stood_still_stays_put_while_hidden() -> None:
 @pytest.mark.parametrize("case", ["still", "pan-away", "pan-towards"])
 def test_someone_walking_in_at_the_edge_over_a_person_lying_there_is_cut_from_them(case: str) -> None:
     """A person lying half out of view at the right edge, seen on their own, then joined in one
-    blob by a walker coming in at that edge behind them (head and shoulders above, legs hidden
-    behind the lying person): cut into the two, the walker reaching down behind the lying
-    person, while the walker stays in the blob (also once clear of the edge), the held box
-    carried by the camera's motion.  Not while the view turns towards that edge: what shows
-    there is more of whoever lies there."""
+    blob by a walker coming in at that edge behind them (a sliver first, then head and shoulders
+    above, legs hidden behind the lying person): cut into the two once the walker shows as a
+    person, while the walker stays in the blob (also once clear of the edge), the held box carried
+    by the camera's motion.  Not while the view turns towards that edge: what shows there is
+    more of whoever lies there."""
     keep = MergeKeeper(30.0)
     shape = (256, 320)
     dx = {"still": 0.0, "pan-away": 0.5, "pan-towards": -0.5}[case]
@@ -567,17 +567,33 @@ def test_someone_walking_in_at_the_edge_over_a_person_lying_there_is_cut_from_th
     for _ in range(15):
         keep.apply([_blob(*lying)], shape, shift=(0.0, 0.0))
     held = 0
-    for t in range(30):
+    for t in range(40):
         off = int(round(dx * (t + 1)))
         x0 = lying[0] + off  # (its right side stays at the edge: the rest lies beyond it)
         body = (x0, lying[1], 320 - x0, lying[3])
-        walker = (302 - t, 50, 18, 75)  # in at the edge, then clear of it
+        wx = max(318 - 2 * t, 280)  # in at the edge, 2 px a frame, then clear of it
+        walker = (wx, 50, min(18, 320 - wx), 75)
         out = [b.box_xywh for b in keep.apply([_merged([body, walker])], shape, shift=(dx, 0.0))]
         if len(out) == 2 and _matches([body, walker], out) == 2:
             held += 1
     if case == "pan-towards":
         assert held == 0
     else:
-        assert held == 30
+        assert held >= 30  # (from when the walker is 6 px wide: a person's shape, not a sliver)
         (edge,) = [p.edge for p in keep._people if p.edge is not None]
         assert abs(edge[0] - body[0]) <= 1 and edge[0] + edge[2] == 320  # carried, against the edge
+
+
+@pytest.mark.parametrize("frames_up", [5, 30])
+def test_someone_at_the_edge_standing_up_is_not_cut_in_two(frames_up: int) -> None:
+    """Someone seated half out of view at the right edge stands up (their box rises from 50 to
+    100 px, quickly or over a second): what rises above their old box rose at their width, so it
+    is no one walking in, and they stay one."""
+    keep = MergeKeeper(30.0)
+    for _ in range(15):
+        keep.apply([_blob(280, 150, 40, 50)], (256, 320), shift=(0.0, 0.0))
+    for t in range(1, 60):
+        f = min(t / frames_up, 1.0)
+        h, w = int(round(50 + 50 * f)), int(round(40 - 10 * f))
+        out = keep.apply([_blob(320 - w, 200 - h, w, h)], (256, 320), shift=(0.0, 0.0))
+        assert len(out) == 1

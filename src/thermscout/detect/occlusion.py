@@ -137,6 +137,8 @@ JOIN_AREA = 2.0
 ENTER_TALL = 0.5
 # ... and is only told while the view turns towards that edge under this many px a frame.
 REVEAL_PX = 0.2
+# ... and showed first as a piece under this share of the held person's width.
+ENTER_SLIVER = 0.25
 # ... and lies within this share of their width of the edge when first told.
 ENTER_GAP = 0.5
 
@@ -152,6 +154,7 @@ class _Person:
     animal: bool = False  # seen trotting past (``MergeKeeper._quadruped``)
     still: bool | None = None  # ``_stood_still`` over the trail as it is (None: not yet asked)
     edge: np.ndarray | None = None  # the box held at the frame's edge (``MergeKeeper._entered``)
+    entry: float | None = None  # width of what first showed beside them at that edge (ditto)
 
     def predicted(self, frames: int = 1) -> np.ndarray:
         """The box ``frames`` on at the velocity; where it is for someone who stood still (the
@@ -176,11 +179,13 @@ class MergeKeeper:
         self._t = 0
         self.walkers: list[np.ndarray] = []
         self._pan: dict[int, tuple[float, float]] = {}  # frame -> the camera's summed shift
+        self._looked: set[int] = set()  # people ``_entered`` looked at this frame
 
     def reset(self) -> None:
         self._people = []
         self.walkers = []
         self._pan = {}
+        self._looked = set()
 
     def apply(self, blobs: list[Blob], shape: tuple[int, int], *, still: bool = False,
               heights: HeightModel | None = None, gap: int = 0,
@@ -268,6 +273,9 @@ class MergeKeeper:
         for i, p in enumerate(self._people):
             if i not in held:
                 p.edge = None
+            if i not in self._looked:
+                p.entry = None
+        self._looked = set()
         self._complete(out, cut_from, preds)
         seen = self._remember(out, cut_from, preds, left)
         # People walking on their own this frame (``walkers``, what ``heights`` learns from): no
@@ -405,9 +413,9 @@ class MergeKeeper:
         """(person, their part, the newcomers) when ``blob`` touches the frame's left or right
         edge and holds the last clean box of someone remembered at that edge (SETTLED_FRAMES
         clean matches, the last under MAX_MERGED_S ago, and matched the frame before) and,
-        outside it, someone shaped like a person who came in at the same edge (within ENTER_GAP
-        of it when first cut) and lies apart from them, above or beside (a rescuer walking in
-        over a victim lying half in view).  Else None.
+        outside it, someone shaped like a person who came in at the same edge (a sliver there
+        first, within ENTER_GAP of it when cut) and lies apart from them, above or beside (a
+        rescuer walking in over a victim lying half in view).  Else None.
 
         People at the edge take no part in the other cuts (``_ready``: half in view, they are
         often seen in pieces), and a newcomer entering there was never seen on their own.  The
@@ -422,6 +430,7 @@ class MergeKeeper:
         # A view turning towards that edge shows more of whoever is there: no one is told to
         # come in then.
         revealing = shift is not None and -side * shift[0] > REVEAL_PX
+        looked = self._looked
         for i, p in enumerate(self._people):
             first = p.edge is None
             if i in held or p.age < MIN_AGE or p.merged >= self.max_merged or not p.trail:
@@ -429,7 +438,7 @@ class MergeKeeper:
             # The trail's last box, not the memory's (a blob growing at the edge drags that one);
             # matched the frame before (a stale box may be a fragment of whoever is there now).
             t_last, last = p.trail[-1]
-            if first and (held_only or revealing or p.misses or len(p.trail) < SETTLED_FRAMES
+            if first and (held_only or p.misses or len(p.trail) < SETTLED_FRAMES
                           or self._t - t_last > self.max_merged):
                 continue
             if not first:
@@ -444,11 +453,20 @@ class MergeKeeper:
             part = clip(blob, r)
             if part is None:
                 continue
+            looked.add(i)
+            pieces = [e for e in _leftover(blob, [part], min_px=0, shaped=False)
+                      if _apart(e.box_xywh, part.box_xywh)]
+            if first:
+                # Someone walking in shows first as a sliver at the edge (ENTER_SLIVER of the
+                # held box's width); someone there who sits or stands up rises at their width.
+                near = [e.box_xywh[2] for e in pieces if _near_edge(e.box_xywh, side, fw)]
+                p.entry = (max(near) if p.entry is None else p.entry) if near else None
+                if revealing or p.entry is None or p.entry > ENTER_SLIVER * r[2]:
+                    continue
             # Only part of the newcomer is in view: no share of the part's pixels asked; shaped
             # like a person and at the edge when first cut, later as tall, in any pose.
-            extra = [e for e in _leftover(blob, [part], min_px=0, shaped=first)
-                     if _apart(e.box_xywh, part.box_xywh) and e.box_xywh[3] >= ENTER_TALL * r[3]
-                     and (not first or _near_edge(e.box_xywh, side, fw))]
+            extra = [e for e in pieces if e.box_xywh[3] >= ENTER_TALL * r[3]
+                     and (not first or (_near_edge(e.box_xywh, side, fw) and _person_shaped(e)))]
             if extra:
                 p.edge = r
                 return i, part, [_behind(blob, e, part.box_xywh) for e in extra]
@@ -800,10 +818,19 @@ def _leftover(blob: Blob, parts: list[Blob], *, min_px: float | None = None,
     for k in range(1, n):
         bx, by, bw, bh = (int(v) for v in stats[k, :4])
         area = int(stats[k, cv2.CC_STAT_AREA])
-        person = LEFTOVER_MIN_ASPECT * bh <= bw <= bh and area >= LEFTOVER_FILL * bw * bh
-        if area >= min_px and (person or not shaped):
+        if area >= min_px and (not shaped or _shaped(bw, bh, area)):
             out.append(Blob((x + bx, y + by, bw, bh), lab[by:by + bh, bx:bx + bw] == k, blob.score, blob.motion_frac))
     return out
+
+
+def _shaped(w: int, h: int, area: int) -> bool:
+    """Is a piece of ``area`` pixels in a w × h box shaped like a person: upright but no sliver,
+    filling LEFTOVER_FILL of its box?"""
+    return LEFTOVER_MIN_ASPECT * h <= w <= h and area >= LEFTOVER_FILL * w * h
+
+
+def _person_shaped(e: Blob) -> bool:
+    return _shaped(e.box_xywh[2], e.box_xywh[3], int(np.count_nonzero(e.mask)))
 
 
 def _behind(blob: Blob, e: Blob, part: tuple[int, int, int, int]) -> Blob:
