@@ -179,13 +179,11 @@ class MergeKeeper:
         self._t = 0
         self.walkers: list[np.ndarray] = []
         self._pan: dict[int, tuple[float, float]] = {}  # frame -> the camera's summed shift
-        self._looked: set[int] = set()  # people ``_entered`` looked at this frame
 
     def reset(self) -> None:
         self._people = []
         self.walkers = []
         self._pan = {}
-        self._looked = set()
 
     def apply(self, blobs: list[Blob], shape: tuple[int, int], *, still: bool = False,
               heights: HeightModel | None = None, gap: int = 0,
@@ -214,10 +212,11 @@ class MergeKeeper:
         out: list[Blob] = []
         cut_from: list[int | None] = []  # person index behind each output blob, when cut
         left: set[int] = set()  # output blobs a cut left over
-        held: set[int] = set()
+        held: set[int] = set()  # people held at the frame's edge (``_entered``) ...
+        looked: set[int] = set()  # ... and those it looked at
         for j, b in enumerate(blobs):
             inside = members.get(j, [])
-            entered = self._entered(b, shift, held, held_only=bool(inside))
+            entered = self._entered(b, shift, held, looked, held_only=bool(inside))
             if entered is not None:
                 i, part, extra = entered
                 preds[i] = self._people[i].edge  # (kept as the memory's box while held)
@@ -273,9 +272,8 @@ class MergeKeeper:
         for i, p in enumerate(self._people):
             if i not in held:
                 p.edge = None
-            if i not in self._looked:
+            if i not in looked:
                 p.entry = None
-        self._looked = set()
         self._complete(out, cut_from, preds)
         seen = self._remember(out, cut_from, preds, left)
         # People walking on their own this frame (``walkers``, what ``heights`` learns from): no
@@ -408,8 +406,8 @@ class MergeKeeper:
                  if _apart(e.box_xywh, part.box_xywh) and e.box_xywh[3] >= UPRIGHT * e.box_xywh[2]]
         return (part, extra) if extra else None
 
-    def _entered(self, blob: Blob, shift: tuple[float, float] | None, held: set[int], *,
-                 held_only: bool = False) -> tuple[int, Blob, list[Blob]] | None:
+    def _entered(self, blob: Blob, shift: tuple[float, float] | None, held: set[int], looked: set[int],
+                 *, held_only: bool = False) -> tuple[int, Blob, list[Blob]] | None:
         """(person, their part, the newcomers) when ``blob`` touches the frame's left or right
         edge and holds the last clean box of someone remembered at that edge (SETTLED_FRAMES
         clean matches, the last under MAX_MERGED_S ago, and matched the frame before) and,
@@ -422,7 +420,9 @@ class MergeKeeper:
         box is held (``_Person.edge``) while the newcomer stays in the blob, carried by the
         camera's ``shift`` and kept against the edge it touches (the rest of the person lies
         beyond it).  ``held_only``: the blob holds people the other cuts take, so only a box
-        held already (whose newcomer may have come clear of the edge and be one of them)."""
+        held already (whose newcomer may have come clear of the edge and be one of them).
+        ``looked`` gathers the people whose box lay in an edge blob (``_Person.entry`` is kept
+        only for them)."""
         fw = self._shape[1]
         side = _side(blob.box_xywh, fw)
         if not side:
@@ -430,7 +430,6 @@ class MergeKeeper:
         # A view turning towards that edge shows more of whoever is there: no one is told to
         # come in then.
         revealing = shift is not None and -side * shift[0] > REVEAL_PX
-        looked = self._looked
         for i, p in enumerate(self._people):
             first = p.edge is None
             if i in held or p.age < MIN_AGE or p.merged >= self.max_merged or not p.trail:
