@@ -406,8 +406,8 @@ class MergeKeeper:
                  if _apart(e.box_xywh, part.box_xywh) and e.box_xywh[3] >= UPRIGHT * e.box_xywh[2]]
         return (part, extra) if extra else None
 
-    def _entered(self, blob: Blob, shift: tuple[float, float] | None, held: set[int], looked: set[int],
-                 *, held_only: bool = False) -> tuple[int, Blob, list[Blob]] | None:
+    def _entered(self, blob: Blob, shift: tuple[float, float] | None, held: set[int],
+                 looked: set[int], *, held_only: bool = False) -> tuple[int, Blob, list[Blob]] | None:
         """(person, their part, the newcomers) when ``blob`` touches the frame's left or right
         edge and holds the last clean box of someone remembered at that edge (SETTLED_FRAMES
         clean matches, the last under MAX_MERGED_S ago, and matched the frame before) and,
