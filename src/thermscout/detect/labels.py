@@ -3,7 +3,7 @@
 OpenCV 5 spends most of that call on the stats, a pass over every pixel of the image; a
 detection mask is mostly empty, so here the labelling alone runs in OpenCV
 (``cv2.connectedComponentsWithAlgorithm``, BBDT) and the stats come from the nonzero pixels
-only: the same numbers, 1.2–1.35 times faster on the detector's masks
+only: the same numbers, 1.2–1.4 times faster on the detector's masks
 (``benchmarks/bench_labels.py``).
 """
 
@@ -28,17 +28,30 @@ def components_with_stats(mask: np.ndarray) -> tuple[int, np.ndarray, np.ndarray
     lab = labels.ravel()[ys * w + xs]  # (findNonZero's points in raster order)
     stats = np.empty((n, 5), np.int32)
     area = np.bincount(lab, minlength=n)
-    lo_x, lo_y = np.full(n, w, np.int32), np.full(n, h, np.int32)
-    hi_x, hi_y = np.zeros(n, np.int32), np.zeros(n, np.int32)
-    np.minimum.at(lo_x, lab, xs)
-    np.maximum.at(hi_x, lab, xs)
-    np.minimum.at(lo_y, lab, ys)
-    np.maximum.at(hi_y, lab, ys)
+    lo_x, lo_y, hi_x, hi_y = label_boxes(lab, xs, ys, n, (h, w))
     stats[:, 0], stats[:, 1] = lo_x, lo_y
     stats[:, 2], stats[:, 3] = hi_x - lo_x + 1, hi_y - lo_y + 1
     stats[:, 4] = area
     stats[0] = 0, 0, w, h, h * w - len(pts)
     return n, labels, stats
+
+
+def label_boxes(lab: np.ndarray, xs: np.ndarray, ys: np.ndarray, n: int,
+                shape: tuple[int, int]) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """(lo_x, lo_y, hi_x, hi_y), (n,) of ``xs``'s dtype: per label 0..n-1 the least and
+    greatest column and row of the pixels (``xs``, ``ys``) labelled ``lab``; labels without
+    pixels get the image's width / height as their least and -1 as their greatest.  (One pass
+    each: a loop over the labels costs a masked pass per label; ``ufunc.at`` is fast only
+    without a dtype cast, hence the coordinates' own dtype.)"""
+    h, w = shape
+    t = xs.dtype
+    lo_x, lo_y = np.full(n, w, t), np.full(n, h, t)
+    hi_x, hi_y = np.full(n, -1, t), np.full(n, -1, t)
+    np.minimum.at(lo_x, lab, xs)
+    np.maximum.at(hi_x, lab, xs)
+    np.minimum.at(lo_y, lab, ys)
+    np.maximum.at(hi_y, lab, ys)
+    return lo_x, lo_y, hi_x, hi_y
 
 
 def _zero_on_every_side(mask: np.ndarray) -> bool:

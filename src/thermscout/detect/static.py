@@ -32,7 +32,7 @@ from dataclasses import dataclass
 import cv2
 import numpy as np
 
-from thermscout.detect.labels import components_with_stats
+from thermscout.detect.labels import components_with_stats, label_boxes
 from thermscout.detect.working import GAMMA, median
 
 # Paper 001 eq. (2): θ_i = 3 × (5/4) γ; eq. (4): θ_h = (5/4)(γ + σ).
@@ -914,14 +914,8 @@ def grow(
     out[:, cv2.CC_STAT_AREA] += np.bincount(got, minlength=n)[:n] - lost
     ys, xs = np.divmod(idx, bw)
     lab[ys, xs] = got  # (a view: writes into labels)
-    # Grown seeds: their box and that of the pixels they took (per-label min / max in one pass
-    # each: a loop over the labels costs a masked pass per label).
-    lo_x, lo_y = np.full(n, ww, np.int64), np.full(n, hh, np.int64)
-    hi_x, hi_y = np.full(n, -1, np.int64), np.full(n, -1, np.int64)
-    np.minimum.at(lo_x, got, xs)
-    np.maximum.at(hi_x, got, xs)
-    np.minimum.at(lo_y, got, ys)
-    np.maximum.at(hi_y, got, ys)
+    # Grown seeds: their box and that of the pixels they took.
+    lo_x, lo_y, hi_x, hi_y = label_boxes(got, xs, ys, n, (hh, ww))
     g = np.flatnonzero(hi_x >= 0)
     sx, sy = stats[g, 0].astype(np.int64), stats[g, 1].astype(np.int64)
     nx0, ny0 = np.minimum(sx, lo_x[g] + x0), np.minimum(sy, lo_y[g] + y0)
